@@ -54,12 +54,16 @@ class Spectrum:
         values: ArrayLike,
         interpolation: str | None = None,
         labels: Sequence[str] | None = None,
+        *,
+        _owned: bool = False,
     ) -> None:
+        # `_owned`: `values` is a C-ordered float64 array this package has just made, used in
+        # place (made read-only) instead of copied.
         wl = np.array(as_float64(wavelengths, "wavelengths"), dtype=np.float64, order="C", copy=True)
         if wl.ndim != 1:
             raise ValueError(f"wavelengths must be 1-D, got shape {wl.shape}")
         _core.validate_wavelengths(wl)
-        v = np.array(as_float64(values, "values"), dtype=np.float64, order="C", copy=True)
+        v = np.array(as_float64(values, "values"), dtype=np.float64, order="C", copy=not _owned)
         if v.ndim == 0 or v.shape[-1] != wl.shape[0]:
             raise ValueError(
                 f"values must have shape (..., {wl.shape[0]}) to match {wl.shape[0]} wavelengths, got shape {v.shape}"

@@ -205,8 +205,13 @@ def RGB_to_sd(
         if b.shape != (3, wl.size):
             raise ValueError(f"basis must have shape (3, {wl.size}) (three spectra on the wavelengths), got {b.shape}")
         basis_arg = [list(map(float, row)) for row in b]
+    # Only solves that aim at the exact colour report a miss (a table lookup's own interpolation
+    # error is documented, not warned about), so the achieved error is measured only for them or
+    # when asked for.
+    aims_exact = (name == "Jakob 2019" and (exact or kind_key == "emission")) or name == "Meng 2015"
     values, error, out_of_range = _core.rgb_to_sd(
-        _space_arg(cs), rgb, wl.tolist(), name, kind_key, bool(exact), emission, native_table, basis_arg
+        _space_arg(cs), rgb, wl.tolist(), name, kind_key, bool(exact), emission, native_table, basis_arg,
+        measure_error=return_error or aims_exact,
     )
     if name == "Glassner 1989" and np.any(out_of_range):
         warnings.warn(
@@ -217,16 +222,14 @@ def RGB_to_sd(
         )
     with np.errstate(invalid="ignore"):
         missed = np.isfinite(error) & (error > 1e-3)
-    # Only solves that aim at the exact colour report a miss (a table lookup's own interpolation
-    # error is documented, not warned about).
-    if np.any(missed) and ((name == "Jakob 2019" and (exact or kind_key == "emission")) or name == "Meng 2015"):
+    if np.any(missed) and aims_exact:
         warnings.warn(
             f"{int(np.sum(missed))} colours could not be reproduced (outside what the method reaches as a "
             f"{kind_key}); the nearest spectra are returned, largest ΔE2000 {float(np.nanmax(error)):.3g}",
             ChromataWarning,
             stacklevel=2,
         )
-    sd = Spectrum(wl, values)
+    sd = Spectrum(wl, values, _owned=True)
     return (sd, error) if return_error else sd
 
 

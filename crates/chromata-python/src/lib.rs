@@ -796,8 +796,16 @@ impl PyJakobTable {
     /// Coefficients (nm) `(..., 3)` for linear RGB `(..., 3)`.
     fn coefficients<'py>(&self, py: Python<'py>, rgb: PyReadonlyArrayDyn<'py, f64>) -> Out<'py> {
         let a = input(&rgb, Some(3), "RGB")?;
-        let out = detach(py, || map_rows::<3, 3, _>(a.data(), |v| self.inner.coefficients(v)));
-        output(py, out, a.lead(), Some(3))
+        // Written in place: every element of the new array is set by the lookup.
+        let out = unsafe { PyArrayDyn::<f64>::new(py, a.shape(), false) };
+        {
+            let dst =
+                unsafe { out.as_slice_mut() }.map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
+            detach(py, || {
+                chromata::parallel::for_each_chunk(a.data(), 3, dst, 3, |s, d| self.inner.coefficients_into(s, d))
+            });
+        }
+        Ok(out)
     }
 }
 
@@ -838,7 +846,7 @@ type Spectra<'py> = (Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>, B
 
 /// Spectra for linear RGB `(..., 3)`: (values (..., n), ΔE2000 achieved (...), out of range (...)).
 #[pyfunction]
-#[pyo3(signature = (space, rgb, wavelengths, method, kind, exact, emission, table=None, basis=None))]
+#[pyo3(signature = (space, rgb, wavelengths, method, kind, exact, emission, table=None, basis=None, measure_error=true))]
 #[allow(clippy::too_many_arguments)]
 fn rgb_to_sd<'py>(
     py: Python<'py>,
@@ -851,6 +859,7 @@ fn rgb_to_sd<'py>(
     emission: &str,
     table: Option<PyRef<'py, PyJakobTable>>,
     basis: Option<[Vec<f64>; 3]>,
+    measure_error: bool,
 ) -> PyResult<Spectra<'py>> {
     use chromata::upsampling::{Context, EmissionMode, Kind, Method};
     let method = Method::from_name(method).map_err(to_py_err)?;
@@ -872,7 +881,16 @@ fn rgb_to_sd<'py>(
         }
     }
     let table_ref = table.as_ref().map(|t| &t.inner);
-    let ctx = Context { model: &model, table: table_ref, method, kind, exact, emission, glassner_basis: basis };
+    let ctx = Context {
+        model: &model,
+        table: table_ref,
+        method,
+        kind,
+        exact,
+        emission,
+        glassner_basis: basis,
+        measure_error,
+    };
     let out = detach(py, || ctx.run(a.data())).map_err(to_py_err)?;
     let n = wavelengths.len();
     Ok((

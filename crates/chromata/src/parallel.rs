@@ -7,7 +7,7 @@ use rayon::prelude::*;
 pub const PARALLEL_THRESHOLD: usize = 1 << 15;
 
 /// Rows per parallel task: large enough that scheduling is negligible.
-fn rows_per_task(rows: usize) -> usize {
+pub fn rows_per_task(rows: usize) -> usize {
     let threads = rayon::current_num_threads().max(1);
     (rows / (threads * 8)).max(256)
 }
@@ -20,22 +20,34 @@ where
     U: Send,
     F: Fn(&[T], &mut [U]) + Sync,
 {
+    for_each_chunk(input, in_len, out, out_len, |src, dst| {
+        for (s, d) in src.chunks(in_len.max(1)).zip(dst.chunks_mut(out_len.max(1))) {
+            f(s, d);
+        }
+    });
+}
+
+/// Calls `f(in_rows, out_rows)` on consecutive runs of whole rows, for kernels that work on
+/// many rows at a time (SIMD): the whole array when it is small, else a few runs per thread.
+pub fn for_each_chunk<T, U, F>(input: &[T], in_len: usize, out: &mut [U], out_len: usize, f: F)
+where
+    T: Sync,
+    U: Send,
+    F: Fn(&[T], &mut [U]) + Sync,
+{
     let rows = if in_len == 0 { out.len() / out_len.max(1) } else { input.len() / in_len };
     if rows == 0 {
         return;
     }
     if input.len().max(out.len()) < PARALLEL_THRESHOLD || rayon::current_num_threads() == 1 {
-        for (src, dst) in input.chunks(in_len.max(1)).zip(out.chunks_mut(out_len.max(1))) {
-            f(src, dst);
-        }
+        f(input, out);
         return;
     }
     let per = rows_per_task(rows);
-    input.par_chunks(in_len.max(1) * per).zip(out.par_chunks_mut(out_len.max(1) * per)).for_each(|(src, dst)| {
-        for (s, d) in src.chunks(in_len.max(1)).zip(dst.chunks_mut(out_len.max(1))) {
-            f(s, d);
-        }
-    });
+    input
+        .par_chunks(in_len.max(1) * per)
+        .zip(out.par_chunks_mut(out_len.max(1) * per))
+        .for_each(|(src, dst)| f(src, dst));
 }
 
 /// Applies a fixed-size pointwise function to every row: `N` inputs to `M` outputs.

@@ -19,17 +19,21 @@ use rayon::prelude::*;
 pub const LAMBDA_MIN: f64 = 360.0;
 pub const LAMBDA_MAX: f64 = 830.0;
 
+/// σ(x) = ½ + x / (2√(1 + x²)). Written with selects rather than branches (one square root
+/// and one division either way) so that loops over wavelengths vectorise.
 #[inline]
 pub fn sigmoid(x: f64) -> f64 {
-    if x.is_infinite() {
-        return if x > 0.0 { 1.0 } else { 0.0 };
-    }
     let r = (1.0 + x * x).sqrt();
-    if x >= 0.0 {
-        0.5 + 0.5 * x / r
+    let positive = x >= 0.0;
+    // For x < 0, ½(1 + x/r) = ½/(r(r − x)) without the cancellation.
+    let t = if positive { x } else { 1.0 } / if positive { r } else { r * (r - x) };
+    let s = if positive { 0.5 + 0.5 * t } else { 0.5 * t };
+    if x == f64::INFINITY {
+        1.0
+    } else if x == f64::NEG_INFINITY {
+        0.0
     } else {
-        // ½(1 + x/r) = ½/(r(r − x)) without the cancellation for large negative x.
-        0.5 / (r * (r - x))
+        s
     }
 }
 
@@ -200,32 +204,31 @@ fn axis(t: f64) -> f64 {
     0.5 * t + 0.5 * smoothstep(t)
 }
 
-/// The inverse of `axis` (monotonic, derivative ≥ ½) by a 4096-step table, linearly
-/// interpolated: error ~1e-8 in t, far below what moves a colour.
+/// Steps of the table behind `axis_inverse`.
+const AXIS_STEPS: usize = 4096;
+
+/// The inverse of `axis` (monotonic, derivative ≥ ½) by a 4096-step float32 table, linearly
+/// interpolated: error ~1e-7 in t, far below what moves a colour. x ∈ [0, 1].
 #[inline]
-fn axis_inverse(x: f64) -> f64 {
-    static TABLE: std::sync::LazyLock<Vec<f64>> = std::sync::LazyLock::new(axis_inverse_table);
-    const N: usize = 4096;
-    let table = &*TABLE;
-    let p = x * N as f64;
-    let i = (p as usize).min(N - 1);
-    table[i] + (p - i as f64) * (table[i + 1] - table[i])
+fn axis_inverse(table: &[f32], x: f32) -> f32 {
+    let p = x * AXIS_STEPS as f32;
+    let i = (p as usize).min(AXIS_STEPS - 1);
+    table[i] + (p - i as f32) * (table[i + 1] - table[i])
 }
 
-fn axis_inverse_table() -> Vec<f64> {
-    const N: usize = 4096;
-    (0..=N)
+static AXIS_INVERSE: std::sync::LazyLock<Vec<f32>> = std::sync::LazyLock::new(|| {
+    (0..=AXIS_STEPS)
         .map(|i| {
-            let x = i as f64 / N as f64;
+            let x = i as f64 / AXIS_STEPS as f64;
             let mut t = x;
             for _ in 0..60 {
                 let f = 0.5 * t + 0.5 * smoothstep(t) - x;
                 t -= f / (0.5 + 3.0 * t * (1.0 - t));
             }
-            t.clamp(0.0, 1.0)
+            t.clamp(0.0, 1.0) as f32
         })
         .collect()
-}
+});
 
 /// smoothstep(x) = 3x² − 2x³.
 fn smoothstep(x: f64) -> f64 {
@@ -242,26 +245,104 @@ pub struct JakobTable {
     /// Coefficients in nm, index ((l·res + k)·res + j)·res + i, three each.
     pub data: Vec<f32>,
     /// For each of `Z_BUCKETS` brightness buckets, the last segment starting at or below it.
-    z_index: Vec<u16>,
+    z_index: Vec<i32>,
     /// 1/(scale[k + 1] − scale[k]) per segment.
-    scale_step_inv: Vec<f64>,
+    scale_step_inv: Vec<f32>,
 }
 
 const Z_BUCKETS: usize = 4096;
 
-fn step_inv(scale: &[f32]) -> Vec<f64> {
-    scale.windows(2).map(|w| 1.0 / (w[1] as f64 - w[0] as f64)).collect()
+fn step_inv(scale: &[f32]) -> Vec<f32> {
+    scale.windows(2).map(|w| (1.0 / (w[1] as f64 - w[0] as f64)) as f32).collect()
 }
 
-fn z_index(scale: &[f32]) -> Vec<u16> {
+fn z_index(scale: &[f32]) -> Vec<i32> {
     let res = scale.len();
     (0..Z_BUCKETS)
         .map(|b| {
             let z = b as f64 / Z_BUCKETS as f64;
             let k = scale.partition_point(|&s| (s as f64) <= z).max(1) - 1;
-            k.min(res - 2) as u16
+            k.min(res - 2) as i32
         })
         .collect()
+}
+
+/// Eight colours located in the table: each cell's first index, the corner weights, and a bit
+/// per colour answered directly by `front` instead.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+struct Located8 {
+    base: std::arch::x86_64::__m256i,
+    w: [std::arch::x86_64::__m256; 8],
+    direct: i32,
+}
+
+/// The 8 × 8 transpose: out[j] lane k = rows[k] lane j.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn transpose8(rows: [std::arch::x86_64::__m256; 8]) -> [std::arch::x86_64::__m256; 8] {
+    use std::arch::x86_64::*;
+    let [r0, r1, r2, r3, r4, r5, r6, r7] = rows;
+    let (t0, t1) = (_mm256_unpacklo_ps(r0, r1), _mm256_unpackhi_ps(r0, r1));
+    let (t2, t3) = (_mm256_unpacklo_ps(r2, r3), _mm256_unpackhi_ps(r2, r3));
+    let (t4, t5) = (_mm256_unpacklo_ps(r4, r5), _mm256_unpackhi_ps(r4, r5));
+    let (t6, t7) = (_mm256_unpacklo_ps(r6, r7), _mm256_unpackhi_ps(r6, r7));
+    let u0 = _mm256_shuffle_ps::<0x44>(t0, t2);
+    let u1 = _mm256_shuffle_ps::<0xEE>(t0, t2);
+    let u2 = _mm256_shuffle_ps::<0x44>(t1, t3);
+    let u3 = _mm256_shuffle_ps::<0xEE>(t1, t3);
+    let u4 = _mm256_shuffle_ps::<0x44>(t4, t6);
+    let u5 = _mm256_shuffle_ps::<0xEE>(t4, t6);
+    let u6 = _mm256_shuffle_ps::<0x44>(t5, t7);
+    let u7 = _mm256_shuffle_ps::<0xEE>(t5, t7);
+    [
+        _mm256_permute2f128_ps::<0x20>(u0, u4),
+        _mm256_permute2f128_ps::<0x20>(u1, u5),
+        _mm256_permute2f128_ps::<0x20>(u2, u6),
+        _mm256_permute2f128_ps::<0x20>(u3, u7),
+        _mm256_permute2f128_ps::<0x31>(u0, u4),
+        _mm256_permute2f128_ps::<0x31>(u1, u5),
+        _mm256_permute2f128_ps::<0x31>(u2, u6),
+        _mm256_permute2f128_ps::<0x31>(u3, u7),
+    ]
+}
+
+/// A component in float32, the precision of the lookup: non-finite → NaN, beyond float32's
+/// range → ±f32::MAX (so a huge but finite component clamps like any other above 1).
+#[inline]
+#[allow(clippy::eq_op)] // c − c is 0 for finite c and NaN otherwise: the AVX2 path's test too.
+fn lookup_component(c: f64) -> f32 {
+    (c + (c - c)).clamp(-f32::MAX as f64, f32::MAX as f64) as f32
+}
+
+/// The front end of a lookup, on the components in float32: `Err` with the answer for
+/// non-finite input, greys (the closed form, from the float64 value) and black (largest
+/// component below float32's smallest normal); otherwise the largest channel (first in r, g, b
+/// on ties), the brightness (clamped to 1) and the other two channels, in cyclic order, as
+/// fractions of it (clamped to [0, 1]).
+#[inline]
+fn front(rgb: [f64; 3]) -> std::result::Result<(usize, f32, f32, f32), [f64; 3]> {
+    let v = rgb.map(lookup_component);
+    let [r, g, b] = v;
+    if r.is_nan() || g.is_nan() || b.is_nan() {
+        return Err([f64::NAN; 3]);
+    }
+    if r == g && g == b {
+        return Err([0.0, 0.0, sigmoid_inverse(rgb[0])]);
+    }
+    let l = if r >= g && r >= b {
+        0
+    } else if g >= b {
+        1
+    } else {
+        2
+    };
+    if v[l] < f32::MIN_POSITIVE {
+        return Err([0.0, 0.0, f64::NEG_INFINITY]);
+    }
+    let z = v[l].min(1.0);
+    let ratio = |c: f32| (c / z).clamp(0.0, 1.0);
+    Ok((l, z, ratio(v[(l + 1) % 3]), ratio(v[(l + 2) % 3])))
 }
 
 const MAGIC: &[u8; 16] = b"CHROMATA-JAKOB19";
@@ -336,41 +417,49 @@ impl JakobTable {
     }
 
     /// Coefficients (nm) for linear RGB by trilinear lookup; greys by their closed form.
-    /// Components outside a reflectance's range are clamped into the table.
+    /// Components outside a reflectance's range are clamped into the table: the brightness to
+    /// 1, the other two channels as fractions of it to [0, 1].
     pub fn coefficients(&self, rgb: [f64; 3]) -> [f64; 3] {
-        let [r, g, b] = rgb;
-        if !(r.is_finite() && g.is_finite() && b.is_finite()) {
-            return [f64::NAN; 3];
+        match front(rgb) {
+            Err(c) => c,
+            Ok((l, z, x, y)) => {
+                let (base, w) = self.cell(l, z, x, y);
+                self.blend(base, &w)
+            }
         }
-        if r == g && g == b {
-            return [0.0, 0.0, sigmoid_inverse(r)];
+    }
+
+    /// `coefficients` for every row of `rgb` (rows of 3) into `out` (rows of 3); eight colours
+    /// at a time with AVX2 where the CPU has it, giving the same bits as `coefficients` (the
+    /// same float operations in the same order, no fused multiply-adds).
+    pub fn coefficients_into(&self, rgb: &[f64], out: &mut [f64]) {
+        assert_eq!(rgb.len(), out.len(), "coefficients_into: rows of 3 in, rows of 3 out");
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked just above).
+            unsafe { self.coefficients_avx2(rgb, out) };
+            return;
         }
+        for (src, dst) in rgb.chunks_exact(3).zip(out.chunks_exact_mut(3)) {
+            dst.copy_from_slice(&self.coefficients([src[0], src[1], src[2]]));
+        }
+    }
+
+    /// The cell a colour falls in — its first corner's index into `data` and the eight
+    /// trilinear weights — from the front end's largest channel `l`, brightness `z` and the
+    /// other two channels as fractions `x`, `y` of it.
+    #[inline]
+    fn cell(&self, l: usize, z: f32, x: f32, y: f32) -> (usize, [f32; 8]) {
         let res = self.resolution;
-        // The largest channel and the two others in cyclic order.
-        let (l, z, x, y) = if r >= g && r >= b {
-            (0, r, g, b)
-        } else if g >= b {
-            (1, g, b, r)
-        } else {
-            (2, b, r, g)
-        };
-        let z = z.min(1.0);
-        if z <= 0.0 {
-            return [0.0, 0.0, f64::NEG_INFINITY];
-        }
-        let inv_z = 1.0 / z;
-        let scale = (res - 1) as f64;
-        let fx = axis_inverse((x * inv_z).clamp(0.0, 1.0)) * scale;
-        let fy = axis_inverse((y * inv_z).clamp(0.0, 1.0)) * scale;
+        let scale = (res - 1) as f32;
+        let fx = axis_inverse(&AXIS_INVERSE, x) * scale;
+        let fy = axis_inverse(&AXIS_INVERSE, y) * scale;
         let xi = (fx as usize).min(res - 2);
         let yi = (fy as usize).min(res - 2);
         let zi = self.brightness_index(z);
-        let s0 = self.scale[zi] as f64;
-        let tx = (fx - xi as f64) as f32;
-        let ty = (fy - yi as f64) as f32;
-        let tz = ((z - s0) * self.scale_step_inv[zi]).clamp(0.0, 1.0) as f32;
-        // Trilinear weights, then one pass over the eight corners (x neighbours adjacent, then
-        // the y and z strides), in float32 like the table.
+        let tx = fx - xi as f32;
+        let ty = fy - yi as f32;
+        let tz = ((z - self.scale[zi]) * self.scale_step_inv[zi]).clamp(0.0, 1.0);
         let (ux, uy, uz) = (1.0 - tx, 1.0 - ty, 1.0 - tz);
         let w = [
             ux * uy * uz,
@@ -382,31 +471,229 @@ impl JakobTable {
             ux * ty * tz,
             tx * ty * tz,
         ];
-        let base = (((l * res + zi) * res + yi) * res + xi) * 3;
+        ((((l * res + zi) * res + yi) * res + xi) * 3, w)
+    }
+
+    /// The offsets of a cell's four rows of two corners (x neighbours adjacent) from its
+    /// first: the y and z strides. Weights 2k and 2k + 1 belong to row k.
+    #[inline]
+    fn corner_rows(&self) -> [usize; 4] {
+        let res = self.resolution;
         let (sy, sz) = (res * 3, res * res * 3);
-        let offsets = [0, 3, sy, sy + 3, sz, sz + 3, sz + sy, sz + sy + 3];
-        let d = &self.data[base..base + sz + sy + 6];
-        let mut acc = [0.0f32; 3];
-        for (o, wk) in offsets.iter().zip(w) {
-            let c = &d[*o..*o + 3];
-            acc[0] += wk * c[0];
-            acc[1] += wk * c[1];
-            acc[2] += wk * c[2];
+        [0, sy, sz, sz + sy]
+    }
+
+    /// The weighted sum of a cell's corners, in float32 like the table: the left corners of the
+    /// four rows and the right ones summed apart, then together (the order the AVX2 path
+    /// keeps, so both give the same bits).
+    #[inline]
+    fn blend(&self, base: usize, w: &[f32; 8]) -> [f64; 3] {
+        let rows = self.corner_rows();
+        let row = |k: usize| &self.data[base + rows[k]..base + rows[k] + 6];
+        let mut acc = [0.0f32; 6];
+        for (q, a) in acc.iter_mut().enumerate() {
+            let side = q / 3;
+            *a = w[side] * row(0)[q];
+            for k in 1..4 {
+                *a += w[2 * k + side] * row(k)[q];
+            }
         }
-        [acc[0] as f64, acc[1] as f64, acc[2] as f64]
+        [(acc[0] + acc[3]) as f64, (acc[1] + acc[4]) as f64, (acc[2] + acc[5]) as f64]
     }
 
     /// The segment k of the brightness axis with scale[k] ≤ z < scale[k + 1] (clamped to the
     /// table): a guess from a 4096-bucket index of the axis, then a step or two.
     #[inline]
-    fn brightness_index(&self, z: f64) -> usize {
+    fn brightness_index(&self, z: f32) -> usize {
         let res = self.resolution;
-        let bucket = ((z * Z_BUCKETS as f64) as usize).min(Z_BUCKETS - 1);
+        let bucket = ((z * Z_BUCKETS as f32) as usize).min(Z_BUCKETS - 1);
         let mut k = self.z_index[bucket] as usize;
-        while k < res - 2 && (self.scale[k + 1] as f64) <= z {
+        while k < res - 2 && self.scale[k + 1] <= z {
             k += 1;
         }
         k
+    }
+
+    /// `coefficients_into` eight colours at a time: `front` in two float64 halves of four,
+    /// `cell` and `blend` in float32 with gathers. Random colours land all over the (9 MB at
+    /// 64³) table, and the 24 independent gathers per eight colours keep many of those loads in
+    /// flight at once, where one colour after another waits for each.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn coefficients_avx2(&self, rgb: &[f64], out: &mut [f64]) {
+        // Block b + 1 is located before block b is blended: the blend waits on table loads
+        // (random colours land all over the table), and the next block's arithmetic fills
+        // that wait.
+        let mut src = rgb.chunks_exact(24);
+        let mut dst = out.chunks_exact_mut(24);
+        let mut pending = None;
+        for (s, d) in (&mut src).zip(&mut dst) {
+            let s: &[f64; 24] = s.try_into().expect("24");
+            let loc = self.locate_avx2(s);
+            if let Some((l, ps, pd)) = pending.take() {
+                self.finish_avx2(&l, ps, pd);
+            }
+            pending = Some((loc, s, <&mut [f64; 24]>::try_from(d).expect("24")));
+        }
+        if let Some((l, ps, pd)) = pending.take() {
+            self.finish_avx2(&l, ps, pd);
+        }
+        let (s, d) = (src.remainder(), dst.into_remainder());
+        if !s.is_empty() {
+            // The last few colours padded with black (answered directly, never looked up).
+            let mut sp = [0.0; 24];
+            let mut dp = [0.0; 24];
+            sp[..s.len()].copy_from_slice(s);
+            let loc = self.locate_avx2(&sp);
+            self.finish_avx2(&loc, &sp, &mut dp);
+            d.copy_from_slice(&dp[..s.len()]);
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn locate_avx2(&self, src: &[f64; 24]) -> Located8 {
+        use std::arch::x86_64::*;
+        // front(), lane-wise: the eight rows in float32 (non-finite → NaN, clamped to its range).
+        let bound = _mm256_set1_pd(f32::MAX as f64);
+        let neg_bound = _mm256_set1_pd(-f32::MAX as f64);
+        let quarter = |i: usize| {
+            let v = _mm256_loadu_pd(src.as_ptr().add(4 * i));
+            let v = _mm256_add_pd(v, _mm256_sub_pd(v, v));
+            _mm256_cvtpd_ps(_mm256_max_pd(neg_bound, _mm256_min_pd(bound, v)))
+        };
+        // Each 128-bit half holds four rows as r g b r | g b r g | b r g b.
+        let a = _mm256_set_m128(quarter(3), quarter(0));
+        let b = _mm256_set_m128(quarter(4), quarter(1));
+        let c = _mm256_set_m128(quarter(5), quarter(2));
+        let r = _mm256_permute_ps::<0x6C>(_mm256_blend_ps::<0x22>(_mm256_blend_ps::<0x44>(a, b), c));
+        let g = _mm256_permute_ps::<0xB1>(_mm256_blend_ps::<0x44>(_mm256_blend_ps::<0x99>(a, b), c));
+        let b = _mm256_permute_ps::<0xC6>(_mm256_blend_ps::<0x99>(_mm256_blend_ps::<0x22>(a, b), c));
+        let zero = _mm256_setzero_ps();
+        let one = _mm256_set1_ps(1.0);
+        let half = _mm256_set1_ps(0.5);
+        let nan = _mm256_or_ps(_mm256_cmp_ps::<_CMP_UNORD_Q>(r, g), _mm256_cmp_ps::<_CMP_UNORD_Q>(b, b));
+        let grey = _mm256_and_ps(_mm256_cmp_ps::<_CMP_EQ_OQ>(r, g), _mm256_cmp_ps::<_CMP_EQ_OQ>(g, b));
+        let is_r = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(r, g), _mm256_cmp_ps::<_CMP_GE_OQ>(r, b));
+        let is_g = _mm256_andnot_ps(is_r, _mm256_cmp_ps::<_CMP_GE_OQ>(g, b));
+        let m = _mm256_blendv_ps(_mm256_blendv_ps(b, g, is_g), r, is_r);
+        let x = _mm256_blendv_ps(_mm256_blendv_ps(r, b, is_g), g, is_r);
+        let y = _mm256_blendv_ps(_mm256_blendv_ps(g, r, is_g), b, is_r);
+        let l = _mm256_blendv_epi8(
+            _mm256_blendv_epi8(_mm256_set1_epi32(2), _mm256_set1_epi32(1), _mm256_castps_si256(is_g)),
+            _mm256_setzero_si256(),
+            _mm256_castps_si256(is_r),
+        );
+        let black = _mm256_cmp_ps::<_CMP_LT_OQ>(m, _mm256_set1_ps(f32::MIN_POSITIVE));
+        // Rows answered directly get harmless stand-ins in their lanes.
+        let direct_lanes = _mm256_or_ps(nan, _mm256_or_ps(grey, black));
+        let z = _mm256_blendv_ps(_mm256_min_ps(m, one), half, direct_lanes);
+        let ratio = |v: __m256| {
+            let t = _mm256_min_ps(_mm256_max_ps(_mm256_div_ps(v, z), zero), one);
+            _mm256_blendv_ps(t, half, direct_lanes)
+        };
+        let (x, y) = (ratio(x), ratio(y));
+        let direct = _mm256_movemask_ps(direct_lanes);
+
+        // cell(), lane-wise.
+        let res = self.resolution as i32;
+        let axis = AXIS_INVERSE.as_ptr();
+        let steps = _mm256_set1_ps(AXIS_STEPS as f32);
+        let axis_inv = |v: __m256| {
+            let p = _mm256_mul_ps(v, steps);
+            let i = _mm256_min_epi32(_mm256_cvttps_epi32(p), _mm256_set1_epi32(AXIS_STEPS as i32 - 1));
+            let t0 = _mm256_i32gather_ps::<4>(axis, i);
+            let t1 = _mm256_i32gather_ps::<4>(axis, _mm256_add_epi32(i, _mm256_set1_epi32(1)));
+            _mm256_add_ps(t0, _mm256_mul_ps(_mm256_sub_ps(p, _mm256_cvtepi32_ps(i)), _mm256_sub_ps(t1, t0)))
+        };
+        let last = _mm256_set1_epi32(res - 2);
+        let grid = _mm256_set1_ps((res - 1) as f32);
+        let fx = _mm256_mul_ps(axis_inv(x), grid);
+        let fy = _mm256_mul_ps(axis_inv(y), grid);
+        let xi = _mm256_min_epi32(_mm256_cvttps_epi32(fx), last);
+        let yi = _mm256_min_epi32(_mm256_cvttps_epi32(fy), last);
+        let scale = self.scale.as_ptr();
+        let bucket = _mm256_min_epi32(
+            _mm256_cvttps_epi32(_mm256_mul_ps(z, _mm256_set1_ps(Z_BUCKETS as f32))),
+            _mm256_set1_epi32(Z_BUCKETS as i32 - 1),
+        );
+        let mut zi = _mm256_i32gather_epi32::<4>(self.z_index.as_ptr(), bucket);
+        loop {
+            let below = _mm256_cmpgt_epi32(last, zi);
+            let next = _mm256_i32gather_ps::<4>(scale, _mm256_add_epi32(zi, _mm256_set1_epi32(1)));
+            let step = _mm256_and_si256(below, _mm256_castps_si256(_mm256_cmp_ps::<_CMP_LE_OQ>(next, z)));
+            if _mm256_testz_si256(step, step) != 0 {
+                break;
+            }
+            zi = _mm256_sub_epi32(zi, step);
+        }
+        let tx = _mm256_sub_ps(fx, _mm256_cvtepi32_ps(xi));
+        let ty = _mm256_sub_ps(fy, _mm256_cvtepi32_ps(yi));
+        let s0 = _mm256_i32gather_ps::<4>(scale, zi);
+        let si = _mm256_i32gather_ps::<4>(self.scale_step_inv.as_ptr(), zi);
+        let tz = _mm256_min_ps(_mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(z, s0), si), zero), one);
+        let (ux, uy, uz) = (_mm256_sub_ps(one, tx), _mm256_sub_ps(one, ty), _mm256_sub_ps(one, tz));
+        let m3 = |a: __m256, b: __m256, c: __m256| _mm256_mul_ps(_mm256_mul_ps(a, b), c);
+        let w = [
+            m3(ux, uy, uz),
+            m3(tx, uy, uz),
+            m3(ux, ty, uz),
+            m3(tx, ty, uz),
+            m3(ux, uy, tz),
+            m3(tx, uy, tz),
+            m3(ux, ty, tz),
+            m3(tx, ty, tz),
+        ];
+        let r = _mm256_set1_epi32(res);
+        let base = _mm256_mullo_epi32(
+            _mm256_add_epi32(
+                _mm256_mullo_epi32(
+                    _mm256_add_epi32(_mm256_mullo_epi32(_mm256_add_epi32(_mm256_mullo_epi32(l, r), zi), r), yi),
+                    r,
+                ),
+                xi,
+            ),
+            _mm256_set1_epi32(3),
+        );
+
+        Located8 { base, w, direct }
+    }
+
+    /// blend() for eight located colours, and the directly answered ones from `front`.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn finish_avx2(&self, loc: &Located8, src: &[f64; 24], dst: &mut [f64; 24]) {
+        use std::arch::x86_64::*;
+        // Lane j's eight weights side by side, to pair with its corners loaded as rows.
+        let w = transpose8(loc.w);
+        let mut bases = [0i32; 8];
+        _mm256_storeu_si256(bases.as_mut_ptr() as *mut __m256i, loc.base);
+        let data = self.data.as_ptr();
+        let rows = self.corner_rows();
+        let six = _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, 0, 0);
+        let three = _mm256_setr_epi64x(-1, -1, -1, 0);
+        let pick = |k: i32| _mm256_setr_epi32(2 * k, 2 * k, 2 * k, 2 * k + 1, 2 * k + 1, 2 * k + 1, 0, 0);
+        let picks = [pick(0), pick(1), pick(2), pick(3)];
+        let fold = _mm256_setr_epi32(3, 4, 5, 0, 0, 0, 0, 0);
+        for (j, (wj, b)) in w.iter().zip(bases).enumerate() {
+            if loc.direct & (1 << j) != 0 {
+                let c = match front([src[3 * j], src[3 * j + 1], src[3 * j + 2]]) {
+                    Err(c) => c,
+                    Ok(_) => unreachable!("a lane marked direct is answered by front()"),
+                };
+                dst[3 * j..3 * j + 3].copy_from_slice(&c);
+                continue;
+            }
+            // SAFETY: a located cell's rows lie inside `data`, six floats each; the masked
+            // load reads no further.
+            let row = |k: usize| _mm256_maskload_ps(data.add(b as usize + rows[k]), six);
+            let mut acc = _mm256_mul_ps(_mm256_permutevar8x32_ps(*wj, picks[0]), row(0));
+            for k in 1..4 {
+                acc = _mm256_add_ps(acc, _mm256_mul_ps(_mm256_permutevar8x32_ps(*wj, picks[k]), row(k)));
+            }
+            let sum = _mm256_add_ps(acc, _mm256_permutevar8x32_ps(acc, fold));
+            _mm256_maskstore_pd(dst.as_mut_ptr().add(3 * j), three, _mm256_cvtps_pd(_mm256_castps256_ps128(sum)));
+        }
     }
 
     /// The versioned, checksummed binary form.
@@ -514,6 +801,66 @@ mod tests {
         for v in [0.0, 0.01, 0.18, 0.5, 0.99, 1.0] {
             assert_eq!(sigmoid(sigmoid_inverse(v)), v);
         }
+    }
+
+    #[test]
+    fn batched_lookup_gives_the_bits_of_the_single_one() {
+        // The AVX2 kernel (where the CPU has it) against `coefficients`, colour by colour, on
+        // random colours and every special case, in lengths that leave a partial block.
+        let cs = crate::rgb::color_space("sRGB").unwrap();
+        let table = JakobTable::build(&cs, 6).unwrap();
+        let mut seed: u64 = 7;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut rgb: Vec<f64> = (0..3 * 997).map(|_| next() * 1.2 - 0.1).collect();
+        let special = [
+            [f64::NAN, 0.5, 0.5],
+            [0.2, f64::INFINITY, 0.1],
+            [0.2, 0.3, f64::NEG_INFINITY],
+            [1e300, 0.5, 0.2],
+            [-1e300, 0.5, 0.2],
+            [0.0, 0.0, 0.0],
+            [0.18, 0.18, 0.18],
+            [0.5, 0.5 + 1e-12, 0.5],
+            [1e-310, 0.0, 0.0],
+            [1e-30, 1e-31, 0.0],
+            [-0.0, 0.3, 0.3],
+            [0.4, 0.4, 0.1],
+            [0.1, 0.4, 0.4],
+            [0.4, 0.1, 0.4],
+            [-0.2, -0.1, -0.3],
+            [2.0, 3.0, 0.5],
+            [1.0, 1.0, 0.969],
+        ];
+        for (k, c) in special.iter().enumerate() {
+            rgb[3 * 5 * k..3 * 5 * k + 3].copy_from_slice(c);
+        }
+        for len in [rgb.len(), 3 * 8, 3 * 13, 3, 0] {
+            let mut out = vec![0.0; len];
+            table.coefficients_into(&rgb[..len], &mut out);
+            for (src, got) in rgb[..len].chunks(3).zip(out.chunks(3)) {
+                let want = table.coefficients([src[0], src[1], src[2]]);
+                for q in 0..3 {
+                    assert!(
+                        want[q].to_bits() == got[q].to_bits() || (want[q].is_nan() && got[q].is_nan()),
+                        "{src:?}: {got:?} vs {want:?}"
+                    );
+                }
+            }
+        }
+        // The special cases answer as documented.
+        let c = |v: [f64; 3]| table.coefficients(v);
+        assert!(c([f64::NAN, 0.5, 0.5]).iter().all(|v| v.is_nan()));
+        assert!(c([0.2, f64::INFINITY, 0.1]).iter().all(|v| v.is_nan()));
+        assert_eq!(c([0.18, 0.18, 0.18]), [0.0, 0.0, sigmoid_inverse(0.18)]);
+        assert_eq!(c([0.0, 0.0, 0.0]), [0.0, 0.0, f64::NEG_INFINITY]);
+        // Below float32's range a colour is black, answered as the grey it is there.
+        assert_eq!(c([1e-310, 0.0, 0.0]), [0.0, 0.0, sigmoid_inverse(1e-310)]);
+        // A huge component clamps like 1 (and the others as fractions of 1).
+        assert_eq!(c([1e300, 0.5, 0.2]), c([1.0, 0.5, 0.2]));
+        assert!(c([1e-30, 1e-31, 0.0]).iter().all(|v| v.is_finite()));
     }
 
     #[test]

@@ -25,6 +25,7 @@ use crate::math::Mat3;
 use crate::observer::Observer;
 use crate::rgb::ColorSpace;
 use crate::spectrum::Spectrum;
+use rayon::prelude::*;
 
 /// The default output grid of the upsampling methods: 360–830 nm in 5 nm steps (95 samples).
 pub fn default_wavelengths() -> Vec<f64> {
@@ -235,6 +236,9 @@ pub struct Context<'a> {
     pub emission: EmissionMode,
     /// Glassner's basis (unit samples by default).
     pub glassner_basis: Option<[Vec<f64>; 3]>,
+    /// Whether to measure each spectrum's ΔE2000 against its target (`Upsampled::error`; NaN
+    /// when not measured — it costs more than a table lookup and its spectrum together).
+    pub measure_error: bool,
 }
 
 /// Jakob 2019 exact solve from `start` (nm): Levenberg–Marquardt without a coefficient clamp,
@@ -340,7 +344,14 @@ fn emission_shape(model: &ForwardModel, rgb: [f64; 3]) -> Option<Vec<f64>> {
 
 impl Context<'_> {
     /// The reflectance-equivalent spectrum for one colour (for emissions: E/S).
-    fn solve_one(&self, rgb: [f64; 3], mallett: Option<&[Vec<f64>; 3]>, smits: Option<&Vec<Vec<f64>>>) -> Vec<f64> {
+    /// `looked_up`: the table's coefficients for `rgb`, when the caller has them already.
+    fn solve_one(
+        &self,
+        rgb: [f64; 3],
+        looked_up: Option<[f64; 3]>,
+        mallett: Option<&[Vec<f64>; 3]>,
+        smits: Option<&Vec<Vec<f64>>>,
+    ) -> Vec<f64> {
         let n = self.model.wavelengths.len();
         if !rgb.iter().all(|v| v.is_finite()) {
             return vec![f64::NAN; n];
@@ -353,7 +364,7 @@ impl Context<'_> {
                 let table = self.table.expect("Jakob 2019 needs a table");
                 match self.kind {
                     Kind::Reflectance => {
-                        let mut c = table.coefficients(rgb);
+                        let mut c = looked_up.unwrap_or_else(|| table.coefficients(rgb));
                         if self.exact && !(rgb[0] == rgb[1] && rgb[1] == rgb[2]) {
                             c = jakob_refine(self.model, rgb, c);
                         }
@@ -432,36 +443,61 @@ impl Context<'_> {
         }
         let rows = rgb.len() / 3;
         let mut values = vec![0.0; rows * n];
-        let mut error = vec![0.0; rows];
+        let mut error = vec![f64::NAN; rows];
         let mut out_of_range = vec![false; rows];
-        let per_row = |src: &[f64], dst: &mut [f64]| {
-            let target = [src[0], src[1], src[2]];
-            let r = self.solve_one(target, mallett.as_ref(), smits.as_ref());
-            let achieved = self.model.rgb(&r);
-            let e = if target.iter().all(|v| v.is_finite()) && r.iter().all(|v| v.is_finite()) {
-                if target == [0.0; 3] && achieved.iter().all(|v| v.abs() < 1e-12) {
-                    0.0
-                } else {
-                    self.model.delta_e(target, achieved)
+        let plain_lookup = self.method == Method::Jakob2019 && self.kind == Kind::Reflectance;
+        let chunk = |src: &[f64], values: &mut [f64], error: &mut [f64], out_of_range: &mut [bool]| {
+            // A reflectance's table lookups for the whole run of rows at once (the batched
+            // kernel); the spectra then straight into place.
+            let looked_up = match (plain_lookup, self.table) {
+                (true, Some(t)) => {
+                    let mut c = vec![0.0; src.len()];
+                    t.coefficients_into(src, &mut c);
+                    Some(c)
                 }
-            } else {
-                f64::NAN
+                _ => None,
             };
-            let bad = r.iter().any(|&v| v < 0.0 || (self.kind == Kind::Reflectance && v > 1.0 + 1e-12));
-            let spectrum = match self.kind {
-                Kind::Reflectance => r,
-                Kind::Emission => r.iter().zip(&self.model.illuminant).map(|(a, s)| a * s).collect(),
-            };
-            dst[..n].copy_from_slice(&spectrum);
-            dst[n] = e;
-            dst[n + 1] = if bad { 1.0 } else { 0.0 };
+            let rows = src.chunks_exact(3).zip(values.chunks_exact_mut(n)).zip(error.iter_mut().zip(out_of_range));
+            for (k, ((target, dst), (e, bad))) in rows.enumerate() {
+                let target = [target[0], target[1], target[2]];
+                let c = looked_up.as_ref().map(|c| [c[3 * k], c[3 * k + 1], c[3 * k + 2]]);
+                match c {
+                    Some(c) if !self.exact => {
+                        for (d, &l) in dst.iter_mut().zip(&self.model.wavelengths) {
+                            *d = jakob::sigmoid_polynomial(c, l);
+                        }
+                    }
+                    _ => dst.copy_from_slice(&self.solve_one(target, c, mallett.as_ref(), smits.as_ref())),
+                }
+                // `dst` holds the reflectance(-equivalent) spectrum here.
+                *bad = dst.iter().any(|&v| v < 0.0 || (self.kind == Kind::Reflectance && v > 1.0 + 1e-12));
+                if self.measure_error {
+                    *e = if target.iter().all(|v| v.is_finite()) && dst.iter().all(|v| v.is_finite()) {
+                        let achieved = self.model.rgb(dst);
+                        if target == [0.0; 3] && achieved.iter().all(|v| v.abs() < 1e-12) {
+                            0.0
+                        } else {
+                            self.model.delta_e(target, achieved)
+                        }
+                    } else {
+                        f64::NAN
+                    };
+                }
+                if self.kind == Kind::Emission {
+                    for (d, s) in dst.iter_mut().zip(&self.model.illuminant) {
+                        *d *= s;
+                    }
+                }
+            }
         };
-        let mut packed = vec![0.0; rows * (n + 2)];
-        crate::parallel::for_each_row(rgb, 3, &mut packed, n + 2, per_row);
-        for (k, row) in packed.chunks(n + 2).enumerate() {
-            values[k * n..(k + 1) * n].copy_from_slice(&row[..n]);
-            error[k] = row[n];
-            out_of_range[k] = row[n + 1] != 0.0;
+        let per = crate::parallel::rows_per_task(rows);
+        if rows * n < crate::parallel::PARALLEL_THRESHOLD {
+            chunk(rgb, &mut values, &mut error, &mut out_of_range);
+        } else {
+            rgb.par_chunks(3 * per)
+                .zip(values.par_chunks_mut(n * per))
+                .zip(error.par_chunks_mut(per).zip(out_of_range.par_chunks_mut(per)))
+                .for_each(|((src, v), (e, o))| chunk(src, v, e, o));
         }
         Ok(Upsampled { values, error, out_of_range })
     }
