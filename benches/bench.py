@@ -31,14 +31,17 @@ except ImportError:  # pragma: no cover
 
 
 def best_of(fn: Callable[[], Any], repeat: int = 5, min_time: float = 0.2) -> float:
-    """Best wall-clock time of `fn` over `repeat` rounds (each at least one call)."""
+    """Best wall-clock time of `fn` over at least `repeat` rounds, and for a fast `fn` more
+    (up to 200) until the rounds add up to `min_time` (as timeit does); a slow `fn` stops early
+    once the rounds add up to 10 × `min_time`."""
     fn()  # warm up (tables, caches, thread pool)
-    times = []
-    for _ in range(repeat):
+    times: list[float] = []
+    while len(times) < 200:
         t0 = time.perf_counter()
         fn()
         times.append(time.perf_counter() - t0)
-        if sum(times) > 10 * min_time and len(times) >= 2:
+        total = sum(times)
+        if (len(times) >= repeat and total >= min_time) or (total > 10 * min_time and len(times) >= 2):
             break
     return min(times)
 

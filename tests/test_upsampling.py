@@ -55,6 +55,12 @@ def test_greys_are_constant_spectra():
     v = np.array([0.0, 1e-4, 0.05, 0.18, 0.5, 0.9, 1.0])
     sd = c.RGB_to_sd(np.stack([v, v, v], -1))
     np.testing.assert_allclose(sd.values, np.broadcast_to(v[:, None], sd.values.shape), atol=1e-7)
+    # Greys to float32 resolution (the lookup's precision) get the closed form too, not the
+    # table's fitted grey, in any batch size (the AVX2 kernel takes eight at a time).
+    near = np.array([0.5, 0.5 + 1e-12, 0.5 - 1e-12])
+    for n in (1, 7, 8, 9, 100):
+        sd = c.RGB_to_sd(np.broadcast_to(near, (n, 3)))
+        np.testing.assert_allclose(sd.values, 0.5, atol=1e-12)
 
 
 def test_srgb_table_lookup_accuracy_and_exact_solve():

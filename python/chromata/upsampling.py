@@ -109,7 +109,8 @@ class Jakob2019Table:
         return ColorSpace(name, primaries, white, transfer)
 
     def coefficients(self, RGB: ArrayLike) -> NDArray[np.float64]:
-        """Sigmoid-polynomial coefficients (nm) `(..., 3)` for linear RGB `(..., 3)`."""
+        """Sigmoid-polynomial coefficients (nm) `(..., 3)` for linear RGB `(..., 3)`, by trilinear
+        lookup in float32 (NaN for non-finite input; greys by the closed form; see the guide)."""
         return np.asarray(self._native.coefficients(as_float64(RGB, "RGB")))
 
     def __repr__(self) -> str:
