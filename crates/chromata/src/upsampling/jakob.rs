@@ -684,15 +684,31 @@ impl JakobTable {
                 dst[3 * j..3 * j + 3].copy_from_slice(&c);
                 continue;
             }
-            // SAFETY: a located cell's rows lie inside `data`, six floats each; the masked
-            // load reads no further.
-            let row = |k: usize| _mm256_maskload_ps(data.add(b as usize + rows[k]), six);
+            // SAFETY: a located cell's rows lie inside `data`, six floats each. A row is loaded
+            // eight floats wide (the two past it are multiplied but never summed) unless that
+            // would read past the table's end, where a masked load reads just the six.
+            let wide = b as usize + rows[3] + 8 <= self.data.len();
+            let row = |k: usize| {
+                let p = data.add(b as usize + rows[k]);
+                if wide {
+                    _mm256_loadu_ps(p)
+                } else {
+                    _mm256_maskload_ps(p, six)
+                }
+            };
             let mut acc = _mm256_mul_ps(_mm256_permutevar8x32_ps(*wj, picks[0]), row(0));
             for k in 1..4 {
                 acc = _mm256_add_ps(acc, _mm256_mul_ps(_mm256_permutevar8x32_ps(*wj, picks[k]), row(k)));
             }
             let sum = _mm256_add_ps(acc, _mm256_permutevar8x32_ps(acc, fold));
-            _mm256_maskstore_pd(dst.as_mut_ptr().add(3 * j), three, _mm256_cvtps_pd(_mm256_castps256_ps128(sum)));
+            let c = _mm256_cvtps_pd(_mm256_castps256_ps128(sum));
+            // Four doubles out, the fourth landing on the next row's first (which the next lane
+            // writes afterwards); the last row of the block takes a masked store.
+            if j < 7 {
+                _mm256_storeu_pd(dst.as_mut_ptr().add(3 * j), c);
+            } else {
+                _mm256_maskstore_pd(dst.as_mut_ptr().add(3 * j), three, c);
+            }
         }
     }
 
