@@ -821,9 +821,7 @@ fn sigmoid_polynomial<'py>(
     let mut out = vec![0.0; c.data().len() / 3 * n];
     detach(py, || {
         chromata::parallel::for_each_row(c.data(), 3, &mut out, n, |cc, dst| {
-            for (d, &l) in dst.iter_mut().zip(&wavelengths) {
-                *d = chromata::upsampling::jakob::sigmoid_polynomial([cc[0], cc[1], cc[2]], l);
-            }
+            chromata::upsampling::jakob::sigmoid_polynomial_into([cc[0], cc[1], cc[2]], &wavelengths, dst)
         })
     });
     output(py, out, c.lead(), Some(n))

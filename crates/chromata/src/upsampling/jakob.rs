@@ -56,6 +56,21 @@ pub fn sigmoid_polynomial(c: [f64; 3], wavelength: f64) -> f64 {
     sigmoid((c[0] * wavelength + c[1]) * wavelength + c[2])
 }
 
+/// `sigmoid_polynomial` at every wavelength into `out` (same length); four at a time with AVX2
+/// where the CPU has it, with the same bits.
+pub fn sigmoid_polynomial_into(c: [f64; 3], wavelengths: &[f64], out: &mut [f64]) {
+    assert_eq!(wavelengths.len(), out.len(), "sigmoid_polynomial_into: one value per wavelength");
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked just above).
+        unsafe { avx2::sigmoid_polynomial_avx2(c, wavelengths, out) };
+        return;
+    }
+    for (d, &l) in out.iter_mut().zip(wavelengths) {
+        *d = sigmoid_polynomial(c, l);
+    }
+}
+
 /// σ⁻¹(v) = (v − ½)/√(v(1 − v)): the constant spectrum v (±∞ at 1 and 0).
 pub fn sigmoid_inverse(v: f64) -> f64 {
     if v >= 1.0 {
@@ -572,6 +587,31 @@ mod tests {
             let l = 400.0 + 20.0 * k as f64;
             let v = sigmoid_polynomial([-9e-5, 8.5e-2, -20.0], l);
             assert!((v - e).abs() < 1e-6, "{l}: {v} vs {e}");
+        }
+    }
+
+    #[test]
+    fn sigmoid_polynomial_into_gives_the_bits_of_the_single_one() {
+        let wl: Vec<f64> = (0..95).map(|k| 360.0 + 5.0 * k as f64).collect();
+        let cases = [
+            [-9e-5, 8.5e-2, -20.0],
+            [0.0, 0.0, 0.0],
+            [0.0, 0.0, f64::INFINITY],
+            [0.0, 0.0, f64::NEG_INFINITY],
+            [f64::NAN, 0.0, 0.0],
+            [1e-3, -1.0, 200.0],
+            [-1e-2, 12.0, -3000.0],
+            [1e200, 0.0, 0.0],
+        ];
+        for c in cases {
+            for n in [95, 7, 4, 1, 0] {
+                let mut out = vec![0.0; n];
+                sigmoid_polynomial_into(c, &wl[..n], &mut out);
+                for (v, &l) in out.iter().zip(&wl) {
+                    let want = sigmoid_polynomial(c, l);
+                    assert!(v.to_bits() == want.to_bits() || (v.is_nan() && want.is_nan()), "{c:?} {l}: {v} vs {want}");
+                }
+            }
         }
     }
 

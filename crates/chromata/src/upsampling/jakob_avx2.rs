@@ -8,8 +8,34 @@
 //! tables; the blend then loads each lane's four rows whole, and the next block is located
 //! while the loads of this one are in flight.
 
-use super::{front, JakobTable, AXIS_INVERSE, AXIS_STEPS, Z_BUCKETS};
+use super::{front, sigmoid_polynomial, JakobTable, AXIS_INVERSE, AXIS_STEPS, Z_BUCKETS};
 use std::arch::x86_64::*;
+
+/// `sigmoid_polynomial_into` four wavelengths at a time: `sigmoid` with its selects as blends.
+#[target_feature(enable = "avx2")]
+pub(super) unsafe fn sigmoid_polynomial_avx2(c: [f64; 3], wavelengths: &[f64], out: &mut [f64]) {
+    let (c0, c1, c2) = (_mm256_set1_pd(c[0]), _mm256_set1_pd(c[1]), _mm256_set1_pd(c[2]));
+    let (zero, half, one) = (_mm256_setzero_pd(), _mm256_set1_pd(0.5), _mm256_set1_pd(1.0));
+    let (inf, neg_inf) = (_mm256_set1_pd(f64::INFINITY), _mm256_set1_pd(f64::NEG_INFINITY));
+    let mut src = wavelengths.chunks_exact(4);
+    let mut dst = out.chunks_exact_mut(4);
+    for (l, o) in (&mut src).zip(&mut dst) {
+        let l = _mm256_loadu_pd(l.as_ptr());
+        let x = _mm256_add_pd(_mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(c0, l), c1), l), c2);
+        let r = _mm256_sqrt_pd(_mm256_add_pd(one, _mm256_mul_pd(x, x)));
+        let positive = _mm256_cmp_pd::<_CMP_GE_OQ>(x, zero);
+        let num = _mm256_blendv_pd(one, x, positive);
+        let den = _mm256_blendv_pd(_mm256_mul_pd(r, _mm256_sub_pd(r, x)), r, positive);
+        let t = _mm256_div_pd(num, den);
+        let s = _mm256_blendv_pd(_mm256_mul_pd(half, t), _mm256_add_pd(half, _mm256_mul_pd(half, t)), positive);
+        let s = _mm256_blendv_pd(s, one, _mm256_cmp_pd::<_CMP_EQ_OQ>(x, inf));
+        let s = _mm256_blendv_pd(s, zero, _mm256_cmp_pd::<_CMP_EQ_OQ>(x, neg_inf));
+        _mm256_storeu_pd(o.as_mut_ptr(), s);
+    }
+    for (d, &l) in dst.into_remainder().iter_mut().zip(src.remainder()) {
+        *d = sigmoid_polynomial(c, l);
+    }
+}
 
 /// Eight colours located in the table: each cell's first index, the corner weights, and a bit
 /// per colour answered directly by `front` instead.

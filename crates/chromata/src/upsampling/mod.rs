@@ -357,7 +357,9 @@ impl Context<'_> {
             return vec![f64::NAN; n];
         }
         let sigmoid_at = |c: [f64; 3]| -> Vec<f64> {
-            self.model.wavelengths.iter().map(|&l| jakob::sigmoid_polynomial(c, l)).collect()
+            let mut out = vec![0.0; self.model.wavelengths.len()];
+            jakob::sigmoid_polynomial_into(c, &self.model.wavelengths, &mut out);
+            out
         };
         match self.method {
             Method::Jakob2019 => {
@@ -462,11 +464,7 @@ impl Context<'_> {
                 let target = [target[0], target[1], target[2]];
                 let c = looked_up.as_ref().map(|c| [c[3 * k], c[3 * k + 1], c[3 * k + 2]]);
                 match c {
-                    Some(c) if !self.exact => {
-                        for (d, &l) in dst.iter_mut().zip(&self.model.wavelengths) {
-                            *d = jakob::sigmoid_polynomial(c, l);
-                        }
-                    }
+                    Some(c) if !self.exact => jakob::sigmoid_polynomial_into(c, &self.model.wavelengths, dst),
                     _ => dst.copy_from_slice(&self.solve_one(target, c, mallett.as_ref(), smits.as_ref())),
                 }
                 // `dst` holds the reflectance(-equivalent) spectrum here.
