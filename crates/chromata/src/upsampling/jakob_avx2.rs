@@ -251,8 +251,8 @@ impl JakobTable {
                 }
             };
             let mut acc = _mm256_mul_ps(_mm256_permutevar8x32_ps(*wj, picks[0]), row(0));
-            for k in 1..4 {
-                acc = _mm256_add_ps(acc, _mm256_mul_ps(_mm256_permutevar8x32_ps(*wj, picks[k]), row(k)));
+            for (k, pick) in picks.iter().enumerate().skip(1) {
+                acc = _mm256_add_ps(acc, _mm256_mul_ps(_mm256_permutevar8x32_ps(*wj, *pick), row(k)));
             }
             let sum = _mm256_add_ps(acc, _mm256_permutevar8x32_ps(acc, fold));
             let c = _mm256_cvtps_pd(_mm256_castps256_ps128(sum));
