@@ -49,6 +49,11 @@ def best_of(fn: Callable[[], Any], repeat: int = 5, min_time: float = 0.2) -> fl
 ROWS: list[tuple[str, str, float, float, str]] = []
 
 
+def duration(seconds: float) -> str:
+    """A time in ms, or in µs below 0.1 ms (so a per-colour solve does not print as 0.00 ms)."""
+    return f"{seconds * 1e6:.2f} µs" if seconds < 1e-4 else f"{seconds * 1e3:.2f} ms"
+
+
 def record(workload: str, peer: str, t_ours: float, t_peer: float, note: str = "") -> None:
     ROWS.append((workload, peer, t_ours, t_peer, note))
 
@@ -328,7 +333,7 @@ def main() -> None:
         print("| workload | peer | chromata | peer | peer / chromata | note |")
         print("|---|---|---:|---:|---:|---|")
         for w, p, a, b, note in ROWS:
-            print(f"| {w} | {p} | {a * 1e3:.2f} ms | {b * 1e3:.2f} ms | {b / a:.1f}× | {note} |")
+            print(f"| {w} | {p} | {duration(a)} | {duration(b)} | {b / a:.1f}× | {note} |")
         if ACCURACY:
             print("\nAccuracy against the truth points (10⁵, 1500–25000 K, |Duv| ≤ 0.02):\n")
             print("| method | max abs(ΔT) K | max abs(ΔDuv) |")
@@ -350,7 +355,7 @@ def main() -> None:
     else:
         print(header)
         for w, p, a, b, note in ROWS:
-            print(f"{w:<62} chromata {a * 1e3:9.2f} ms   {p}: {b * 1e3:9.2f} ms   ratio {b / a:7.1f}×  {note}")
+            print(f"{w:<62} chromata {duration(a):>11}   {p}: {duration(b):>11}   ratio {b / a:7.1f}×  {note}")
         for name, dt, dd in ACCURACY:
             print(f"  accuracy {name:<50} max|ΔT| {dt:.3g}  max|ΔDuv| {dd:.3g}")
         for name, mib in MEMORY:
