@@ -117,6 +117,12 @@ def test_spectrum_command(tmp_path, capsys):
     assert main(["spectrum", "0.5", "0.6", "0.7", "--encoded", "--kind", "emission", "--json"]) == 0
     r = json.loads(capsys.readouterr().out)
     np.testing.assert_allclose(r["rgb_linear"], c.color_space("sRGB").decode([0.5, 0.6, 0.7]))
+    assert r["reflectance_reachable"] is None
+    # A colour no surface can have is said to be so (the Rec.2020 example).
+    assert main(["spectrum", "0.5", "0", "0", "--space", "Rec.2020"]) == 0
+    assert "not reachable as a reflectance" in capsys.readouterr().out
+    assert main(["spectrum", "0.8", "0.2", "0.1", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["reflectance_reachable"] is True
 
 
 def test_table_build_command(tmp_path, capsys):

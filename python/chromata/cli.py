@@ -175,6 +175,7 @@ def _spectrum(args: argparse.Namespace) -> dict[str, Any]:
         rgb = cs.decode(rgb)
     sd, err = up.RGB_to_sd(rgb, cs, args.method, args.kind, exact=args.exact, return_error=True)
     back = up.sd_to_RGB(sd, cs, args.kind)
+    reachable = bool(up.is_reflectance_reachable(rgb, cs)) if args.kind.lower() == "reflectance" else None
     if args.csv:
         sd.write_csv(args.csv, overwrite=args.force)
     return {
@@ -186,6 +187,7 @@ def _spectrum(args: argparse.Namespace) -> dict[str, Any]:
         "values": sd.values.tolist(),
         "round_trip_rgb": back.tolist(),
         "delta_E_2000": float(err),
+        "reflectance_reachable": reachable,
         "csv": args.csv,
     }
 
@@ -196,6 +198,11 @@ def _print_spectrum(r: dict[str, Any]) -> None:
         if int(w) % 20 == 0:
             print(f"  {w:6.1f} nm  {v:.6f}")
     print(f"  round trip RGB {', '.join(f'{v:.6f}' for v in r['round_trip_rgb'])}   ΔE2000 {r['delta_E_2000']:.2e}")
+    if r["reflectance_reachable"] is False:
+        print(
+            f"  not reachable as a reflectance: outside the object-colour solid of {r['space']}'s illuminant; "
+            "shown is what the method reaches (ΔE2000 above)"
+        )
     if r["csv"]:
         print(f"  written to {r['csv']}")
 
