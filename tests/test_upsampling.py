@@ -126,10 +126,20 @@ def test_bounds_hold_for_many_random_inputs():
         finite = np.isfinite(rgb).all(-1)
         assert np.isnan(v[~finite]).all()
         assert (v[finite] >= 0).all() and (v[finite] <= 1).all()
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", c.ChromataWarning)
-        em = c.RGB_to_sd(np.abs(rgb[150:3000]) * 10, "sRGB", kind="emission")
-    assert (np.nan_to_num(em.values, nan=0.0) >= 0).all()
+        # Emissions of the same 10⁶ inputs (scaled up, so also far above 1) in the pbrt mode;
+        # the full-locus mode fits each colour (~0.3 ms apiece), so a sample of them.
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", c.ChromataWarning)
+            em = c.RGB_to_sd(rgb * 10, "sRGB", kind="emission", emission="pbrt").values
+            assert np.isnan(em[~finite]).all() and (em[finite] >= 0).all()
+        # Colours outside the spectral locus have no emission at all: NaN, with a warning.
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", c.ChromataWarning)
+            em = c.RGB_to_sd(rgb[::400] * 10, "sRGB", kind="emission").values
+        assert np.isnan(em[~finite[::400]]).all() and (np.nan_to_num(em, nan=0.0) >= 0).all()
+        unsolved = np.isnan(em).any(-1) & finite[::400]
+        assert any(f"{unsolved.sum()} colours have no emission" in str(w.message) for w in caught)
+        assert not c.is_reflectance_reachable(rgb[::400][unsolved] / 1e3, "sRGB").any()
 
 
 def test_reachability():

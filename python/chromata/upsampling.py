@@ -225,8 +225,19 @@ def RGB_to_sd(
         missed = np.isfinite(error) & (error > 1e-3)
     if np.any(missed) and aims_exact:
         warnings.warn(
-            f"{int(np.sum(missed))} colours could not be reproduced (outside what the method reaches as a "
-            f"{kind_key}); the nearest spectra are returned, largest ΔE2000 {float(np.nanmax(error)):.3g}",
+            f"{int(np.sum(missed))} colours could not be reproduced (outside what the method reaches as "
+            f"{'an' if kind_key == 'emission' else 'a'} {kind_key}); the nearest spectra are returned, largest "
+            f"ΔE2000 {float(np.nanmax(error)):.3g}",
+            ChromataWarning,
+            stacklevel=2,
+        )
+    # A finite colour with no spectrum at all (an emission outside the spectral locus: nothing
+    # non-negative has that colour) comes back as NaN, and is said so.
+    unsolved = np.isnan(values).any(axis=-1) & np.all(np.isfinite(rgb), axis=-1)
+    if np.any(unsolved):
+        warnings.warn(
+            f"{int(np.sum(unsolved))} colours have no {kind_key} spectrum with this method (for an emission: "
+            "a chromaticity outside the spectral locus); their spectra are NaN",
             ChromataWarning,
             stacklevel=2,
         )
