@@ -161,57 +161,17 @@ impl<'a> Fitter<'a> {
     /// `fit` stopping once the Lab error is below `tolerance`.
     pub fn fit_to(&self, target_rgb: [f64; 3], start: [f64; 3], iterations: usize, tolerance: f64) -> ([f64; 3], f64) {
         let target = self.model.lab(target_rgb);
-        let residual = |c: [f64; 3]| -> ([f64; 3], f64, [f64; 3]) {
-            let rgb = self.rgb(c);
-            let lab = self.model.lab(rgb);
+        let residual = |c: [f64; 3]| {
+            let lab = self.model.lab(self.rgb(c));
             let r = [lab[0] - target[0], lab[1] - target[1], lab[2] - target[2]];
-            (r, (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt(), rgb)
+            (r, (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt())
         };
-        let mut c = start;
-        let (mut r, mut err, _) = residual(c);
-        let mut mu = 1e-3;
-        for _ in 0..iterations {
-            if err < tolerance {
-                break;
-            }
+        let jacobian = |c: [f64; 3], _: &[f64; 3]| {
             let (rgb, jr) = self.eval(c);
-            let jl = lab_jacobian(self.m.mul_vec(rgb), self.model.white) * self.m * jr;
-            // (JᵀJ + μ·diag(JᵀJ)) Δ = −Jᵀ r
-            let jt = jl.transpose();
-            let jtj = jt * jl;
-            let g = jt.mul_vec(r);
-            let mut improved = false;
-            for _ in 0..12 {
-                let mut a = jtj;
-                for k in 0..3 {
-                    a.0[k][k] += mu * jtj.0[k][k].max(1e-12);
-                }
-                let Some(inv) = a.inverse() else {
-                    mu *= 10.0;
-                    continue;
-                };
-                let d = inv.mul_vec(g);
-                let trial = [c[0] - d[0], c[1] - d[1], c[2] - d[2]];
-                if !trial.iter().all(|v| v.is_finite()) {
-                    mu *= 10.0;
-                    continue;
-                }
-                let (tr, terr, _) = residual(trial);
-                if terr < err {
-                    c = trial;
-                    r = tr;
-                    err = terr;
-                    mu = (mu * 0.3).max(1e-12);
-                    improved = true;
-                    break;
-                }
-                mu *= 10.0;
-            }
-            if !improved {
-                break;
-            }
-        }
-        (c, err)
+            (lab_jacobian(self.m.mul_vec(rgb), self.model.white) * self.m * jr).0
+        };
+        let solve = |a: [[f64; 3]; 3], b: [f64; 3]| Some(Mat3(a).inverse()?.mul_vec(b));
+        crate::linalg::levenberg_marquardt(start, residual, jacobian, solve, (iterations, tolerance, 12))
     }
 }
 

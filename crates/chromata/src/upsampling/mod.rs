@@ -286,14 +286,9 @@ fn emission_shape(model: &ForwardModel, rgb: [f64; 3]) -> Option<Vec<f64>> {
             starts.push([c0, -2.0 * c0 * mu]);
         }
     }
-    let mut c = starts.iter().copied().min_by(|a, b| resid(*a).1.total_cmp(&resid(*b).1)).expect("starts");
-    let (mut r, mut err) = resid(c);
-    let mut mu = 1e-3;
-    for _ in 0..200 {
-        if err < 1e-13 {
-            break;
-        }
-        // Finite-difference Jacobian (2×2), relative steps.
+    let start = starts.iter().copied().min_by(|a, b| resid(*a).1.total_cmp(&resid(*b).1)).expect("starts");
+    // Finite-difference Jacobian (2×2), relative steps.
+    let jacobian = |c: [f64; 2], r: &[f64; 2]| {
         let h = [1e-6 * c[0].abs().max(1.0), 1e-6 * c[1].abs().max(1.0)];
         let mut j = [[0.0; 2]; 2];
         for k in 0..2 {
@@ -303,36 +298,14 @@ fn emission_shape(model: &ForwardModel, rgb: [f64; 3]) -> Option<Vec<f64>> {
             j[0][k] = (rp[0] - r[0]) / h[k];
             j[1][k] = (rp[1] - r[1]) / h[k];
         }
-        let jtj = [
-            [j[0][0] * j[0][0] + j[1][0] * j[1][0], j[0][0] * j[0][1] + j[1][0] * j[1][1]],
-            [j[0][0] * j[0][1] + j[1][0] * j[1][1], j[0][1] * j[0][1] + j[1][1] * j[1][1]],
-        ];
-        let g = [j[0][0] * r[0] + j[1][0] * r[1], j[0][1] * r[0] + j[1][1] * r[1]];
-        let mut improved = false;
-        for _ in 0..15 {
-            let a = [[jtj[0][0] * (1.0 + mu), jtj[0][1]], [jtj[1][0], jtj[1][1] * (1.0 + mu)]];
-            let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-            if det.abs() < 1e-300 {
-                mu *= 10.0;
-                continue;
-            }
-            let d = [(a[1][1] * g[0] - a[0][1] * g[1]) / det, (a[0][0] * g[1] - a[1][0] * g[0]) / det];
-            let trial = [c[0] - d[0], c[1] - d[1]];
-            let (tr, te) = resid(trial);
-            if te < err {
-                c = trial;
-                r = tr;
-                err = te;
-                mu = (mu * 0.3).max(1e-12);
-                improved = true;
-                break;
-            }
-            mu *= 10.0;
-        }
-        if !improved {
-            break;
-        }
-    }
+        j
+    };
+    let solve = |a: [[f64; 2]; 2], b: [f64; 2]| {
+        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+        (det.abs() >= 1e-300)
+            .then(|| [(a[1][1] * b[0] - a[0][1] * b[1]) / det, (a[0][0] * b[1] - a[1][0] * b[0]) / det])
+    };
+    let (c, _) = crate::linalg::levenberg_marquardt(start, resid, jacobian, solve, (200, 1e-13, 15));
     let g = shape(c);
     let y = model.rgb_to_xyz.mul_vec(model.rgb(&g))[1];
     let k = xyz_t[1] / y;
