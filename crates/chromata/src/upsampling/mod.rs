@@ -420,11 +420,13 @@ impl Context<'_> {
         let mut values = vec![0.0; rows * n];
         let mut error = vec![f64::NAN; rows];
         let mut out_of_range = vec![false; rows];
-        let plain_lookup = self.method == Method::Jakob2019 && self.kind == Kind::Reflectance;
+        let table_reflectance = self.method == Method::Jakob2019 && self.kind == Kind::Reflectance;
+        // Three outputs per row, so `parallel::for_each_chunk` (one output) cannot carry it; the
+        // same split into runs of rows, by hand.
         let chunk = |src: &[f64], values: &mut [f64], error: &mut [f64], out_of_range: &mut [bool]| {
             // A reflectance's table lookups for the whole run of rows at once (the batched
-            // kernel); the spectra then straight into place.
-            let looked_up = match (plain_lookup, self.table) {
+            // kernel; the starts of exact solves); plain lookups' spectra then straight into place.
+            let looked_up = match (table_reflectance, self.table) {
                 (true, Some(t)) => {
                     let mut c = vec![0.0; src.len()];
                     t.coefficients_into(src, &mut c);
@@ -432,8 +434,8 @@ impl Context<'_> {
                 }
                 _ => None,
             };
-            let rows = src.chunks_exact(3).zip(values.chunks_exact_mut(n)).zip(error.iter_mut().zip(out_of_range));
-            for (k, ((target, dst), (e, bad))) in rows.enumerate() {
+            let each = src.chunks_exact(3).zip(values.chunks_exact_mut(n)).zip(error.iter_mut().zip(out_of_range));
+            for (k, ((target, dst), (e, bad))) in each.enumerate() {
                 let target = [target[0], target[1], target[2]];
                 let c = looked_up.as_ref().map(|c| [c[3 * k], c[3 * k + 1], c[3 * k + 2]]);
                 match c {
