@@ -78,14 +78,21 @@ pub enum FloatArray<'py> {
     F64(PyReadonlyArrayDyn<'py, f64>),
 }
 
-/// The core's errors as Python exceptions: files that cannot be opened as OSError (or
-/// FileNotFoundError), everything else as ValueError with the core's message.
+/// The core's errors as Python exceptions: the operating system's refusals as the matching
+/// OSError subclass (FileNotFoundError, FileExistsError, PermissionError, …), everything else as
+/// ValueError with the core's message.
 pub fn to_py_err(e: chromata::Error) -> PyErr {
+    use pyo3::exceptions::{PyFileExistsError, PyIsADirectoryError, PyPermissionError};
+    use std::io::ErrorKind;
+    let msg = e.to_string();
     match &e {
-        chromata::Error::Io { problem, .. } if problem.contains("No such file") => {
-            PyFileNotFoundError::new_err(e.to_string())
-        }
-        chromata::Error::Io { .. } => PyOSError::new_err(e.to_string()),
-        _ => PyValueError::new_err(e.to_string()),
+        chromata::Error::Io { kind, .. } => match kind {
+            ErrorKind::NotFound => PyFileNotFoundError::new_err(msg),
+            ErrorKind::AlreadyExists => PyFileExistsError::new_err(msg),
+            ErrorKind::PermissionDenied => PyPermissionError::new_err(msg),
+            ErrorKind::IsADirectory => PyIsADirectoryError::new_err(msg),
+            _ => PyOSError::new_err(msg),
+        },
+        _ => PyValueError::new_err(msg),
     }
 }

@@ -22,37 +22,22 @@ use pyo3::prelude::*;
 
 type Out<'py> = PyResult<Bound<'py, PyArrayDyn<f64>>>;
 
-/// The thread pool kernels run on: rayon's global pool until `set_num_threads` installs one of
-/// its own (so chromata does not oversubscribe, e.g., dask workers).
-static POOL: std::sync::RwLock<Option<std::sync::Arc<rayon::ThreadPool>>> = std::sync::RwLock::new(None);
-
-/// Releases the GIL and runs `f` on chromata's thread pool.
+/// Releases the GIL and runs `f`; the core decides, by the size of the work, whether it runs
+/// on chromata's (fork-safe) thread pool or on this thread.
 fn detach<T: Send, F: FnOnce() -> T + Send>(py: Python<'_>, f: F) -> T {
-    let pool = POOL.read().unwrap_or_else(|e| e.into_inner()).clone();
-    py.detach(move || match pool {
-        Some(p) => p.install(f),
-        None => f(),
-    })
+    py.detach(f)
 }
 
 /// Sets how many threads chromata's kernels use (0: one per core).
 #[pyfunction]
 fn set_num_threads(n: usize) -> PyResult<()> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(n)
-        .build()
-        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("cannot start {n} threads: {e}")))?;
-    *POOL.write().unwrap_or_else(|e| e.into_inner()) = Some(std::sync::Arc::new(pool));
-    Ok(())
+    chromata::parallel::set_num_threads(n).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
 }
 
 /// The number of threads chromata's kernels use.
 #[pyfunction]
 fn get_num_threads() -> usize {
-    match POOL.read().unwrap_or_else(|e| e.into_inner()).as_ref() {
-        Some(p) => p.current_num_threads(),
-        None => rayon::current_num_threads(),
-    }
+    chromata::parallel::num_threads()
 }
 
 /// Defines a binding for a pointwise conversion of `(..., N)` arrays to `(..., M)` arrays.
@@ -670,9 +655,9 @@ fn read_image<'py>(
     };
     let info = pyo3::types::PyDict::new(py);
     info.set_item("format", img.format.name())?;
-    info.set_item("icc_profile", img.icc_profile.map(|b| pyo3::types::PyBytes::new(py, &b).unbind()))?;
-    info.set_item("chromaticities", img.chromaticities)?;
-    info.set_item("adopted_neutral", img.adopted_neutral)?;
+    info.set_item("icc_profile", img.meta.icc_profile.map(|b| pyo3::types::PyBytes::new(py, &b).unbind()))?;
+    info.set_item("chromaticities", img.meta.chromaticities)?;
+    info.set_item("adopted_neutral", img.meta.adopted_neutral)?;
     Ok((arr, kind, info))
 }
 
@@ -769,17 +754,12 @@ impl PyJakobTable {
 
     #[staticmethod]
     fn load(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
-        let shown = path.display().to_string();
-        let bytes = std::fs::read(&path)
-            .map_err(|e| to_py_err(chromata::Error::Io { path: shown.clone(), problem: e.to_string() }))?;
-        let inner =
-            detach(py, || chromata::upsampling::jakob::JakobTable::from_bytes(&bytes, &shown)).map_err(to_py_err)?;
+        let inner = detach(py, || chromata::upsampling::jakob::JakobTable::read(&path)).map_err(to_py_err)?;
         Ok(PyJakobTable { inner })
     }
 
     fn save(&self, py: Python<'_>, path: std::path::PathBuf, overwrite: bool) -> PyResult<()> {
-        let bytes = self.inner.to_bytes();
-        detach(py, || chromata::csv::write_atomic(&path, &bytes, overwrite)).map_err(to_py_err)
+        detach(py, || self.inner.save(&path, overwrite)).map_err(to_py_err)
     }
 
     #[getter]

@@ -3,7 +3,6 @@
 //! malformed file is an error naming the file, the line and the problem.
 
 use crate::error::{Error, Result};
-use std::io::Write;
 use std::path::Path;
 
 /// A table of spectra on one grid: `values` is row-major `(names.len(), wavelengths.len())`.
@@ -33,20 +32,46 @@ fn split_fields(line: &str) -> Vec<&str> {
     fields.into_iter().map(|f| f.trim().trim_matches('"').trim()).collect()
 }
 
+/// Most value columns a row may have: far more than any spectral table, few enough that a
+/// hostile one-line file is refused before it costs memory.
+pub const MAX_COLUMNS: usize = 100_000;
+
+/// Largest file `read` accepts, in bytes; larger ones are refused before they are read.
+pub const MAX_FILE_BYTES: u64 = 1 << 30;
+
 /// Parses CSV text; `origin` names the file in error messages.
 pub fn parse(text: &str, origin: &str) -> Result<SpectralTable> {
+    parse_reader(text.as_bytes(), origin)
+}
+
+/// Parses CSV from a reader, line by line: memory is the values (8 bytes each) and one line.
+pub fn parse_reader<R: std::io::BufRead>(mut reader: R, origin: &str) -> Result<SpectralTable> {
     let err = |line: usize, problem: String| Error::Parse { path: origin.to_string(), line, problem };
     let mut names: Option<Vec<String>> = None;
     let mut wavelengths = Vec::new();
-    let mut columns: Vec<Vec<f64>> = Vec::new();
+    // Row-major while reading (one growing buffer), column-major at the end.
+    let mut rows: Vec<f64> = Vec::new();
     let mut width = 0usize;
-    for (i, raw) in text.lines().enumerate() {
-        let lineno = i + 1;
+    let mut raw = String::new();
+    let mut lineno = 0usize;
+    loop {
+        raw.clear();
+        lineno += 1;
+        let n = read_line_limited(&mut reader, &mut raw).map_err(|e| err(lineno, e))?;
+        if n == 0 {
+            break;
+        }
         let line = raw.trim_start_matches('\u{feff}').trim();
         if line.is_empty() || line.starts_with('#') {
             continue;
         }
         let fields = split_fields(line);
+        if fields.len() > MAX_COLUMNS + 1 {
+            return Err(err(
+                lineno,
+                format!("{} fields; at most {} value columns are read", fields.len(), MAX_COLUMNS),
+            ));
+        }
         let first_data = wavelengths.is_empty();
         if first_data && names.is_none() && fields.first().is_some_and(|f| f.parse::<f64>().is_err()) {
             if fields.len() < 2 {
@@ -71,29 +96,28 @@ pub fn parse(text: &str, origin: &str) -> Result<SpectralTable> {
                 format!("expected {width} fields like the rows above, found {} (ragged rows)", fields.len()),
             ));
         }
-        let mut row = Vec::with_capacity(width);
+        let start = rows.len();
+        rows.try_reserve(width - 1).map_err(|_| err(lineno, "out of memory for the values".into()))?;
         for (col, f) in fields.iter().enumerate() {
-            match f.parse::<f64>() {
-                Ok(v) => row.push(v),
-                Err(_) => return Err(err(lineno, format!("column {}: {f:?} is not a number", col + 1))),
+            let v = f.parse::<f64>().map_err(|_| err(lineno, format!("column {}: {f:?} is not a number", col + 1)))?;
+            if col == 0 {
+                if !v.is_finite() {
+                    return Err(err(lineno, format!("wavelength {v} is not finite")));
+                }
+                if let Some(&prev) = wavelengths.last() {
+                    if v <= prev {
+                        return Err(err(
+                            lineno,
+                            format!("wavelength {v} does not increase (the row before has {prev})"),
+                        ));
+                    }
+                }
+                wavelengths.push(v);
+            } else {
+                rows.push(v);
             }
         }
-        let w = row[0];
-        if !w.is_finite() {
-            return Err(err(lineno, format!("wavelength {w} is not finite")));
-        }
-        if let Some(&prev) = wavelengths.last() {
-            if w <= prev {
-                return Err(err(lineno, format!("wavelength {w} does not increase (the row before has {prev})")));
-            }
-        }
-        wavelengths.push(w);
-        if columns.is_empty() {
-            columns = vec![Vec::new(); width - 1];
-        }
-        for (c, v) in columns.iter_mut().zip(&row[1..]) {
-            c.push(*v);
-        }
+        debug_assert_eq!(rows.len() - start, width - 1);
     }
     if wavelengths.is_empty() {
         return Err(Error::File {
@@ -102,16 +126,46 @@ pub fn parse(text: &str, origin: &str) -> Result<SpectralTable> {
         });
     }
     let names = names.unwrap_or_else(|| (1..width).map(|i| format!("value{i}")).collect());
-    Ok(SpectralTable { names, wavelengths, values: columns.concat() })
+    let (n, cols) = (wavelengths.len(), width - 1);
+    let mut values = Vec::new();
+    values
+        .try_reserve_exact(rows.len())
+        .map_err(|_| Error::File { path: origin.to_string(), problem: "out of memory for the values".into() })?;
+    for c in 0..cols {
+        values.extend((0..n).map(|j| rows[j * cols + c]));
+    }
+    Ok(SpectralTable { names, wavelengths, values })
 }
 
-/// Reads and parses a spectral CSV file.
+/// Longest line read, in bytes: a row of `MAX_COLUMNS` numbers of up to 40 characters.
+const MAX_LINE_BYTES: u64 = 40 * MAX_COLUMNS as u64;
+
+/// Reads one line into `buf` (appending), refusing lines longer than `MAX_LINE_BYTES` and
+/// text that is not UTF-8. Returns the bytes read (0 at the end).
+fn read_line_limited<R: std::io::BufRead>(reader: &mut R, buf: &mut String) -> std::result::Result<usize, String> {
+    use std::io::Read;
+    let mut bytes = Vec::new();
+    let n = std::io::BufRead::read_until(&mut reader.by_ref().take(MAX_LINE_BYTES + 1), b'\n', &mut bytes)
+        .map_err(|e| format!("cannot read ({e})"))?;
+    if n as u64 > MAX_LINE_BYTES {
+        return Err(format!("a line of more than {MAX_LINE_BYTES} bytes; this is not a spectral table"));
+    }
+    let text = std::str::from_utf8(&bytes).map_err(|e| format!("not UTF-8 text ({e})"))?;
+    buf.push_str(text);
+    Ok(n)
+}
+
+/// Reads and parses a spectral CSV file (at most `MAX_FILE_BYTES`).
 pub fn read(path: &Path) -> Result<SpectralTable> {
-    let shown = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| Error::Io { path: shown.clone(), problem: e.to_string() })?;
-    let text = String::from_utf8(bytes)
-        .map_err(|e| Error::File { path: shown.clone(), problem: format!("not UTF-8 text ({e})") })?;
-    parse(&text, &shown)
+    let file = crate::image::open_regular_file(path)?;
+    let len = file.metadata().map_err(|e| Error::io(path, &e))?.len();
+    if len > MAX_FILE_BYTES {
+        return Err(Error::file(
+            path,
+            format!("{len} bytes; spectral CSV files of at most {MAX_FILE_BYTES} bytes are read"),
+        ));
+    }
+    parse_reader(std::io::BufReader::new(file), &path.display().to_string())
 }
 
 /// Formats a table as CSV with a header row; floats in their shortest exact form.
@@ -138,32 +192,10 @@ pub fn format(table: &SpectralTable) -> String {
     out
 }
 
-/// Writes `bytes` to `path` atomically: a temporary file in the same folder, flushed, then
-/// renamed over the target, so a reader never sees a partial file. Refuses to replace an
-/// existing file unless `overwrite`.
+/// Writes `bytes` to `path` atomically (see `atomic`), refusing to replace an existing file
+/// unless `overwrite`.
 pub fn write_atomic(path: &Path, bytes: &[u8], overwrite: bool) -> Result<()> {
-    let shown = path.display().to_string();
-    let io = |e: std::io::Error| Error::Io { path: shown.clone(), problem: e.to_string() };
-    if !overwrite && path.exists() {
-        return Err(Error::Io {
-            path: shown.clone(),
-            problem: "file exists; pass overwrite=True to replace it".into(),
-        });
-    }
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().ok_or_else(|| Error::Io { path: shown.clone(), problem: "not a file path".into() })?;
-    let tmp = dir.join(format!(".{}.tmp{}", name.to_string_lossy(), std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(io(e));
-    }
-    Ok(())
+    crate::atomic::write_bytes(path, bytes, overwrite, "pass overwrite=True")
 }
 
 #[cfg(test)]

@@ -17,9 +17,37 @@ pub enum Error {
     /// A malformed binary file (image, table): which file and what is wrong.
     #[error("{path}: {problem}")]
     File { path: String, problem: String },
-    /// The operating system refused a read or write.
+    /// The operating system refused a read or write; `kind` says why (not found, exists,
+    /// permission denied...), so that callers can tell them apart without parsing text.
     #[error("{path}: {problem}")]
-    Io { path: String, problem: String },
+    Io { path: String, problem: String, kind: std::io::ErrorKind },
+}
+
+impl Error {
+    /// An operating-system error on `path`. The message is the system's, without the
+    /// "(os error N)" suffix, and without repeating the path.
+    pub fn io(path: &std::path::Path, e: &std::io::Error) -> Error {
+        let text = e.to_string();
+        let problem = match text.find(" (os error") {
+            Some(i) => text[..i].to_string(),
+            None => text,
+        };
+        Error::Io { path: path.display().to_string(), problem, kind: e.kind() }
+    }
+
+    /// `path` exists and the caller did not allow replacing it.
+    pub fn exists(path: &std::path::Path, how_to_allow: &str) -> Error {
+        Error::Io {
+            path: path.display().to_string(),
+            problem: format!("file exists; {how_to_allow} to replace it"),
+            kind: std::io::ErrorKind::AlreadyExists,
+        }
+    }
+
+    /// A malformed or unreadable binary file.
+    pub fn file(path: &std::path::Path, problem: impl std::fmt::Display) -> Error {
+        Error::File { path: path.display().to_string(), problem: problem.to_string() }
+    }
 }
 
 pub type Result<T> = std::result::Result<T, Error>;

@@ -5,6 +5,7 @@
 //! colour differences. Plain functions over plain data; no Python in here.
 
 pub mod adaptation;
+pub mod atomic;
 pub mod chromaticity;
 pub mod colorimetry;
 pub mod csv;

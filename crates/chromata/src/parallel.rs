@@ -1,14 +1,72 @@
-//! Row-wise kernels over flat arrays, run on rayon's pool when the work is large enough to pay
-//! for the threads and serially otherwise (small calls stay cheap).
+//! Row-wise kernels over flat arrays, run on chromata's thread pool when the work is large
+//! enough to pay for the threads and on the calling thread otherwise (small calls stay cheap,
+//! whatever the thread count).
+//!
+//! The pool is chromata's own rayon pool, never rayon's global one, and it is fork-safe: a
+//! forked child inherits the parent's pool object but none of its threads, so the pool records
+//! the process id that built it and a child builds a fresh one on its first parallel call (the
+//! parent's is leaked in the child, as its threads and locks do not exist there).
 
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// Below this many input elements a kernel runs on the calling thread.
 pub const PARALLEL_THRESHOLD: usize = 1 << 15;
 
+/// Threads asked for by `set_num_threads` (0: one per core).
+static REQUESTED: AtomicUsize = AtomicUsize::new(0);
+/// The pool and the process that built it.
+static POOL: Mutex<Option<(u32, Arc<rayon::ThreadPool>)>> = Mutex::new(None);
+
+fn build(threads: usize) -> std::result::Result<rayon::ThreadPool, rayon::ThreadPoolBuildError> {
+    rayon::ThreadPoolBuilder::new().num_threads(threads).thread_name(|i| format!("chromata-{i}")).build()
+}
+
+/// chromata's thread pool for this process, built on first use (and again in a forked child).
+pub fn pool() -> Arc<rayon::ThreadPool> {
+    let pid = std::process::id();
+    let mut guard = POOL.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((owner, pool)) = guard.as_ref() {
+        if *owner == pid {
+            return pool.clone();
+        }
+    }
+    if let Some(stale) = guard.take() {
+        // Built by the parent of this forked process: its threads are not here to stop.
+        std::mem::forget(stale);
+    }
+    let pool = Arc::new(
+        build(REQUESTED.load(Ordering::Relaxed))
+            .or_else(|_| build(1))
+            .expect("a pool of one thread can always be described"),
+    );
+    *guard = Some((pid, pool.clone()));
+    pool
+}
+
+/// Sets how many threads chromata's kernels use (0: one per core). The new pool replaces the
+/// old one at once; calls already running finish on the old one.
+pub fn set_num_threads(threads: usize) -> crate::Result<()> {
+    let pool = build(threads).map_err(|e| crate::invalid!("cannot start {threads} threads: {e}"))?;
+    REQUESTED.store(threads, Ordering::Relaxed);
+    *POOL.lock().unwrap_or_else(|e| e.into_inner()) = Some((std::process::id(), Arc::new(pool)));
+    Ok(())
+}
+
+/// How many threads chromata's kernels use.
+pub fn num_threads() -> usize {
+    pool().current_num_threads()
+}
+
+/// Runs `f` (which uses rayon's parallel iterators) on chromata's pool.
+pub fn install<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    pool().install(f)
+}
+
 /// Rows per parallel task: large enough that scheduling is negligible.
 pub fn rows_per_task(rows: usize) -> usize {
-    let threads = rayon::current_num_threads().max(1);
+    let threads = num_threads().max(1);
     (rows / (threads * 8)).max(256)
 }
 
@@ -39,15 +97,17 @@ where
     if rows == 0 {
         return;
     }
-    if input.len().max(out.len()) < PARALLEL_THRESHOLD || rayon::current_num_threads() == 1 {
+    if input.len().max(out.len()) < PARALLEL_THRESHOLD || num_threads() == 1 {
         f(input, out);
         return;
     }
     let per = rows_per_task(rows);
-    input
-        .par_chunks(in_len.max(1) * per)
-        .zip(out.par_chunks_mut(out_len.max(1) * per))
-        .for_each(|(src, dst)| f(src, dst));
+    install(|| {
+        input
+            .par_chunks(in_len.max(1) * per)
+            .zip(out.par_chunks_mut(out_len.max(1) * per))
+            .for_each(|(src, dst)| f(src, dst))
+    });
 }
 
 /// Applies a fixed-size pointwise function to every row: `N` inputs to `M` outputs.

@@ -171,6 +171,8 @@ pub struct Pipeline {
     pub matrix: Mat3,
     pub gamut: Gamut,
     pub encode: Transfer,
+    /// The matrix is the identity: skipped, so that one channel's NaN or ∞ stays its own.
+    identity: bool,
     fast: OnceLock<(Option<FloatLut>, [[f32; 3]; 3], Option<FloatLut>)>,
     /// Decoded value of every 8- and 16-bit code, built on first use.
     decode_u8: OnceLock<Vec<f32>>,
@@ -192,6 +194,7 @@ impl Pipeline {
             matrix,
             gamut,
             encode,
+            identity: matrix.0 == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
             fast: OnceLock::new(),
             decode_u8: OnceLock::new(),
             decode_u16: OnceLock::new(),
@@ -202,7 +205,8 @@ impl Pipeline {
     #[inline]
     pub fn apply_pixel(&self, rgb: [f64; 3]) -> [f64; 3] {
         let lin = rgb.map(|v| self.decode.decode(v));
-        let out = self.gamut.apply(self.matrix.mul_vec(lin));
+        let mixed = if self.identity { lin } else { self.matrix.mul_vec(lin) };
+        let out = self.gamut.apply(mixed);
         out.map(|v| self.encode.encode(v))
     }
 
@@ -216,9 +220,11 @@ impl Pipeline {
         if src.len() < 3 * PIXELS_PER_TASK {
             run(src, dst);
         } else {
-            src.par_chunks(3 * PIXELS_PER_TASK)
-                .zip(dst.par_chunks_mut(3 * PIXELS_PER_TASK))
-                .for_each(|(s, d)| run(s, d));
+            crate::parallel::install(|| {
+                src.par_chunks(3 * PIXELS_PER_TASK)
+                    .zip(dst.par_chunks_mut(3 * PIXELS_PER_TASK))
+                    .for_each(|(s, d)| run(s, d))
+            });
         }
     }
 
@@ -240,7 +246,7 @@ impl Pipeline {
     /// cache: decode the block, matrix, gamut, encode).
     pub fn apply_f32(&self, src: &[f32], dst: &mut [f32]) {
         let (dec, m, enc) = self.fast();
-        let gamut = self.gamut;
+        let (gamut, identity) = (self.gamut, self.identity);
         let run = |s: &[f32], d: &mut [f32]| {
             let mut buf = [0.0f32; 3 * BLOCK];
             for (sb, db) in s.chunks(3 * BLOCK).zip(d.chunks_mut(3 * BLOCK)) {
@@ -250,10 +256,13 @@ impl Pipeline {
                     None => lin.copy_from_slice(sb),
                 }
                 for p in lin.chunks_exact_mut(3) {
-                    let (r, g, b) = (p[0], p[1], p[2]);
-                    p[0] = m[0][0] * r + m[0][1] * g + m[0][2] * b;
-                    p[1] = m[1][0] * r + m[1][1] * g + m[1][2] * b;
-                    p[2] = m[2][0] * r + m[2][1] * g + m[2][2] * b;
+                    // An identity matrix is skipped, so one channel's NaN or ∞ stays its own.
+                    if !identity {
+                        let (r, g, b) = (p[0], p[1], p[2]);
+                        p[0] = m[0][0] * r + m[0][1] * g + m[0][2] * b;
+                        p[1] = m[1][0] * r + m[1][1] * g + m[1][2] * b;
+                        p[2] = m[2][0] * r + m[2][1] * g + m[2][2] * b;
+                    }
                     if gamut != Gamut::Keep {
                         let o = gamut.apply([p[0] as f64, p[1] as f64, p[2] as f64]);
                         p.copy_from_slice(&o.map(|v| v as f32));
@@ -268,9 +277,11 @@ impl Pipeline {
         if src.len() < 3 * PIXELS_PER_TASK {
             run(src, dst);
         } else {
-            src.par_chunks(3 * PIXELS_PER_TASK)
-                .zip(dst.par_chunks_mut(3 * PIXELS_PER_TASK))
-                .for_each(|(s, d)| run(s, d));
+            crate::parallel::install(|| {
+                src.par_chunks(3 * PIXELS_PER_TASK)
+                    .zip(dst.par_chunks_mut(3 * PIXELS_PER_TASK))
+                    .for_each(|(s, d)| run(s, d))
+            });
         }
     }
 }
@@ -360,10 +371,12 @@ impl Pipeline {
         if src.len() < per {
             run(0, src, dst);
         } else {
-            src.par_chunks(per)
-                .zip(dst.par_chunks_mut(per))
-                .enumerate()
-                .for_each(|(k, (s, d))| run(k * PIXELS_PER_TASK, s, d));
+            crate::parallel::install(|| {
+                src.par_chunks(per)
+                    .zip(dst.par_chunks_mut(per))
+                    .enumerate()
+                    .for_each(|(k, (s, d))| run(k * PIXELS_PER_TASK, s, d))
+            });
         }
     }
 

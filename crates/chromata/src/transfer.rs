@@ -12,6 +12,7 @@
 //! the log curves continue their own linear toe, which their standards define for negatives.
 
 use crate::error::Result;
+use crate::invalid;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Transfer {
@@ -68,15 +69,19 @@ impl Transfer {
     /// A transfer function by name; `"gamma 2.2"`-style names give a pure power.
     pub fn from_name(name: &str) -> Result<Self> {
         use Transfer::*;
-        let key = crate::names::canonical(name);
-        if let Some(rest) = key.strip_prefix("gamma") {
-            // "gamma 2.2" canonicalises to "gamma22": read the number from the original text.
-            let digits: String = name.chars().filter(|c| c.is_ascii_digit() || *c == '.').collect();
-            if let Ok(g) = digits.parse::<f64>() {
-                if g > 0.0 && g.is_finite() && !rest.is_empty() {
-                    return Ok(Gamma(g));
+        let trimmed = name.trim();
+        if trimmed.len() > 5 && trimmed.get(..5).is_some_and(|g| g.eq_ignore_ascii_case("gamma")) {
+            // "gamma 2.2": the rest is one real number, g > 0 and finite.
+            let number = trimmed[5..].trim();
+            return match number.parse::<f64>() {
+                Ok(g) if g > 0.0 && g.is_finite() => Ok(Gamma(g)),
+                Ok(g) => {
+                    Err(invalid!("transfer function {name:?}: the gamma must be a finite number above 0, got {g}"))
                 }
-            }
+                Err(_) => Err(invalid!(
+                    "transfer function {name:?}: {number:?} is not a number; write a pure power as \"gamma 2.2\""
+                )),
+            };
         }
         crate::names::lookup(
             "transfer function",
@@ -209,8 +214,9 @@ impl Transfer {
                 if y <= 0.155_251_141_552_511 {
                     (y - 0.072_905_534_195_835_5) / 10.540_237_741_654_5
                 } else {
-                    // S-2016-001 caps at the largest half float, 65504, reached at y ≈ 1.468.
-                    2f64.powf(y * 17.52 - 9.72).min(65504.0)
+                    // No cap: the Academy's CTL (CSC.Academy.ACEScct_to_ACES, ACEScsc.ACEScct_to_ACES)
+                    // has none (the 65504 cap is ACEScc's, S-2014-003), and NaN stays NaN.
+                    2f64.powf(y * 17.52 - 9.72)
                 }
             }
             Transfer::DavinciIntermediate => {
@@ -371,6 +377,14 @@ mod tests {
         assert_eq!(Transfer::from_name("srgb").unwrap(), Transfer::Srgb);
         assert_eq!(Transfer::from_name("Gamma 2.6").unwrap(), Transfer::Gamma(2.6));
         assert!(Transfer::from_name("gamma").is_err());
+        assert_eq!(Transfer::from_name("gamma 1e-1").unwrap(), Transfer::Gamma(0.1));
+        assert_eq!(Transfer::from_name("gamma2.4").unwrap(), Transfer::Gamma(2.4));
+        for junk in ["gamma -2.2", "gamma 1/2.2", "gamma 0", "gamma inf", "gamma nan", "gamma 2.2x", "gammé 2"] {
+            assert!(Transfer::from_name(junk).is_err(), "{junk}");
+        }
+        // ACEScct decodes without a cap (Academy CTL) and keeps NaN.
+        assert!(Transfer::AcesCct.decode(f64::NAN).is_nan());
+        assert!(Transfer::AcesCct.decode(1.6) > 65504.0);
         assert!(Transfer::from_name("Cineon").unwrap_err().to_string().contains("S-Log3"));
     }
 }

@@ -305,35 +305,37 @@ impl JakobTable {
         // One chain per (l, j, i): continuation along k from start_k up, then down.
         let chains: Vec<(usize, usize, usize)> =
             (0..3).flat_map(|l| (0..res).flat_map(move |j| (0..res).map(move |i| (l, j, i)))).collect();
-        let solved: Vec<Vec<[f64; 3]>> = chains
-            .par_iter()
-            .map(|&(l, j, i)| {
-                let x = axis(i as f64 / (res - 1) as f64);
-                let y = axis(j as f64 / (res - 1) as f64);
-                let mut out = vec![[0.0; 3]; res];
-                let target = |k: usize| {
-                    let z = scale[k];
-                    let mut rgb = [0.0; 3];
-                    rgb[l] = z;
-                    rgb[(l + 1) % 3] = x * z;
-                    rgb[(l + 2) % 3] = y * z;
-                    rgb
-                };
-                let mut c = [0.0; 3];
-                for k in start_k..res {
-                    c = fitter.fit_to(target(k), c, 40, 1e-7).0;
-                    out[k] = c;
-                }
-                c = out[start_k];
-                for k in (1..start_k).rev() {
-                    c = fitter.fit_to(target(k), c, 40, 1e-7).0;
-                    out[k] = c;
-                }
-                // Brightness 0 is black: no sigmoid reaches it; reuse the darkest fit.
-                out[0] = out[1];
-                out
-            })
-            .collect();
+        let solved: Vec<Vec<[f64; 3]>> = crate::parallel::install(|| {
+            chains
+                .par_iter()
+                .map(|&(l, j, i)| {
+                    let x = axis(i as f64 / (res - 1) as f64);
+                    let y = axis(j as f64 / (res - 1) as f64);
+                    let mut out = vec![[0.0; 3]; res];
+                    let target = |k: usize| {
+                        let z = scale[k];
+                        let mut rgb = [0.0; 3];
+                        rgb[l] = z;
+                        rgb[(l + 1) % 3] = x * z;
+                        rgb[(l + 2) % 3] = y * z;
+                        rgb
+                    };
+                    let mut c = [0.0; 3];
+                    for k in start_k..res {
+                        c = fitter.fit_to(target(k), c, 40, 1e-7).0;
+                        out[k] = c;
+                    }
+                    c = out[start_k];
+                    for k in (1..start_k).rev() {
+                        c = fitter.fit_to(target(k), c, 40, 1e-7).0;
+                        out[k] = c;
+                    }
+                    // Brightness 0 is black: no sigmoid reaches it; reuse the darkest fit.
+                    out[0] = out[1];
+                    out
+                })
+                .collect()
+        });
         let mut data = vec![0.0f32; 3 * res * res * res * 3];
         for (&(l, j, i), chain) in chains.iter().zip(&solved) {
             for (k, c) in chain.iter().enumerate() {
@@ -474,6 +476,28 @@ impl JakobTable {
         let sum = fnv1a(&b);
         b.extend_from_slice(&sum.to_le_bytes());
         b
+    }
+
+    /// Largest table file `read` accepts: a 256³ table (the largest resolution) and its header.
+    pub const MAX_FILE_BYTES: u64 = 16 + 4 * (256 + 9 * 256 * 256 * 256) + (1 << 16);
+
+    /// Reads a table file written by `save`, checking its size before reading it.
+    pub fn read(path: &std::path::Path) -> Result<Self> {
+        use std::io::Read;
+        let file = crate::image::open_regular_file(path)?;
+        let len = file.metadata().map_err(|e| Error::io(path, &e))?.len();
+        if len > Self::MAX_FILE_BYTES {
+            return Err(Error::file(path, format!("{len} bytes is larger than any Jakob 2019 table")));
+        }
+        let mut bytes = Vec::new();
+        bytes.try_reserve_exact(len as usize).map_err(|_| Error::file(path, "out of memory"))?;
+        file.take(Self::MAX_FILE_BYTES).read_to_end(&mut bytes).map_err(|e| Error::io(path, &e))?;
+        Self::from_bytes(&bytes, &path.display().to_string())
+    }
+
+    /// Writes the table to `path` atomically (never over an existing file unless `overwrite`).
+    pub fn save(&self, path: &std::path::Path, overwrite: bool) -> Result<()> {
+        crate::atomic::write_bytes(path, &self.to_bytes(), overwrite, "pass overwrite=True")
     }
 
     pub fn from_bytes(bytes: &[u8], origin: &str) -> Result<Self> {

@@ -467,10 +467,12 @@ impl Context<'_> {
         if rows * n < crate::parallel::PARALLEL_THRESHOLD {
             chunk(rgb, &mut values, &mut error, &mut out_of_range);
         } else {
-            rgb.par_chunks(3 * per)
-                .zip(values.par_chunks_mut(n * per))
-                .zip(error.par_chunks_mut(per).zip(out_of_range.par_chunks_mut(per)))
-                .for_each(|((src, v), (e, o))| chunk(src, v, e, o));
+            crate::parallel::install(|| {
+                rgb.par_chunks(3 * per)
+                    .zip(values.par_chunks_mut(n * per))
+                    .zip(error.par_chunks_mut(per).zip(out_of_range.par_chunks_mut(per)))
+                    .for_each(|((src, v), (e, o))| chunk(src, v, e, o))
+            });
         }
         Ok(Upsampled { values, error, out_of_range })
     }

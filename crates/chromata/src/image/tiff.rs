@@ -1,0 +1,181 @@
+//! TIFF (TIFF 6.0, Adobe 1992) through the `tiff` crate: 8/16-bit unsigned and 16/32/64-bit
+//! float samples, grey, grey+alpha, RGB, RGBA, chunky or planar, strips or tiles. The
+//! SampleFormat tag decides how samples are read (no tag means unsigned, as the specification
+//! says); 32-bit unsigned and signed samples are refused rather than misread. The ICC profile tag
+//! (34675) is kept. Written: uncompressed strips, alpha declared by ExtraSamples.
+
+use super::limits::{check_claim, Expansion};
+use super::{Format, Image, Metadata, Pixels, Samples, View};
+use crate::error::{Error, Result};
+use ::tiff::decoder::{ifd::Value, Decoder, DecodingResult, Limits};
+use ::tiff::tags::Tag;
+use ::tiff::ColorType;
+use std::path::Path;
+
+fn tiff_error(path: &Path, e: ::tiff::TiffError) -> Error {
+    match e {
+        ::tiff::TiffError::IoError(e) if e.kind() != std::io::ErrorKind::UnexpectedEof => Error::io(path, &e),
+        ::tiff::TiffError::LimitsExceeded => Error::file(
+            path,
+            "the image is larger than the decoded-size limit (chromata.set_max_decoded_bytes raises it)",
+        ),
+        e => Error::file(path, format!("cannot decode TIFF ({e}); the file is truncated or corrupt")),
+    }
+}
+
+pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path, len: u64) -> Result<Image> {
+    let err = |e| tiff_error(path, e);
+    let limit = super::max_decoded_bytes().min(usize::MAX as u64 / 2) as usize;
+    let mut limits = Limits::default();
+    limits.decoding_buffer_size = limit;
+    // ICC profiles and XMP packets can be a few MB; larger tag values are refused.
+    limits.ifd_value_size = 64 << 20;
+    limits.intermediate_buffer_size = limit.min(256 << 20);
+    let mut d = Decoder::new(reader).map_err(err)?.with_limits(limits);
+    let (w, h) = d.dimensions().map_err(err)?;
+    let (channels, bits) = match d.colortype().map_err(err)? {
+        ColorType::Gray(b) => (1, b),
+        ColorType::GrayA(b) => (2, b),
+        ColorType::RGB(b) => (3, b),
+        ColorType::RGBA(b) => (4, b),
+        other => {
+            return Err(Error::file(
+                path,
+                format!("{other:?} TIFFs are not supported; grey, grey+alpha, RGB and RGBA are"),
+            ))
+        }
+    };
+    // One value per sample; chromata reads images whose samples share one format.
+    let formats = d.find_tag_unsigned_vec::<u16>(Tag::SampleFormat).map_err(err)?.unwrap_or_default();
+    let format = formats.first().copied().unwrap_or(1);
+    if formats.iter().any(|&f| f != format) {
+        return Err(Error::file(path, format!("mixed sample formats {formats:?} are not supported")));
+    }
+    let supported = matches!((format, bits), (1, 8) | (1, 16) | (3, 16) | (3, 32) | (3, 64));
+    if !supported {
+        let kind = match format {
+            1 => "unsigned integer",
+            2 => "signed integer",
+            3 => "floating-point",
+            _ => "undefined",
+        };
+        return Err(Error::file(
+            path,
+            format!(
+                "{bits}-bit {kind} samples are not supported; TIFFs with 8/16-bit unsigned or \
+                 16/32/64-bit float samples are"
+            ),
+        ));
+    }
+    let (wu, hu, c) = (w as u128, h as u128, channels as u128);
+    let raw = wu * hu * c * (bits as u128 / 8);
+    // The decoder's buffer, plus our interleaved copy for planar files.
+    check_claim(path, &format!("{w}×{h}×{channels} samples of {bits} bits"), raw, raw, len, Expansion::Tiff)?;
+    let planar = d.find_tag_unsigned::<u16>(Tag::PlanarConfiguration).map_err(err)?.unwrap_or(1) == 2;
+    let icc_profile = icc_tag(&mut d);
+    let mut result = DecodingResult::U8(Vec::new());
+    let layout = d.read_image_to_buffer(&mut result).map_err(err)?;
+    let n = w as usize * h as usize * channels;
+    let got = match &result {
+        DecodingResult::U8(v) => v.len(),
+        DecodingResult::U16(v) => v.len(),
+        DecodingResult::F16(v) => v.len(),
+        DecodingResult::F32(v) => v.len(),
+        DecodingResult::F64(v) => v.len(),
+        _ => 0,
+    };
+    if got < n || layout.planes != if planar { channels } else { 1 } {
+        return Err(Error::file(path, "the decoder returned fewer samples than the image has; the file is corrupt"));
+    }
+    let pixels = match result {
+        DecodingResult::U8(v) => Pixels::U8(interleave(v, n, channels, planar)),
+        DecodingResult::U16(v) => Pixels::U16(interleave(v, n, channels, planar)),
+        DecodingResult::F16(v) => {
+            Pixels::F16(interleave(v.into_iter().map(|x| x.to_bits()).collect(), n, channels, planar))
+        }
+        DecodingResult::F32(v) => Pixels::F32(interleave(v, n, channels, planar)),
+        DecodingResult::F64(v) => {
+            Pixels::F32(interleave(v.into_iter().map(|x| x as f32).collect(), n, channels, planar))
+        }
+        _ => return Err(Error::file(path, "unsupported sample type")),
+    };
+    let meta = Metadata { icc_profile, ..Default::default() };
+    Ok(Image { width: w as usize, height: h as usize, channels, pixels, format: Format::Tiff, meta })
+}
+
+/// Planes (all of channel 0, then all of channel 1, …) to interleaved pixels; a chunky buffer is
+/// only trimmed to `n`.
+fn interleave<T: Copy + Default>(mut v: Vec<T>, n: usize, channels: usize, planar: bool) -> Vec<T> {
+    if !planar || channels == 1 {
+        v.truncate(n);
+        return v;
+    }
+    let pixels = n / channels;
+    let mut out = vec![T::default(); n];
+    for (k, plane) in v.chunks_exact(pixels).take(channels).enumerate() {
+        for (i, &s) in plane.iter().enumerate() {
+            out[i * channels + k] = s;
+        }
+    }
+    out
+}
+
+/// The ICC profile tag, whatever type it was stored with (BYTE or UNDEFINED).
+fn icc_tag<R: std::io::Read + std::io::Seek>(d: &mut Decoder<R>) -> Option<Vec<u8>> {
+    match d.find_tag(Tag::IccProfile).ok()?? {
+        Value::List(items) => items
+            .into_iter()
+            .map(|v| match v {
+                Value::Byte(b) => Some(b),
+                Value::SignedByte(b) => Some(b as u8),
+                _ => None,
+            })
+            .collect(),
+        Value::Byte(b) => Some(vec![b]),
+        _ => None,
+    }
+}
+
+pub(super) fn encode<W: std::io::Write + std::io::Seek>(image: &View<'_>, out: W, path: &Path) -> Result<()> {
+    use ::tiff::encoder::{colortype, TiffEncoder};
+    use ::tiff::tags::ExtraSamples;
+    let err = |e: ::tiff::TiffError| match e {
+        ::tiff::TiffError::IoError(e) => crate::atomic::encode_error(path, "TIFF", e),
+        e => Error::file(path, format!("cannot encode TIFF ({e})")),
+    };
+    let (w, h, c) = (image.width as u32, image.height as u32, image.channels);
+    let mut enc = TiffEncoder::new(out).map_err(err)?;
+    // Grey and RGB colour types, with the remaining channel declared as unassociated alpha.
+    macro_rules! write {
+        ($grey:ty, $rgb:ty, $data:expr) => {{
+            if c <= 2 {
+                let mut img = enc.new_image::<$grey>(w, h).map_err(err)?;
+                tags(&mut img, image, c == 2).map_err(err)?;
+                img.write_data($data).map_err(err)
+            } else {
+                let mut img = enc.new_image::<$rgb>(w, h).map_err(err)?;
+                tags(&mut img, image, c == 4).map_err(err)?;
+                img.write_data($data).map_err(err)
+            }
+        }};
+    }
+    fn tags<W: std::io::Write + std::io::Seek, C: colortype::ColorType, K: ::tiff::encoder::TiffKind>(
+        img: &mut ::tiff::encoder::ImageEncoder<'_, W, C, K>,
+        image: &View<'_>,
+        alpha: bool,
+    ) -> ::tiff::TiffResult<()> {
+        if alpha {
+            img.extra_samples(&[ExtraSamples::UnassociatedAlpha])?;
+        }
+        if let Some(icc) = &image.meta.icc_profile {
+            img.encoder().write_tag(Tag::IccProfile, icc.as_slice())?;
+        }
+        Ok(())
+    }
+    match image.samples {
+        Samples::U8(v) => write!(colortype::Gray8, colortype::RGB8, v),
+        Samples::U16(v) => write!(colortype::Gray16, colortype::RGB16, v),
+        Samples::F32(v) => write!(colortype::Gray32Float, colortype::RGB32Float, v),
+        Samples::F16(_) => Err(crate::invalid!("half-float samples can only be written to OpenEXR (.exr)")),
+    }
+}
