@@ -7,7 +7,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["ChromataWarning", "as_float64", "as_float"]
+__all__ = ["ChromataWarning", "as_float64", "as_float", "image_array"]
 
 
 class ChromataWarning(UserWarning):
@@ -15,19 +15,46 @@ class ChromataWarning(UserWarning):
     (e.g. a daylight CCT outside 4000–25000 K, or |Duv| > 0.05 for a CCT)."""
 
 
+_NOT_NUMBERS = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "bytes", "O": "Python objects", "V": "records", "M": "dates", "m": "time spans"}
+
+
 def as_float64(a: Any, what: str = "input") -> NDArray[np.float64]:
     """`a` as a float64 array without copying when it already is one (any memory layout: the
-    native side copies non-C-contiguous arrays into C order)."""
+    native side copies non-C-contiguous arrays into C order). Integers and floats of any size
+    and byte order are converted; booleans, complex numbers, strings and objects are refused
+    (converting them would silently drop an imaginary part or read text as numbers)."""
     try:
-        arr = np.asarray(a, dtype=np.float64)
+        arr = np.asarray(a)
     except (TypeError, ValueError) as e:
         raise ValueError(f"{what} must be numeric: {e}") from None
-    return arr
+    if arr.dtype.kind in _NOT_NUMBERS:
+        if arr.dtype.kind == "O":
+            try:
+                return np.asarray(arr.astype(np.float64))
+            except (TypeError, ValueError):
+                pass
+        raise ValueError(f"{what} must be real numbers, got an array of {_NOT_NUMBERS[arr.dtype.kind]} ({arr.dtype})")
+    return arr.astype(np.float64, copy=False)
 
 
 def as_float(a: Any, what: str = "input") -> NDArray[Any]:
     """`a` as a float32 or float64 array (float32 stays float32, everything else float64)."""
     arr = np.asarray(a)
     if arr.dtype == np.float32 or arr.dtype == np.float64:
-        return arr
+        return arr.astype(arr.dtype.newbyteorder("="), copy=False)
     return as_float64(arr, what)
+
+
+def image_array(image: Any, what: str = "image") -> NDArray[Any]:
+    """An image's samples as an array of a supported type (uint8, uint16, float16, float32,
+    float64) in native byte order; other types are refused with what to do instead."""
+    a = np.asarray(image)
+    if a.dtype.kind in "uif" and a.dtype.byteorder not in ("=", "|"):
+        a = a.astype(a.dtype.newbyteorder("="))
+    if a.dtype in (np.uint8, np.uint16, np.float16, np.float32, np.float64):
+        return a
+    if a.dtype.kind in "iu":
+        hint = "scale it to uint16 or to float in [0, 1] first"
+    else:
+        hint = "images are numbers"
+    raise ValueError(f"{what}: samples of type {a.dtype} are not supported (uint8, uint16, float16, float32 or float64); {hint}")

@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._util import ChromataWarning, as_float64
+from ._util import ChromataWarning, as_float64, image_array
 from .adaptation import matrix_chromatic_adaptation
 from .colorimetry import ILLUMINANTS, XYZ_to_xy, white_point, xy_to_XYZ
 from .rgb import COLOR_SPACES, ColorSpace, _pipeline, color_space
@@ -92,9 +92,9 @@ def write_image(
     EXR, or embeds the space's standard ICC profile in PNG, TIFF and JPEG (sRGB, Display P3,
     DCI-P3, Rec.2020, Rec.2100 PQ/HLG, Adobe RGB, ProPhoto RGB, ACES2065-1, ACEScg). Atomic; an
     existing file is replaced only with `overwrite=True`."""
-    a = np.asarray(image)
+    a = image_array(image)
     ext = os.path.splitext(os.fspath(path))[1].lower()
-    if not overwrite and os.path.exists(path):
+    if not overwrite and os.path.lexists(path):
         raise FileExistsError(f"{os.fspath(path)}: file exists; pass overwrite=True to replace it")
     half = False
     if a.dtype == np.float16:
@@ -109,13 +109,11 @@ def write_image(
             a, half = a.astype(np.float16).view(np.uint16), True
         else:
             a = a.astype(np.float32, copy=False)
-    elif a.dtype == np.uint8 or a.dtype == np.uint16:
+    else:
         if bit_depth == 8 and a.dtype == np.uint16:
             a = ((a.astype(np.uint32) * 255 + 32767) // 65535).astype(np.uint8)
         elif bit_depth == 16 and a.dtype == np.uint8:
             a = a.astype(np.uint16) * 257
-    else:
-        raise ValueError(f"images are uint8, uint16, float16 or float32/64, got {a.dtype}")
     chroma = neutral = None
     if color_space is not None:
         cs = _space(color_space)
@@ -172,7 +170,7 @@ def light_xy(spec: Any) -> NDArray[np.float64]:
 
 
 def _linear(image: NDArray[Any], cs: ColorSpace, encoded: bool) -> NDArray[np.float64]:
-    a = np.asarray(image)
+    a = image_array(image)
     if a.dtype == np.uint8:
         v = a[..., :3].astype(np.float64) / 255.0
     elif a.dtype == np.uint16:
@@ -212,7 +210,7 @@ def white_balance(
     Integer images are processed in float32 and quantised back with ±½ LSB dither (error ≤ 1 LSB)
     unless `dither=False`. Returns an array of the input's dtype and shape.
     """
-    a = np.asarray(image)
+    a = image_array(image)
     if a.ndim != 3 or a.shape[-1] < 3:
         raise ValueError(f"an image must have shape (H, W, C) with C ≥ 3, got {a.shape}")
     cs = _space(space)
@@ -261,7 +259,10 @@ def estimate_illuminant(
     Finlayson & Trezzi 2004), "gray-edge" (the p-norm of the image's gradients is grey; van de
     Weijer et al. 2007, first order, no pre-smoothing). `encoded=False` for linear data."""
     cs = _space(space)
-    lin = _linear(np.asarray(image), cs, encoded).reshape(np.asarray(image).shape[:-1] + (3,))
+    a = image_array(image)
+    if a.ndim < 2 or a.shape[-1] < 3:
+        raise ValueError(f"an image must have shape (..., C) with C ≥ 3, got {a.shape}")
+    lin = _linear(a, cs, encoded).reshape(a.shape[:-1] + (3,))
     key = "".join(ch for ch in method.lower() if ch.isalnum())
     flat = lin.reshape(-1, 3)
     if key == "grayworld":

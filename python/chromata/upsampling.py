@@ -31,12 +31,17 @@ methods make emission S(λ)·(their reflectance-type solution).
 
 from __future__ import annotations
 
-import functools
 import hashlib
 import os
 import pathlib
+import threading
 import warnings
 from typing import Any, Sequence
+
+try:
+    import fcntl
+except ImportError:  # Windows: no cross-process lock, only atomic writes
+    fcntl = None  # type: ignore[assignment]
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -129,23 +134,75 @@ def _cache_dir() -> pathlib.Path:
     return pathlib.Path(base) / "chromata"
 
 
-@functools.lru_cache(maxsize=16)
+_TABLES: dict[tuple[ColorSpace, int], Jakob2019Table] = {}
+_TABLE_LOCKS: dict[tuple[ColorSpace, int], threading.Lock] = {}
+_TABLE_LOCKS_GUARD = threading.Lock()
+
+
+def _reset_locks_in_child() -> None:
+    # A lock held by another thread at fork time would never be released in the child.
+    global _TABLE_LOCKS_GUARD
+    _TABLE_LOCKS_GUARD = threading.Lock()
+    _TABLE_LOCKS.clear()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_reset_locks_in_child)
+
+
 def _default_table(cs: ColorSpace, resolution: int = 64) -> Jakob2019Table:
-    key = hashlib.sha256(repr((_space_arg(cs), resolution, "v1")).encode()).hexdigest()[:16]
+    """The default table of a space: built once per process (other threads wait for it), and
+    cached on disk, where one process builds it while others wait on a file lock and then load
+    it (the file is written atomically, so a reader never sees half a table)."""
+    key = (cs, resolution)
+    table = _TABLES.get(key)
+    if table is not None:
+        return table
+    with _TABLE_LOCKS_GUARD:
+        lock = _TABLE_LOCKS.setdefault(key, threading.Lock())
+    with lock:
+        table = _TABLES.get(key)
+        if table is None:
+            table = _TABLES[key] = _load_or_build(cs, resolution)
+    return table
+
+
+def _load_or_build(cs: ColorSpace, resolution: int) -> Jakob2019Table:
+    digest = hashlib.sha256(repr((_space_arg(cs), resolution, "v1")).encode()).hexdigest()[:16]
     slug = "".join(ch if ch.isalnum() else "-" for ch in cs.name)
-    path = _cache_dir() / f"jakob2019-{slug}-{resolution}-{key}.bin"
-    if path.exists():
+    path = _cache_dir() / f"jakob2019-{slug}-{resolution}-{digest}.bin"
+
+    def load() -> Jakob2019Table | None:
+        if not path.exists():
+            return None
         try:
             return Jakob2019Table.load(path)
         except (ValueError, OSError):
-            pass  # a stale or corrupt cache file is rebuilt
-    table = Jakob2019Table.build(cs, resolution)
+            return None  # a stale or corrupt cache file is rebuilt
+
+    table = load()
+    if table is not None:
+        return table
+    lock_file = None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        table.save(path, overwrite=True)
+        lock_file = open(path.with_suffix(".lock"), "a+b")  # noqa: SIM115 (held while building)
+        if fcntl is not None:
+            fcntl.flock(lock_file.fileno(), fcntl.LOCK_EX)
+        table = load()  # another process may have built it while we waited
     except OSError:
-        pass  # an unwritable cache only costs a rebuild next time
-    return table
+        pass  # an unwritable cache only costs a rebuild
+    try:
+        if table is None:
+            table = Jakob2019Table.build(cs, resolution)
+            try:
+                table.save(path, overwrite=True)
+            except OSError:
+                pass
+        return table
+    finally:
+        if lock_file is not None:
+            lock_file.close()  # releases the lock
 
 
 def RGB_to_sd(

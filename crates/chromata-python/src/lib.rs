@@ -99,8 +99,16 @@ fn delta_e<'py>(
     textiles: bool,
 ) -> Out<'py> {
     let mut method = DeltaE::from_name(method).map_err(to_py_err)?;
-    if textiles && method == DeltaE::Cie1994 {
-        method = DeltaE::Cie1994Textiles;
+    if textiles {
+        method = match method {
+            DeltaE::Cie1994 => DeltaE::Cie1994Textiles,
+            DeltaE::Cie2000 => DeltaE::Cie2000Textiles,
+            _ => {
+                return Err(pyo3::exceptions::PyValueError::new_err(
+                    "textiles=True applies to \"CIE 1994\" and \"CIE 2000\"; CIE 1976 has no weights",
+                ))
+            }
+        };
     }
     let a = input(&lab1, Some(3), "Lab1")?;
     let b = input(&lab2, Some(3), "Lab2")?;

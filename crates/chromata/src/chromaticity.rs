@@ -9,6 +9,10 @@ pub fn xyz_to_xy([x, y, z]: [f64; 3]) -> [f64; 2] {
     if s == 0.0 {
         return [f64::NAN; 2];
     }
+    if s.is_infinite() && x.is_finite() && y.is_finite() && z.is_finite() {
+        // The sum overflowed (components near f64::MAX): the ratios of the scaled values.
+        return xyz_to_xy([x / 4.0, y / 4.0, z / 4.0]);
+    }
     [x / s, y / s]
 }
 

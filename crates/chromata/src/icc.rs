@@ -91,6 +91,11 @@ fn colorants_d50(cs: &ColorSpace) -> Result<[[f64; 3]; 3]> {
 /// The built-in space an ICC profile describes, or None when it matches none (within 2e-3 in
 /// its colorants and 3e-3 in its tone curves at ten points).
 pub fn identify(icc: &[u8]) -> Result<Option<&'static str>> {
+    // The ICC parser meets untrusted bytes: a panic inside it is an error, not an abort.
+    crate::image::guard::guarded(std::path::Path::new("the embedded ICC profile"), "ICC", || identify_unguarded(icc))
+}
+
+fn identify_unguarded(icc: &[u8]) -> Result<Option<&'static str>> {
     let p =
         ColorProfile::new_from_slice(icc).map_err(|e| invalid!("the embedded ICC profile cannot be read: {e:?}"))?;
     let col = [p.red_colorant, p.green_colorant, p.blue_colorant].map(|v| [v.x, v.y, v.z]);

@@ -54,6 +54,8 @@ pub enum DeltaE {
     /// CIE 1994, textile weights (kL = 2, K1 = 0.048, K2 = 0.014).
     Cie1994Textiles,
     Cie2000,
+    /// CIEDE2000 with the textile industry's lightness weight kL = 2 (kC = kH = 1).
+    Cie2000Textiles,
 }
 
 impl DeltaE {
@@ -86,6 +88,7 @@ pub fn delta_e(lab1: [f64; 3], lab2: [f64; 3], method: DeltaE) -> f64 {
         DeltaE::Cie1994 => delta_e_1994(lab1, lab2, 1.0, 0.045, 0.015),
         DeltaE::Cie1994Textiles => delta_e_1994(lab1, lab2, 2.0, 0.048, 0.014),
         DeltaE::Cie2000 => delta_e_2000(lab1, lab2),
+        DeltaE::Cie2000Textiles => delta_e_2000_weighted(lab1, lab2, 2.0),
     }
 }
 
@@ -105,6 +108,11 @@ fn delta_e_1994(lab1: [f64; 3], lab2: [f64; 3], k_l: f64, k1: f64, k2: f64) -> f
 
 /// CIEDE2000 with kL = kC = kH = 1.
 pub fn delta_e_2000(lab1: [f64; 3], lab2: [f64; 3]) -> f64 {
+    delta_e_2000_weighted(lab1, lab2, 1.0)
+}
+
+/// CIEDE2000 with lightness weight `k_l` (CIE 142-2001's parametric factor; kC = kH = 1).
+pub fn delta_e_2000_weighted(lab1: [f64; 3], lab2: [f64; 3], k_l: f64) -> f64 {
     let [l1, a1, b1] = lab1;
     let [l2, a2, b2] = lab2;
     let c_bar = 0.5 * (a1.hypot(b1) + a2.hypot(b2));
@@ -167,7 +175,7 @@ pub fn delta_e_2000(lab1: [f64; 3], lab2: [f64; 3]) -> f64 {
     let s_c = 1.0 + 0.045 * cp_bar;
     let s_h = 1.0 + 0.015 * cp_bar * t;
     let r_t = -(2.0 * d_theta).to_radians().sin() * r_c;
-    let (tl, tc, th) = (dlp / s_l, dcp / s_c, d_hp / s_h);
+    let (tl, tc, th) = (dlp / (k_l * s_l), dcp / s_c, d_hp / s_h);
     (tl * tl + tc * tc + th * th + r_t * tc * th).sqrt()
 }
 
@@ -193,5 +201,9 @@ mod tests {
         // Sharma, Wu & Dalal (2005) Table 1, pairs 1 and 17 (the full 34 are a Python test).
         assert!((delta_e_2000([50.0, 2.6772, -79.7751], [50.0, 0.0, -82.7485]) - 2.0425).abs() < 1e-4);
         assert!((delta_e_2000([50.0, 2.5, 0.0], [73.0, 25.0, -18.0]) - 27.1492).abs() < 1e-4);
+        // Greys differing in L only: ΔE00 = |ΔL| / (kL·SL), SL = 1 + 0.015·25/√45 at L̄ = 55.
+        let s_l = 1.0 + 0.015 * 25.0 / 45f64.sqrt();
+        let textiles = delta_e([50.0, 0.0, 0.0], [60.0, 0.0, 0.0], DeltaE::Cie2000Textiles);
+        assert!((textiles - 10.0 / (2.0 * s_l)).abs() < 1e-12);
     }
 }

@@ -10,7 +10,7 @@ use crate::invalid;
 use std::path::Path;
 
 mod exr;
-mod guard;
+pub(crate) mod guard;
 mod jpeg;
 pub mod limits;
 mod png;

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Runs every fuzz target from its seeds: `fuzz/run.sh RUNS` (executions per target, e.g. 1000000)
+# or `fuzz/run.sh --seconds S` (time per target). Needs a nightly toolchain and cargo-fuzz
+# (`cargo install cargo-fuzz --locked`). Findings land in fuzz/artifacts/TARGET/ and fail the run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+limit=(-runs="${1:-1000000}")
+if [[ "${1:-}" == "--seconds" ]]; then limit=(-max_total_time="$2"); fi
+targets=(png tiff exr jpeg icc csv jakob_table)
+for t in "${targets[@]}"; do
+  mkdir -p "fuzz/corpus/$t"
+  echo "== fuzz $t ${limit[*]}"
+  # -timeout: one input taking more than 10 s is a hang; -rss_limit_mb: the process's memory.
+  cargo +nightly fuzz run -O "$t" "fuzz/corpus/$t" "fuzz/seeds/$t" -- \
+    "${limit[@]}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 2>&1 |
+    grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+== ERROR|SUMMARY|Done|.*(panicked|deadly signal|out-of-memory|timeout))" || true
+  if compgen -G "fuzz/artifacts/$t/*" > /dev/null; then
+    echo "fuzz $t: findings in fuzz/artifacts/$t/" >&2
+    exit 1
+  fi
+done
