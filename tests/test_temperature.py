@@ -276,7 +276,8 @@ def test_bad_input_and_nan():
 
 
 def test_validity_warnings():
-    far = c.CCT_to_uv([5000, 0.06])
+    with pytest.warns(c.ChromataWarning, match="Duv"):
+        far = c.CCT_to_uv([5000, 0.06])
     with pytest.warns(c.ChromataWarning, match="Duv"):
         r = c.uv_to_CCT(far)
     assert r[1] == pytest.approx(0.06, abs=1e-9)

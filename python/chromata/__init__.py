@@ -4,7 +4,7 @@ A Rust core with Python bindings: spectra, the CIE observers and illuminants, wh
 integration to XYZ, chromaticity coordinates, CIELAB and colour differences.
 """
 
-from ._core import get_num_threads, set_num_threads
+from ._core import get_max_decoded_bytes, get_num_threads, set_max_decoded_bytes, set_num_threads
 from ._util import ChromataWarning
 from .adaptation import (
     CHROMATIC_ADAPTATION_TRANSFORMS,
@@ -85,6 +85,8 @@ __version__ = "0.1.0"
 __all__ = [
     "get_num_threads",
     "set_num_threads",
+    "get_max_decoded_bytes",
+    "set_max_decoded_bytes",
     "ESTIMATION_METHODS",
     "estimate_illuminant",
     "light_xy",

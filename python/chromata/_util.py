@@ -33,7 +33,7 @@ def as_float64(a: Any, what: str = "input") -> NDArray[np.float64]:
                 return np.asarray(arr.astype(np.float64))
             except (TypeError, ValueError):
                 pass
-        raise ValueError(f"{what} must be real numbers, got an array of {_NOT_NUMBERS[arr.dtype.kind]} ({arr.dtype})")
+        raise ValueError(f"{what} must be numeric (real numbers), got an array of {_NOT_NUMBERS[arr.dtype.kind]} ({arr.dtype})")
     return arr.astype(np.float64, copy=False)
 
 

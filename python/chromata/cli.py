@@ -24,16 +24,20 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import pathlib
 import sys
+import tempfile
+import threading
 import warnings
-from typing import Any, Sequence
+from typing import Any, NoReturn, Sequence
 
 import numpy as np
 
 from . import colorimetry as cm
 from . import temperature as tm
+from ._util import ChromataWarning
 from .rgb import color_space
 from .spectrum import Spectrum
 
@@ -42,6 +46,87 @@ __all__ = ["main"]
 
 class CliError(Exception):
     """A problem with the user's input, reported as one line."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with usage errors on one line (exit 2) and a pointer to --help."""
+
+    def error(self, message: str) -> NoReturn:
+        print(f"chromata: error: {message} (see '{self.prog} --help')", file=sys.stderr)
+        raise SystemExit(2)
+
+
+class _Warnings(threading.local):
+    """Where a ChromataWarning goes: the file being processed on this thread (a batch reports
+    them per file), else stderr."""
+
+    records: list[str] | None = None
+
+
+_WARNINGS = _Warnings()
+_OPTIONS = {"quiet": False, "strict": False}
+
+
+def _show_warning(message: Any, category: type[Warning], filename: str, lineno: int, file: Any = None, line: Any = None) -> None:
+    if not issubclass(category, ChromataWarning):
+        return
+    text = str(message)
+    if _OPTIONS["strict"]:
+        raise CliError(f"{text} (a warning; --strict makes warnings errors)")
+    if _WARNINGS.records is not None:
+        if text not in _WARNINGS.records:
+            _WARNINGS.records.append(text)
+    elif not _OPTIONS["quiet"]:
+        print(f"chromata: warning: {text}", file=sys.stderr)
+
+
+def _without_path(message: str, path: Any) -> str:
+    """The core's messages start with the path; the CLI shows it once."""
+    prefix = f"{path}: "
+    return message[len(prefix):] if message.startswith(prefix) else message
+
+
+def _write_report(destination: str, report: Any, force: bool) -> None:
+    """A JSON report to stdout ("-") or a file, written atomically (a unique temporary in the
+    same folder, fsynced, renamed; never over an existing file without --force)."""
+    text = json.dumps(report, indent=2) + "\n"
+    if destination == "-":
+        sys.stdout.write(text)
+        return
+    folder = os.path.dirname(os.path.abspath(destination))
+    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(destination)}.", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        if force:
+            os.replace(tmp, destination)
+        else:
+            os.link(tmp, destination)  # fails if the report appeared meanwhile
+            os.unlink(tmp)
+    except FileExistsError:
+        os.unlink(tmp)
+        raise CliError(f"{destination}: exists; pass --force to replace it") from None
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _check_report_path(destination: str | None, force: bool) -> None:
+    """Refuses an unusable --json PATH before any work is done."""
+    if destination is None or destination == "-":
+        return
+    if os.path.isdir(destination):
+        raise CliError(f"--json {destination}: is a folder; give a file name (or - for standard output)")
+    folder = os.path.dirname(os.path.abspath(destination))
+    if not os.path.isdir(folder):
+        raise CliError(f"--json {destination}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK):
+        raise CliError(f"--json {destination}: the folder {folder} is not writable")
+    if os.path.lexists(destination) and not force:
+        raise CliError(f"--json {destination}: exists; pass --force to replace it")
 
 
 def _light(args: argparse.Namespace) -> tuple[str, Spectrum]:
@@ -114,8 +199,8 @@ def _cct(args: argparse.Namespace) -> dict[str, Any]:
         xy = np.array(_floats(values, 2, "an xy chromaticity"))
         uv = cm.xy_to_uv(xy)
         label = f"xy {xy[0]:g} {xy[1]:g}"
-    if not np.all(np.isfinite(uv)):
-        raise CliError(f"{label}: not a valid chromaticity")
+    if not np.all(np.isfinite(uv)) or not bool(cm._inside_spectral_locus(cm.uv_to_xy(uv))):
+        raise CliError(f"{label}: not a valid chromaticity (a light's lies inside the spectral locus)")
     T, duv = tm.uv_to_CCT(uv, args.method, args.observer)
     if not np.isfinite(T):
         raise CliError(f"{label}: no CCT (the nearest point of the locus is out of the method's range)")
@@ -144,8 +229,10 @@ def _print_cct(r: dict[str, Any]) -> None:
 
 
 def _locus(args: argparse.Namespace) -> dict[str, Any]:
-    if not (args.T > 0 and np.isfinite(args.T)):
-        raise CliError(f"the temperature must be a positive number of kelvin, got {args.T}")
+    if not 1000 <= args.T <= 1e6:
+        raise CliError(f"the temperature must be a positive number of kelvin in 1000–1000000 (the exact locus's range), got {args.T:g}")
+    if not abs(args.duv) <= 0.05:
+        raise CliError(f"--duv must be within ±0.05 (CIE 015: no CCT beyond), got {args.duv:g}")
     uv, normal = tm.planckian_locus(args.T, args.observer, normal=True)
     point = tm.CCT_to_uv([args.T, args.duv], observer=args.observer) if args.duv else uv
     return {
@@ -170,6 +257,8 @@ def _spectrum(args: argparse.Namespace) -> dict[str, Any]:
     from . import upsampling as up
 
     rgb = np.array(_floats(args.rgb, 3, "an RGB colour"))
+    if not np.all(np.isfinite(rgb)):
+        raise CliError(f"an RGB colour needs finite numbers, got {' '.join(args.rgb)}")
     cs = color_space(args.space)
     if args.encoded:
         rgb = cs.decode(rgb)
@@ -177,6 +266,8 @@ def _spectrum(args: argparse.Namespace) -> dict[str, Any]:
     back = up.sd_to_RGB(sd, cs, args.kind)
     reachable = bool(up.is_reflectance_reachable(rgb, cs)) if args.kind.lower() == "reflectance" else None
     if args.csv:
+        if os.path.lexists(args.csv) and not args.force:
+            raise CliError(f"{args.csv}: exists; pass --force to replace it")
         sd.write_csv(args.csv, overwrite=args.force)
     return {
         "rgb_linear": rgb.tolist(),
@@ -212,6 +303,9 @@ def _table(args: argparse.Namespace) -> dict[str, Any]:
 
     if os.path.exists(args.output) and not args.force:
         raise CliError(f"{args.output}: exists; pass --force to replace it")
+    if not 3 <= args.resolution <= 256:
+        raise CliError(f"--resolution must be 3–256 nodes per axis (64 is the default), got {args.resolution}")
+    color_space(args.space)
     import time
 
     t0 = time.perf_counter()
@@ -242,7 +336,32 @@ def _print_demo(r: dict[str, Any]) -> None:
 def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
     import concurrent.futures
 
-    from . import images
+    from . import adaptation, images
+
+    # Every option is checked once, before any file is touched (exit 2).
+    if sum(x is not None for x in (args.source, args.auto, args.patch)) != 1:
+        raise CliError("give exactly one of --from SPEC, --auto METHOD or --patch X,Y,W,H")
+    if args.jobs < 1:
+        raise CliError(f"-j/--jobs must be at least 1, got {args.jobs}")
+    adaptation.matrix_chromatic_adaptation([0.3127, 0.329], [0.3127, 0.329], args.cat)
+    color_space(args.space)
+    if args.auto is not None:
+        key = "".join(ch for ch in args.auto.lower() if ch.isalnum())
+        known = {"".join(ch for ch in m if ch.isalnum()): m for m in images.ESTIMATION_METHODS}
+        if key not in known:
+            raise CliError(f"unknown --auto method {args.auto!r}; known: {', '.join(images.ESTIMATION_METHODS)}")
+    patch = None
+    if args.patch:
+        try:
+            patch = [int(v) for v in args.patch.split(",")]
+        except ValueError:
+            patch = []
+        if len(patch) != 4 or patch[2] <= 0 or patch[3] <= 0 or patch[0] < 0 or patch[1] < 0:
+            raise CliError(f"--patch needs X,Y,W,H (four integers, W and H > 0), got {args.patch!r}")
+    if args.source is not None:
+        images.light_xy(args.source)
+    target_xy = images.light_xy(args.target)
+    _check_report_path(args.json, args.force)
 
     inputs = [pathlib.Path(p) for p in args.inputs]
     out = pathlib.Path(args.output)
@@ -257,26 +376,15 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
                 raise CliError(f"{out}: cannot create the output folder ({e.strerror})") from None
         if not os.access(out, os.W_OK):
             raise CliError(f"{out}: the output folder is not writable")
-    if sum(x is not None for x in (args.source, args.auto, args.patch)) != 1:
-        raise CliError("give exactly one of --from SPEC, --auto METHOD or --patch X,Y,W,H")
-    patch = None
-    if args.patch:
-        try:
-            patch = [int(v) for v in args.patch.split(",")]
-            assert len(patch) == 4
-        except (ValueError, AssertionError):
-            raise CliError(f"--patch needs X,Y,W,H (four integers), got {args.patch!r}") from None
-    if args.source is not None:
-        images.light_xy(args.source)  # check the spec before any file is touched
-    target_xy = images.light_xy(args.target)
 
     def one(path: pathlib.Path) -> dict[str, Any]:
         dest = out / path.name if to_dir else out
         record: dict[str, Any] = {"input": str(path), "output": str(dest), "cat": args.cat, "target": args.target}
+        _WARNINGS.records = []
         try:
             if dest.resolve() == path.resolve() and not args.force:
                 raise CliError(f"{dest}: would overwrite the input; pass --force to allow it")
-            if dest.exists() and not args.force:
+            if os.path.lexists(dest) and not args.force:
                 raise CliError(f"{dest}: exists; pass --force to replace it")
             image, info = images.read_image(path)
             if args.auto:
@@ -306,23 +414,28 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
                 Duv=float(cct[1]),
                 temperature_tint=[float(v) for v in tm.xy_to_temperature_tint(src_xy)],
             )
-        except (CliError, ValueError, OSError) as e:
-            record.update(ok=False, error=str(e))
+        except (KeyboardInterrupt, SystemExit):
+            raise
+        except BaseException as e:  # noqa: BLE001 — a native panic is a BaseException; one file fails, not the batch
+            message = str(e) or type(e).__name__
+            record.update(ok=False, error=_without_path(_without_path(message, path), dest))
+        record["warnings"] = _WARNINGS.records
+        _WARNINGS.records = None
         return record
 
     results: list[dict[str, Any]] = []
-    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         for k, record in enumerate(pool.map(one, inputs), 1):
             results.append(record)
-            if len(inputs) > 1:
+            if not _OPTIONS["quiet"]:
+                for text in record["warnings"]:
+                    print(f"chromata: warning: {record['input']}: {text}", file=sys.stderr)
+            if len(inputs) > 1 and not _OPTIONS["quiet"]:
                 status = "ok" if record["ok"] else f"FAILED: {record['error']}"
                 print(f"[{k}/{len(inputs)}] {record['input']}: {status}", file=sys.stderr)
     report = {"files": results, "failed": sum(not r["ok"] for r in results)}
-    if args.json:
-        tmp = f"{args.json}.tmp{os.getpid()}"
-        with open(tmp, "w") as f:
-            json.dump(report, f, indent=2)
-        os.replace(tmp, args.json)
+    if args.json is not None:
+        _write_report(args.json, report, args.force)
     return report
 
 
@@ -371,15 +484,33 @@ def _print_plot(r: dict[str, Any]) -> None:
     print(f"plot written to {r['output']}")
 
 
+_JSON_HELP = "print the result as JSON (to stdout, or to PATH)"
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="chromata", description="Colour science for light sources.")
-    sub = parser.add_subparsers(dest="command", required=True)
+    from . import __version__
+
+    parser = _Parser(prog="chromata", description="Colour science for light sources.")
+    parser.add_argument("--version", action="version", version=f"chromata {__version__}")
+    common = _Parser(add_help=False)
+    common.add_argument("-q", "--quiet", action="store_true", help="no warnings or progress on stderr")
+    common.add_argument("--strict", action="store_true", help="treat warnings as errors")
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    class _Sub:
+        """Every subcommand takes the common options too."""
+
+        @staticmethod
+        def add_parser(name: str, **kw: Any) -> argparse.ArgumentParser:
+            return commands.add_parser(name, parents=[common], **kw)
+
+    sub = _Sub()
     wp = sub.add_parser("whitepoint", help="XYZ (Y = 1), xy, uv and u'v' of a light")
     wp.add_argument("source", nargs="?", help="an illuminant name (D65, A, FL2, LED-B3, …) or a spectrum CSV file")
     wp.add_argument("--blackbody", type=float, metavar="T", help="a black body at T kelvin")
     wp.add_argument("--daylight", type=float, metavar="T", help="CIE daylight at T kelvin (4000–25000)")
     wp.add_argument("--observer", default="CIE 1931 2", help=f"one of: {', '.join(cm.OBSERVERS)}")
-    wp.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    wp.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
 
     cct = sub.add_parser("cct", help="correlated colour temperature, Duv and DNG temperature/tint")
     cct.add_argument("values", nargs="+", help="x y; or u v with --uv; X Y Z with --XYZ; or an illuminant name / CSV file")
@@ -388,13 +519,13 @@ def build_parser() -> argparse.ArgumentParser:
     group.add_argument("--XYZ", action="store_true", help="the numbers are X Y Z")
     cct.add_argument("--method", default="exact", help=f"one of: {', '.join(tm.CCT_METHODS)}")
     cct.add_argument("--observer", default="CIE 1931 2", help=f"one of: {', '.join(cm.OBSERVERS)}")
-    cct.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    cct.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
 
     lo = sub.add_parser("locus", help="the Planckian locus point at a temperature")
     lo.add_argument("T", type=float, help="temperature in kelvin")
     lo.add_argument("--duv", type=float, default=0.0, help="offset along the locus normal")
     lo.add_argument("--observer", default="CIE 1931 2", help=f"one of: {', '.join(cm.OBSERVERS)}")
-    lo.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    lo.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
 
     sp = sub.add_parser("spectrum", help="a spectrum that reproduces an RGB colour")
     sp.add_argument("rgb", nargs=3, metavar="C", help="red green blue (linear unless --encoded)")
@@ -405,20 +536,20 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--exact", action="store_true", help="refine the table's guess by a per-colour solve")
     sp.add_argument("--csv", help="also write the spectrum to this CSV file")
     sp.add_argument("--force", action="store_true", help="replace an existing --csv file")
-    sp.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    sp.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
 
     tb = sub.add_parser("table", help="Jakob 2019 coefficient tables")
-    tsub = tb.add_subparsers(dest="table_command", required=True)
-    tbb = tsub.add_parser("build", help="build a table and save it")
+    tsub = tb.add_subparsers(dest="table_command", required=True, parser_class=_Parser)
+    tbb = tsub.add_parser("build", parents=[common], help="build a table and save it")
     tbb.add_argument("--space", default="sRGB")
     tbb.add_argument("-o", "--output", required=True, help="the table file to write")
     tbb.add_argument("--resolution", type=int, default=64)
     tbb.add_argument("--force", action="store_true", help="replace an existing file")
-    tbb.add_argument("--json", action="store_true", help="print JSON instead of a line")
+    tbb.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
 
     de = sub.add_parser("demo", help="ColorChecker under A adapted to D65 by every CAT; writes a PNG figure")
     de.add_argument("-o", "--output", default="chromata-demo.png", help="the figure to write (default chromata-demo.png)")
-    de.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    de.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
 
     wb = sub.add_parser("white-balance", help="adapt image files from the light they were shot under to another")
     wb.add_argument("inputs", nargs="+", help="image files (PNG, TIFF, EXR, JPEG)")
@@ -431,11 +562,11 @@ def build_parser() -> argparse.ArgumentParser:
     wb.add_argument("--space", default="sRGB", help="the images' colour space (default sRGB)")
     wb.add_argument("-j", "--jobs", type=int, default=1, help="files processed at once")
     wb.add_argument("--force", action="store_true", help="replace existing outputs (and an input, if it is the output)")
-    wb.add_argument("--json", metavar="REPORT", help="write a JSON report of what was applied to each file")
+    wb.add_argument("--json", nargs="?", const="-", metavar="PATH", help="a JSON report of what was applied to each file (to stdout, or to PATH)")
 
     pl = sub.add_parser("plot", help="chromaticity diagrams and spectra (needs matplotlib: the plot extra)")
-    psub = pl.add_subparsers(dest="plot_command", required=True)
-    pc = psub.add_parser("chromaticity", help="a chromaticity diagram")
+    psub = pl.add_subparsers(dest="plot_command", required=True, parser_class=_Parser)
+    pc = psub.add_parser("chromaticity", parents=[common], help="a chromaticity diagram")
     pc.add_argument("--diagram", default="CIE 1931", help="CIE 1931, CIE 1960 UCS or CIE 1976 UCS")
     pc.add_argument("--observer", default="CIE 1931 2")
     pc.add_argument("--planckian", action="store_true", help="the Planckian locus, isotemperature lines and Duv bands")
@@ -445,46 +576,60 @@ def build_parser() -> argparse.ArgumentParser:
     pc.add_argument("--space", default="sRGB", help="the image's colour space")
     pc.add_argument("-o", "--output", required=True, help="PNG, SVG or PDF file")
     pc.add_argument("--force", action="store_true")
-    pc.add_argument("--json", action="store_true")
-    ps = psub.add_parser("spectrum", help="a spectrum in its colour")
+    pc.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
+    ps = psub.add_parser("spectrum", parents=[common], help="a spectrum in its colour")
     ps.add_argument("source", help="an illuminant name or a spectrum CSV file")
     ps.add_argument("-o", "--output", required=True, help="PNG, SVG or PDF file")
     ps.add_argument("--force", action="store_true")
-    ps.add_argument("--json", action="store_true")
+    ps.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    _OPTIONS["quiet"] = bool(getattr(args, "quiet", False))
+    _OPTIONS["strict"] = bool(getattr(args, "strict", False))
+    commands = {
+        "whitepoint": (_whitepoint, _print_table),
+        "cct": (_cct, _print_cct),
+        "locus": (_locus, _print_locus),
+        "spectrum": (_spectrum, _print_spectrum),
+        "table": (_table, _print_table_build),
+        "demo": (_demo, _print_demo),
+        "white-balance": (_white_balance_files, _print_white_balance),
+        "plot": (_plot, _print_plot),
+    }
+    compute, show = commands[args.command]
     try:
         with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            commands = {
-                "whitepoint": (_whitepoint, _print_table),
-                "cct": (_cct, _print_cct),
-                "locus": (_locus, _print_locus),
-                "spectrum": (_spectrum, _print_spectrum),
-                "table": (_table, _print_table_build),
-                "demo": (_demo, _print_demo),
-                "white-balance": (_white_balance_files, _print_white_balance),
-                "plot": (_plot, _print_plot),
-            }
-            compute, show = commands[args.command]
+            warnings.simplefilter("always", ChromataWarning)
+            warnings.showwarning = _show_warning
             result = compute(args)
-            if args.json is True:
-                print(json.dumps(result, indent=2))
-            else:
+        if args.command == "white-balance":
+            if args.json != "-":
                 show(result)
-            if isinstance(result, dict) and result.get("failed"):
-                print(f"chromata: {result['failed']} of {len(result['files'])} files failed", file=sys.stderr)
-                return 1
-    except ImportError as e:
+        elif args.json is not None:
+            _write_report(args.json, result, bool(getattr(args, "force", False)))
+        else:
+            show(result)
+        if isinstance(result, dict) and result.get("failed"):
+            print(f"chromata: {result['failed']} of {len(result['files'])} files failed", file=sys.stderr)
+            return 1
+    except KeyboardInterrupt:
+        print("chromata: interrupted", file=sys.stderr)
+        return 130
+    except (CliError, ValueError, TypeError, ImportError) as e:
         print(f"chromata: error: {e}", file=sys.stderr)
         return 2
-    except (CliError, ValueError, TypeError, OSError) as e:
+    except OSError as e:
         print(f"chromata: error: {e}", file=sys.stderr)
-        return 2
+        return 1
+    except BaseException as e:  # noqa: BLE001 — a native panic must still be one line
+        if isinstance(e, SystemExit):
+            raise
+        print(f"chromata: error: internal error ({type(e).__name__}: {e}); please report it", file=sys.stderr)
+        return 1
     return 0
 
 

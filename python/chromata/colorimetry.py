@@ -7,6 +7,7 @@ CIE 015:2004 Table T.3 (tabulated white points).
 
 from __future__ import annotations
 
+import functools
 import warnings
 from typing import Any, Sequence
 
@@ -66,6 +67,28 @@ def observer(name: str = "CIE 1931 2") -> Spectrum:
     """
     _, wl, values = _core.observer(name)
     return Spectrum(wl, values, "sprague")
+
+
+@functools.lru_cache(maxsize=8)
+def _spectral_locus_xy(observer_name: str) -> NDArray[np.float64]:
+    values = np.asarray(observer(observer_name).values, dtype=np.float64).T
+    total = values.sum(-1)
+    keep = total > 1e-9 * total.max()  # the far ends of the tables carry no chromaticity
+    return np.asarray(values[keep, :2] / total[keep, None])
+
+
+def _inside_spectral_locus(xy: ArrayLike, observer_name: str = "CIE 1931 2") -> NDArray[np.bool_]:
+    """True where xy lies strictly inside the spectral locus closed by the purple line (the
+    chromaticities a physical light can have); NaN gives False. Ray casting over the polygon of
+    the observer's 1 nm locus."""
+    p = np.asarray(xy, dtype=np.float64)
+    poly = _spectral_locus_xy(observer_name)
+    x, y = p[..., 0, None], p[..., 1, None]
+    x0, y0 = poly[:, 0], poly[:, 1]
+    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        crosses = ((y0 > y) != (y1 > y)) & (x < (x1 - x0) * (y - y0) / (y1 - y0) + x0)
+    return np.asarray(np.count_nonzero(crosses, axis=-1) % 2 == 1)
 
 
 def illuminant(name: str, wavelengths: ArrayLike | None = None) -> Spectrum:

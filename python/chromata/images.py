@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _core
 from ._util import ChromataWarning, as_float64, image_array
 from .adaptation import matrix_chromatic_adaptation
-from .colorimetry import ILLUMINANTS, XYZ_to_xy, white_point, xy_to_XYZ
+from .colorimetry import ILLUMINANTS, XYZ_to_xy, _inside_spectral_locus, white_point, xy_to_XYZ
 from .rgb import COLOR_SPACES, ColorSpace, _pipeline, color_space
 from .temperature import CCT_to_xy, temperature_tint_to_xy, xy_to_CCT, xy_to_temperature_tint
 
@@ -131,29 +131,69 @@ def _space(cs: str | ColorSpace) -> ColorSpace:
     return color_space(cs)
 
 
-_CCT = re.compile(r"^\s*([0-9.]+)\s*[kK]\s*$")
-_CCT_DUV = re.compile(r"^\s*([0-9.]+)\s*[kK]\s*,\s*([-+]?[0-9.eE-]+)\s*$")
-_TEMP_TINT = re.compile(r"^\s*([0-9.]+)\s*[kK]\s*/\s*([-+]?[0-9.]+)\s*$")
-_XY = re.compile(r"^\s*([0-9.]+)\s*,\s*([0-9.]+)\s*$")
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+_CCT = re.compile(rf"^\s*({_NUMBER})\s*[kK]\s*$")
+_CCT_DUV = re.compile(rf"^\s*({_NUMBER})\s*[kK]\s*,\s*({_NUMBER})\s*$")
+_TEMP_TINT = re.compile(rf"^\s*({_NUMBER})\s*[kK]\s*/\s*({_NUMBER})\s*$")
+_XY = re.compile(rf"^\s*({_NUMBER})\s*,\s*({_NUMBER})\s*$")
+
+CCT_RANGE: tuple[float, float] = (1000.0, 100000.0)
+"""Temperatures a light spec may name (K): the Planckian locus as computed here."""
+DUV_LIMIT: float = 0.05
+"""Largest |Duv| of a light spec: CIE 015 calls a CCT meaningless beyond it."""
+DNG_TEMPERATURE_RANGE: tuple[float, float] = (2000.0, 50000.0)
+"""Temperatures of DNG temperature/tint specs (K): the range of the Adobe DNG SDK's controls."""
+DNG_TINT_LIMIT: float = 150.0
+"""Largest |tint| of a DNG temperature/tint spec: the range of the DNG SDK's tint control."""
+
+
+def _check_cct(T: float, spec: str) -> None:
+    lo, hi = CCT_RANGE
+    if not lo <= T <= hi:
+        raise ValueError(f"light {spec!r}: {T:g} K is outside the {lo:g}–{hi:g} K a CCT may have")
+
+
+def _check_xy(xy: NDArray[np.float64], spec: Any) -> NDArray[np.float64]:
+    if not np.all(np.isfinite(xy)) or not bool(_inside_spectral_locus(xy)):
+        raise ValueError(
+            f"light {spec!r}: xy ({xy[0]:g}, {xy[1]:g}) is not a chromaticity a light can have "
+            "(it must lie inside the spectral locus: x > 0, y > 0, x + y < 1, e.g. 0.3127,0.3290)"
+        )
+    return xy
 
 
 def light_xy(spec: Any) -> NDArray[np.float64]:
     """The chromaticity xy of a light given as an illuminant name ("A", "D65", "FL2"), a CCT
-    ("3200K", on the Planckian locus), a CCT with Duv ("3200K,-0.003"), DNG temperature/tint
-    ("5500K/+10"), an xy pair ("0.44758,0.40745" or (x, y)), or XYZ (3,)."""
+    ("3200K", on the Planckian locus, 1000–100000 K), a CCT with Duv ("3200K,-0.003",
+    |Duv| ≤ 0.05), DNG temperature/tint ("5500K/+10", 2000–50000 K, |tint| ≤ 150), an xy pair
+    ("0.44758,0.40745" or (x, y)), or XYZ (3,). "D65" is the CIE illuminant (0.31272, 0.32903),
+    not an RGB space's rounded white. An impossible light (outside the spectral locus, out of
+    range, NaN) is a ValueError saying what is allowed."""
     if isinstance(spec, str):
-        for pattern, convert in (
-            (_CCT_DUV, lambda m: CCT_to_xy([float(m[1]), float(m[2])])),
-            (_TEMP_TINT, lambda m: temperature_tint_to_xy([float(m[1]), float(m[2])])),
-            (_CCT, lambda m: CCT_to_xy([[float(m[1])]])[0]),
-            (_XY, lambda m: np.array([float(m[1]), float(m[2])])),
-        ):
-            m = pattern.match(spec)
-            if m:
-                xy = np.asarray(convert(m), dtype=np.float64)
-                if not np.all(np.isfinite(xy)):
-                    raise ValueError(f"light {spec!r}: no chromaticity (temperature out of range?)")
-                return xy
+        m = _CCT_DUV.match(spec)
+        if m:
+            T, duv = float(m[1]), float(m[2])
+            _check_cct(T, spec)
+            if not abs(duv) <= DUV_LIMIT:
+                raise ValueError(f"light {spec!r}: |Duv| = {abs(duv):g} is more than the {DUV_LIMIT} a CCT allows")
+            return _check_xy(np.asarray(CCT_to_xy([T, duv]), dtype=np.float64), spec)
+        m = _TEMP_TINT.match(spec)
+        if m:
+            T, tint = float(m[1]), float(m[2])
+            lo, hi = DNG_TEMPERATURE_RANGE
+            if not lo <= T <= hi or not abs(tint) <= DNG_TINT_LIMIT:
+                raise ValueError(
+                    f"light {spec!r}: DNG temperature/tint takes {lo:g}–{hi:g} K and a tint within ±{DNG_TINT_LIMIT:g}"
+                )
+            return _check_xy(np.asarray(temperature_tint_to_xy([T, tint]), dtype=np.float64), spec)
+        m = _CCT.match(spec)
+        if m:
+            T = float(m[1])
+            _check_cct(T, spec)
+            return _check_xy(np.asarray(CCT_to_xy([[T]])[0], dtype=np.float64), spec)
+        m = _XY.match(spec)
+        if m:
+            return _check_xy(np.array([float(m[1]), float(m[2])]), spec)
         try:
             return white_point(spec)
         except ValueError:
@@ -163,9 +203,11 @@ def light_xy(spec: Any) -> NDArray[np.float64]:
             ) from None
     a = as_float64(spec, "light")
     if a.shape == (2,):
-        return a
+        return _check_xy(a, a.tolist())
     if a.shape == (3,):
-        return XYZ_to_xy(a)
+        if not (np.all(np.isfinite(a)) and a[1] > 0):
+            raise ValueError(f"light XYZ {a.tolist()}: needs finite values and Y > 0")
+        return _check_xy(XYZ_to_xy(a), a.tolist())
     raise ValueError(f"a light is a name or spec string, xy (2,) or XYZ (3,); got shape {a.shape}")
 
 

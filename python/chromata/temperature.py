@@ -79,10 +79,12 @@ def _options(method: str, options: dict[str, Any]) -> tuple[str, dict[str, Any]]
     return name, options
 
 
-def _warn_validity(result: NDArray[np.float64], method: str) -> None:
+def _warn_validity(result: NDArray[np.float64], method: str | None) -> None:
+    """Warns where [CCT, Duv] lie outside what CIE 015 calls meaningful (|Duv| > 0.05) or the
+    method's range; `method=None` checks Duv only."""
     T, duv = result[..., 0], result[..., 1]
     with np.errstate(invalid="ignore"):
-        if np.any(np.abs(duv) > 0.05 + 1e-9):
+        if np.any(np.isfinite(duv) & (np.abs(duv) > 0.05 + 1e-9)):
             warnings.warn(
                 "|Duv| > 0.05 for some colours: CCT is not meaningful that far from the Planckian locus (CIE 015)",
                 ChromataWarning,
@@ -179,7 +181,9 @@ def CCT_to_uv(
     """CIE 1960 uv `(..., 2)` of [CCT, Duv] `(..., 2)`, or of CCTs alone (any other last axis,
     meaning Duv = 0). The point is offset by Duv along the locus normal."""
     name, opts = _options(method, options)
-    return _core.cct_to_uv(_cct_duv(CCT_Duv), name, observer, _shape(shape), **opts)
+    cct_duv = _cct_duv(CCT_Duv)
+    _warn_validity(cct_duv, None)
+    return _core.cct_to_uv(cct_duv, name, observer, _shape(shape), **opts)
 
 
 def CCT_to_xy(

@@ -40,6 +40,18 @@ fn get_num_threads() -> usize {
     chromata::parallel::num_threads()
 }
 
+/// Sets the largest image, in decoded bytes, that the readers accept (every format).
+#[pyfunction]
+fn set_max_decoded_bytes(n: u64) {
+    chromata::image::set_max_decoded_bytes(n)
+}
+
+/// The largest image, in decoded bytes, that the readers accept (default 2 GiB).
+#[pyfunction]
+fn get_max_decoded_bytes() -> u64 {
+    chromata::image::max_decoded_bytes()
+}
+
 /// Defines a binding for a pointwise conversion of `(..., N)` arrays to `(..., M)` arrays.
 macro_rules! pointwise {
     ($name:ident, $label:literal, $n:literal, $m:literal, $f:path) => {
@@ -997,6 +1009,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyPipeline>()?;
     m.add_class::<PyJakobTable>()?;
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(set_max_decoded_bytes, m)?)?;
+    m.add_function(wrap_pyfunction!(get_max_decoded_bytes, m)?)?;
     m.add_function(wrap_pyfunction!(icc_profile_for, m)?)?;
     m.add_function(wrap_pyfunction!(icc_identify, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;

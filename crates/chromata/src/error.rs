@@ -44,9 +44,11 @@ impl Error {
         }
     }
 
-    /// A malformed or unreadable binary file.
+    /// A malformed or unreadable binary file. The problem is kept on one line (codec messages
+    /// sometimes carry newlines).
     pub fn file(path: &std::path::Path, problem: impl std::fmt::Display) -> Error {
-        Error::File { path: path.display().to_string(), problem: problem.to_string() }
+        let problem = problem.to_string().split_whitespace().collect::<Vec<_>>().join(" ");
+        Error::File { path: path.display().to_string(), problem }
     }
 }
 

@@ -43,8 +43,15 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(mut reader: R, path: &
     let (wu, hu) = (w as u128, h as u128);
     let decoded = wu * hu * bytes_per_pixel as u128;
     let ours = wu * hu * wanted.len() as u128 * 4;
-    let what = format!("{w}×{h} pixels of {} channels", names.len());
-    check_claim(path, &what, decoded + ours, decoded, len, Expansion::Exr)?;
+    // The crate also allocates one block (a tile, or a group of up to 256 scan lines) at a time;
+    // a tile far larger than the image is a lie too.
+    let block_pixels = match &header.blocks {
+        ::exr::meta::BlockDescription::Tiles(t) => t.tile_size.0 as u128 * t.tile_size.1 as u128,
+        ::exr::meta::BlockDescription::ScanLines => wu * header.compression.scan_lines_per_block() as u128,
+    };
+    let block = block_pixels * bytes_per_pixel as u128;
+    let what = format!("{w}×{h} pixels of {} channels in blocks of {block_pixels} pixels", names.len());
+    check_claim(path, &what, decoded + ours + block, decoded.max(block), len, Expansion::Exr)?;
     reader.seek(std::io::SeekFrom::Start(0)).map_err(|e| CError::io(path, &e))?;
     let image = read()
         .no_deep_data()

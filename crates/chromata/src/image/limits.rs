@@ -47,16 +47,6 @@ pub enum Expansion {
 /// Checks a header's claim before anything is allocated. `decoded` is what the decoder will
 /// allocate; `raw` is the size the file's compressed data must expand to (often the same).
 pub fn check_claim(path: &Path, what: &str, decoded: u128, raw: u128, file_len: u64, ratio: Expansion) -> Result<()> {
-    let limit = max_decoded_bytes() as u128;
-    if decoded > limit {
-        return Err(Error::file(
-            path,
-            format!(
-                "{what} needs {decoded} bytes decoded, more than the limit of {limit} \
-                 (chromata.set_max_decoded_bytes raises it)"
-            ),
-        ));
-    }
     let can_hold = file_len as u128 * ratio as u128 + (1 << 20);
     if raw > can_hold {
         return Err(Error::file(
@@ -64,6 +54,16 @@ pub fn check_claim(path: &Path, what: &str, decoded: u128, raw: u128, file_len: 
             format!(
                 "the header claims {what}, which a file of {file_len} bytes cannot hold: \
                  the file is truncated or corrupt"
+            ),
+        ));
+    }
+    let limit = max_decoded_bytes() as u128;
+    if decoded > limit {
+        return Err(Error::file(
+            path,
+            format!(
+                "{what} needs {decoded} bytes decoded, more than the limit of {limit} \
+                 (chromata.set_max_decoded_bytes raises it)"
             ),
         ));
     }

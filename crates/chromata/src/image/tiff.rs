@@ -38,6 +38,8 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
         ColorType::GrayA(b) => (2, b),
         ColorType::RGB(b) => (3, b),
         ColorType::RGBA(b) => (4, b),
+        // Grey with one extra sample (ExtraSamples: alpha), which the crate leaves unnamed.
+        ColorType::Multiband { bit_depth, num_samples: 2 } => (2, bit_depth),
         other => {
             return Err(Error::file(
                 path,

@@ -1,0 +1,494 @@
+"""Hostile and unlucky input: files that lie about their size, truncated and corrupt files, odd
+file types, racing writers, forked processes, odd arrays and names, and CLI misuse. Each test
+rebuilds one defect reported in issue 10 and checks that it is now an error (or a correct result),
+never a crash, a hang, a silent wrong answer or a mixed file."""
+
+import multiprocessing
+import os
+import struct
+import subprocess
+import sys
+import threading
+import zlib
+
+import numpy as np
+import pytest
+
+import chromata as c
+
+HOSTILE = os.path.join(os.path.dirname(__file__), "data", "hostile")
+
+
+def run(*args, cwd=None, timeout=120):
+    return subprocess.run(
+        [sys.executable, "-m", "chromata", *args], capture_output=True, text=True, cwd=cwd, timeout=timeout
+    )
+
+
+def peak_rss_mb_of_read(path):
+    """Reads `path` in a fresh process; returns (error type or "ok", peak RSS in MB)."""
+    code = (
+        "import resource, chromata as c\n"
+        "try:\n    c.read_image(%r); r = 'ok'\n"
+        "except Exception as e:\n    r = type(e).__name__ + ': ' + str(e)\n"
+        "print(r); print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)\n" % str(path)
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    result, rss = out.stdout.strip().splitlines()[-2:]
+    return result, int(rss)
+
+
+def baseline_rss_mb():
+    code = "import resource, chromata\nprint(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)"
+    return int(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True).stdout)
+
+
+# --- files that lie about their size ------------------------------------------------------------
+
+
+def patch_exr_data_window(src, dst, xmax, ymax):
+    data = bytearray(open(src, "rb").read())
+    at = data.index(b"dataWindow\0box2i\0") + len(b"dataWindow\0box2i\0") + 4
+    data[at + 8 : at + 16] = struct.pack("<ii", xmax, ymax)
+    open(dst, "wb").write(bytes(data))
+
+
+def test_exr_claiming_ten_billion_pixels_is_refused_without_allocating(tmp_path):
+    small = tmp_path / "small.exr"
+    c.write_image(small, np.zeros((2, 2, 3), np.float16))
+    big = tmp_path / "big.exr"
+    patch_exr_data_window(small, big, 99999, 99999)
+    result, rss = peak_rss_mb_of_read(big)
+    assert result.startswith("ValueError") and "big.exr" in result and "cannot hold" in result, result
+    assert rss < baseline_rss_mb() + 64
+    # A tile far larger than the image (found by the fuzzer: the exr crate allocated 2 GB).
+    result, rss = peak_rss_mb_of_read(os.path.join(HOSTILE, "exr_tile_larger_than_memory.exr"))
+    assert result.startswith("ValueError"), result
+    assert rss < baseline_rss_mb() + 64
+
+
+def test_exr_inverted_data_window_is_an_error(tmp_path):
+    small = tmp_path / "small.exr"
+    c.write_image(small, np.zeros((4, 4, 3), np.float32))
+    bad = tmp_path / "inverted.exr"
+    patch_exr_data_window(small, bad, -5, -5)
+    with pytest.raises(ValueError, match="inverted.exr"):
+        c.read_image(bad)
+
+
+def png_with_size(path, width, height):
+    """A valid-looking 8-bit RGB PNG header claiming width × height, with a few bytes of data."""
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    data = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(b"\0" * 16)) + chunk(b"IEND", b"")
+    open(path, "wb").write(data)
+
+
+def test_png_claiming_40000_squared_is_refused(tmp_path):
+    path = tmp_path / "huge.png"
+    png_with_size(path, 40000, 40000)
+    assert os.path.getsize(path) < 100
+    result, rss = peak_rss_mb_of_read(path)
+    assert result.startswith("ValueError") and "cannot hold" in result, result
+    assert rss < baseline_rss_mb() + 64
+
+
+def test_decoded_size_limit_is_settable(tmp_path):
+    path = tmp_path / "a.png"
+    c.write_image(path, np.zeros((64, 64, 3), np.uint8))
+    old = c.get_max_decoded_bytes()
+    assert old == 2 << 30
+    try:
+        c.set_max_decoded_bytes(1000)
+        with pytest.raises(ValueError, match="limit of 1000"):
+            c.read_image(path)
+    finally:
+        c.set_max_decoded_bytes(old)
+    assert c.read_image(path)[0].shape == (64, 64, 3)
+
+
+def test_jpeg_truncated_or_lying_is_an_error(tmp_path):
+    from PIL import Image
+
+    rng = np.random.default_rng(1)
+    good = tmp_path / "good.jpg"
+    Image.fromarray(rng.integers(0, 256, (64, 64, 3), dtype=np.uint8)).save(good, quality=90)
+    data = open(good, "rb").read()
+    cut = tmp_path / "cut.jpg"
+    open(cut, "wb").write(data[: len(data) // 2])
+    with pytest.raises(ValueError, match="cut.jpg.*truncated or corrupt"):
+        c.read_image(cut)
+    # Pillow agrees that the file is truncated.
+    with pytest.raises(OSError, match="truncated"):
+        Image.open(cut).load()
+    # A SOF claiming 16384 × 65535 in a file of a few kB.
+    sof = data.index(b"\xff\xc0") + 5
+    huge = bytearray(data)
+    huge[sof : sof + 4] = struct.pack(">HH", 65535, 16384)
+    lying = tmp_path / "lying.jpg"
+    open(lying, "wb").write(bytes(huge))
+    result, rss = peak_rss_mb_of_read(lying)
+    assert result.startswith("ValueError"), result
+    assert rss < baseline_rss_mb() + 64
+
+
+def test_csv_of_100_MB_on_one_line_is_refused_in_bounded_memory(tmp_path):
+    path = tmp_path / "wide.csv"
+    with open(path, "w") as f:
+        f.write("1," * (50 * 1024 * 1024))
+    code = (
+        "import resource, chromata as c\n"
+        "try:\n    c.Spectrum.read_csv(%r); r = 'ok'\n"
+        "except Exception as e:\n    r = type(e).__name__ + ': ' + str(e)\n"
+        "print(r); print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)\n" % str(path)
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    result, rss = out.stdout.strip().splitlines()[-2:]
+    assert result.startswith("ValueError") and "wide.csv: line 1" in result, result
+    assert int(rss) < baseline_rss_mb() + 64
+
+
+# --- TIFF: sample formats, panics, layouts ------------------------------------------------------
+
+
+def tiff(entries, data, path):
+    """A little-endian baseline TIFF: `entries` (tag, type, values), `data` after the header. Type
+    3 = SHORT, 4 = LONG. StripOffsets/TileOffsets values of None point at the data."""
+    header = 8
+    n = len(entries)
+    ifd_size = 2 + 12 * n + 4
+    extra = b""
+    body_at = header + ifd_size
+    out_entries = []
+    data_at = body_at  # extra values first, then data
+    # first pass: size of out-of-line values
+    extra_len = sum(len(v) * (2 if t == 3 else 4) for _, t, v in entries if v is not None and len(v) * (2 if t == 3 else 4) > 4)
+    data_at = body_at + extra_len
+    for tag, typ, values in sorted(entries, key=lambda e: e[0]):
+        if values is None:
+            values = [data_at]
+        size = 2 if typ == 3 else 4
+        packed = b"".join(struct.pack("<H" if typ == 3 else "<I", v) for v in values)
+        if len(packed) <= 4:
+            field = packed.ljust(4, b"\0")
+        else:
+            field = struct.pack("<I", body_at + len(extra))
+            extra += packed
+        out_entries.append(struct.pack("<HHI", tag, typ, len(values)) + field)
+    blob = b"II*\0" + struct.pack("<I", header) + struct.pack("<H", n) + b"".join(out_entries) + b"\0\0\0\0" + extra + data
+    open(path, "wb").write(blob)
+
+
+def test_uint32_tiff_without_sample_format_is_refused_not_misread(tmp_path):
+    path = tmp_path / "u32.tif"
+    data = struct.pack("<3I", 1, 2, 3)
+    entries = [(256, 4, [1]), (257, 4, [1]), (258, 3, [32, 32, 32]), (259, 3, [1]), (262, 3, [2]),
+               (273, 4, None), (277, 3, [3]), (278, 4, [1]), (279, 4, [len(data)])]
+    tiff(entries, data, path)
+    with pytest.raises(ValueError, match="32-bit unsigned integer samples are not supported"):
+        c.read_image(path)
+
+
+def test_tiled_tiff_with_patched_width_is_an_error_not_a_panic(tmp_path):
+    # 32 × 32 tiles declared, but ImageWidth says 100 and PlanarConfiguration 2 (separate planes).
+    tile = bytes(16 * 16 * 3)
+    path = tmp_path / "tiled.tif"
+    entries = [(256, 4, [100]), (257, 4, [16]), (258, 3, [8, 8, 8]), (259, 3, [1]), (262, 3, [2]),
+               (277, 3, [3]), (284, 3, [2]), (322, 4, [16]), (323, 4, [16]), (324, 4, None), (325, 4, [len(tile)])]
+    tiff(entries, tile, path)
+    with pytest.raises(ValueError, match="tiled.tif"):
+        c.read_image(path)
+
+
+def test_grey_alpha_round_trips_in_tiff_and_exr(tmp_path):
+    rng = np.random.default_rng(3)
+    for name, arr in [("ga.tif", rng.integers(0, 65536, (5, 7, 2)).astype(np.uint16)),
+                      ("ga8.tif", rng.integers(0, 256, (5, 7, 2)).astype(np.uint8)),
+                      ("ga.exr", rng.random((5, 7, 2)).astype(np.float32)),
+                      ("g.exr", rng.random((5, 7, 1)).astype(np.float32)),
+                      ("gf.tif", rng.random((5, 7, 1)).astype(np.float32))]:
+        c.write_image(tmp_path / name, arr)
+        back, info = c.read_image(tmp_path / name)
+        np.testing.assert_array_equal(back, arr, err_msg=name)
+        assert info["alpha"] == (arr.shape[-1] == 2)
+
+
+# --- odd files -----------------------------------------------------------------------------------
+
+
+def test_fifo_symlink_loop_and_folder_are_errors_that_say_why(tmp_path):
+    fifo = tmp_path / "pipe.png"
+    os.mkfifo(fifo)
+    with pytest.raises(OSError, match="pipe.png: not a regular file"):
+        c.read_image(fifo)  # would block forever if opened
+    loop = tmp_path / "loop.png"
+    os.symlink(loop, loop)
+    with pytest.raises(OSError, match="symbolic links"):
+        c.read_image(loop)
+    with pytest.raises(IsADirectoryError):
+        c.read_image(tmp_path)
+    with pytest.raises(FileNotFoundError, match="missing.png: No such file or directory$"):
+        c.read_image(tmp_path / "missing.png")
+
+
+# --- writes that race or clobber -----------------------------------------------------------------
+
+
+def test_eight_threads_writing_one_path_leave_exactly_one_image(tmp_path):
+    path = tmp_path / "out.tif"
+    images = [np.full((300, 400, 3), 1000 * (k + 1), np.uint16) for k in range(8)]
+    errors = []
+
+    def write(k):
+        try:
+            c.write_image(path, images[k], overwrite=True)
+        except Exception as e:  # noqa: BLE001
+            errors.append(e)
+
+    for _ in range(5):
+        threads = [threading.Thread(target=write, args=(k,)) for k in range(8)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        back, _ = c.read_image(path)
+        assert any(np.array_equal(back, im) for im in images), "a mix of several images"
+    assert errors == []
+    assert sorted(os.listdir(tmp_path)) == ["out.tif"], "temporary files left behind"
+
+
+def _write_new(path, value, barrier):
+    import chromata
+
+    barrier.wait()
+    try:
+        chromata.write_image(path, np.full((200, 200, 3), value, np.uint8))
+        return "ok"
+    except FileExistsError:
+        return "exists"
+
+
+def test_two_processes_without_overwrite_exactly_one_wins(tmp_path):
+    ctx = multiprocessing.get_context("spawn")
+    for trial in range(4):
+        path = str(tmp_path / f"new{trial}.png")
+        with ctx.Manager() as m:
+            barrier = m.Barrier(2)
+            with ctx.Pool(2) as pool:
+                results = pool.starmap(_write_new, [(path, 10, barrier), (path, 200, barrier)])
+        assert sorted(results) == ["exists", "ok"], results
+    assert all(not n.startswith(".") for n in os.listdir(tmp_path))
+
+
+def test_stale_temporaries_of_killed_writers_are_removed(tmp_path):
+    stale = tmp_path / ".out.png.chromata-4194399-abcdef.tmp"  # pid above Linux's pid_max
+    stale.write_bytes(b"x" * 1000)
+    live = tmp_path / f".out.png.chromata-{os.getpid()}-abcdef.tmp"  # ours: another write may be using it
+    live.write_bytes(b"x")
+    c.write_image(tmp_path / "out.png", np.zeros((2, 2, 3), np.uint8))
+    assert not stale.exists() and live.exists()
+
+
+def test_full_disk_is_an_os_error_naming_the_path(tmp_path):
+    mnt = tmp_path / "small"
+    mnt.mkdir()
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(mnt)], capture_output=True).returncode:
+        pytest.skip("cannot mount a small tmpfs here")
+    try:
+        with pytest.raises(OSError, match="full.tif.*No space left on device") as err:
+            c.write_image(mnt / "full.tif", np.zeros((200, 200, 3), np.uint16))
+        assert not isinstance(err.value, ValueError)
+        assert os.listdir(mnt) == []
+    finally:
+        subprocess.run(["umount", str(mnt)])
+
+
+# --- processes -----------------------------------------------------------------------------------
+
+
+def _cct_in_child(T):
+    import chromata
+
+    return float(chromata.uv_to_CCT(chromata.CCT_to_uv(np.full((100_000, 1), T)))[0, 0])
+
+
+@pytest.mark.parametrize("method", ["fork", "forkserver", "spawn"])
+def test_children_after_a_parallel_call_get_correct_results(method):
+    # A large call first, so the parent's thread pool exists when the children are made.
+    c.uv_to_CCT(c.CCT_to_uv(np.full((100_000, 1), 5000.0)))
+    ctx = multiprocessing.get_context(method)
+    with ctx.Pool(2) as pool:
+        got = pool.map_async(_cct_in_child, [3000.0, 4000.0, 6500.0]).get(timeout=120)
+    np.testing.assert_allclose(got, [3000.0, 4000.0, 6500.0], rtol=1e-9)
+
+
+def test_default_table_is_built_once_by_concurrent_threads(tmp_path, monkeypatch):
+    from chromata import upsampling
+
+    monkeypatch.setenv("CHROMATA_CACHE_DIR", str(tmp_path))
+    builds = []
+    real = upsampling.Jakob2019Table.build
+
+    def counting(space, resolution=64):
+        builds.append(resolution)
+        return real(space, resolution)
+
+    monkeypatch.setattr(upsampling.Jakob2019Table, "build", staticmethod(counting))
+    cs = c.color_space("Rec.709")
+    tables = []
+    threads = [threading.Thread(target=lambda: tables.append(upsampling._default_table(cs, 6))) for _ in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert builds == [6] and len({id(t) for t in tables}) == 1
+    assert [p.name for p in tmp_path.iterdir() if p.suffix == ".bin"], "cached on disk"
+
+
+# --- arrays and names ----------------------------------------------------------------------------
+
+
+def test_one_bad_value_leaves_its_neighbours_alone():
+    cs = c.color_space("sRGB")
+    out = cs.decode([0.5, np.inf, 0.2])
+    np.testing.assert_allclose(out[[0, 2]], cs.decode([0.5, 0.2]), rtol=1e-15)
+    assert np.isinf(out[1])
+    out = cs.encode(np.array([0.5, np.nan, 0.2], np.float32))
+    assert np.isnan(out[1]) and np.all(np.isfinite(out[[0, 2]]))
+    g = c.gamut_map([[np.nan, 0.5, 0.2], [1.5, 0.5, -0.1]], "clip")
+    np.testing.assert_array_equal(g, [[np.nan, 0.5, 0.2], [1.0, 0.5, 0.0]])
+
+
+def test_acescct_keeps_nan_and_is_not_capped():
+    cct = c.color_space("ACEScct")
+    out = cct.decode([np.nan, 0.5, 1.6])
+    assert np.isnan(out[0])
+    # Academy CTL CSC.Academy.ACEScct_to_ACES: lin = 2^(y·17.52 − 9.72) above the toe, no cap.
+    np.testing.assert_allclose(out[1:], 2.0 ** (np.array([0.5, 1.6]) * 17.52 - 9.72), rtol=1e-12)
+    rgb = c.RGB_to_RGB([[np.nan, 0.4, 0.4]], "ACEScct", "sRGB")
+    assert np.isnan(rgb[0, 0])
+
+
+@pytest.mark.parametrize("name", ["gamma -2.2", "gamma 1/2.2", "gamma 0", "gamma nan", "gamma 2.2.2"])
+def test_gamma_names_are_real_numbers(name):
+    with pytest.raises(ValueError):
+        c.ColorSpace("g", [[0.64, 0.33], [0.3, 0.6], [0.15, 0.06]], [0.3127, 0.329], name)
+
+
+def test_gamma_name_value():
+    cs = c.ColorSpace("g", [[0.64, 0.33], [0.3, 0.6], [0.15, 0.06]], [0.3127, 0.329], "gamma 1e-1")
+    np.testing.assert_allclose(cs.decode([0.5]), [0.5**0.1], rtol=1e-14)
+
+
+def test_ciede2000_textiles_matches_colour_science():
+    colour = pytest.importorskip("colour")
+    rng = np.random.default_rng(5)
+    a = rng.uniform([0, -80, -80], [100, 80, 80], (500, 3))
+    b = a + rng.normal(0, 5, (500, 3))
+    np.testing.assert_allclose(
+        c.delta_E(a, b, "CIE 2000", textiles=True), colour.delta_E(a, b, "CIE 2000", textiles=True), atol=1e-10
+    )
+    assert not np.allclose(c.delta_E(a, b, "CIE 2000", textiles=True), c.delta_E(a, b, "CIE 2000"))
+    with pytest.raises(ValueError, match="textiles"):
+        c.delta_E(a, b, "CIE 1976", textiles=True)
+
+
+def test_xyz_to_xy_does_not_overflow():
+    np.testing.assert_allclose(c.XYZ_to_xy([1e308, 1e308, 1e308]), [1 / 3, 1 / 3], rtol=1e-15)
+
+
+def test_image_byte_orders_and_types():
+    rng = np.random.default_rng(2)
+    img = rng.integers(0, 65536, (8, 9, 3)).astype(np.uint16)
+    native = c.white_balance(img, "A")
+    np.testing.assert_array_equal(c.white_balance(img.astype(">u2"), "A"), native)
+    est = c.estimate_illuminant(img)
+    assert c.estimate_illuminant(img.astype(">u2"))["xy"] == est["xy"]
+    for bad in (img.astype(np.int32), img.astype(bool), img.astype(np.complex64)):
+        with pytest.raises(ValueError, match="not supported"):
+            c.white_balance(bad, "A")
+        with pytest.raises(ValueError, match="not supported"):
+            c.estimate_illuminant(bad)
+
+
+def test_write_image_takes_big_endian_and_refuses_the_rest(tmp_path):
+    img = np.arange(2 * 3 * 3, dtype=">u2").reshape(2, 3, 3)
+    c.write_image(tmp_path / "be.png", img)
+    np.testing.assert_array_equal(c.read_image(tmp_path / "be.png")[0], img)
+    for k, bad in enumerate([img.astype(np.int32), img.astype(bool), img.astype(np.complex64), np.array([["a"]])]):
+        with pytest.raises(ValueError, match="not supported"):
+            c.write_image(tmp_path / f"bad{k}.png", bad)
+
+
+@pytest.mark.parametrize("value", [[1 + 2j, 0, 0], [True, False, True], ["0.1", "0.2", "0.3"]])
+def test_arrays_of_non_numbers_are_refused(value):
+    with pytest.raises(ValueError, match="numeric"):
+        c.XYZ_to_xy(np.array(value))
+
+
+# --- the CLI -------------------------------------------------------------------------------------
+
+
+def one_line_error(r, code=2):
+    lines = r.stderr.strip().splitlines()
+    return r.returncode == code and len(lines) == 1 and "Traceback" not in r.stderr and lines[0].startswith("chromata: ")
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["table", "build", "-o", "t.bin", "--resolution", "-3"], "3–256"),
+        (["table", "build", "-o", "t.bin", "--resolution", "1e20"], "invalid int value"),
+        (["locus", "1e300"], "kelvin"),
+        (["locus", "3000", "--duv", "nan"], "--duv"),
+        (["cct", "-1", "-1"], "not a valid chromaticity"),
+        (["cct", "0.5", "0.6"], "not a valid chromaticity"),
+        (["spectrum", "nan", "0", "0"], "finite"),
+        (["nonsense"], "invalid choice"),
+        (["white-balance", "in.png", "-o", "o.png", "--from", "5,5"], "spectral locus"),
+        (["white-balance", "in.png", "-o", "o.png", "--from", "0.9,0.9"], "spectral locus"),
+        (["white-balance", "in.png", "-o", "o.png", "--from", "800K"], "1000–100000 K"),
+        (["white-balance", "in.png", "-o", "o.png", "--from", "3200K,0.1"], "Duv"),
+        (["white-balance", "in.png", "-o", "o.png", "--from", "1000000K/+10"], "2000–50000 K"),
+    ],
+)
+def test_cli_user_errors_are_one_line_with_exit_2(tmp_path, args, message):
+    r = run(*args, cwd=tmp_path)
+    assert one_line_error(r), r.stderr
+    assert message in r.stderr, r.stderr
+
+
+def test_cli_validates_options_before_touching_files(tmp_path):
+    rng = np.random.default_rng(0)
+    for k in range(3):
+        c.write_image(tmp_path / f"in{k}.png", rng.integers(0, 256, (4, 4, 3), dtype=np.uint8))
+    ins = [f"in{k}.png" for k in range(3)]
+    for bad in (["--cat", "Bradfrod"], ["--space", "sRBG"], ["--auto", "grey-wrld"]):
+        extra = ["--from", "A"] if bad[0] != "--auto" else []
+        r = run("white-balance", *ins, "-o", "out", *extra, *bad, cwd=tmp_path)
+        assert one_line_error(r), r.stderr
+        assert not (tmp_path / "out").exists()
+    (tmp_path / "reports").mkdir()
+    r = run("white-balance", *ins, "-o", "out", "--from", "A", "--json", "reports", cwd=tmp_path)
+    assert one_line_error(r) and "is a folder" in r.stderr, r.stderr
+    assert not (tmp_path / "out").exists() and os.listdir(tmp_path / "reports") == []
+
+
+def test_cli_batch_survives_a_bad_file_and_reports_it(tmp_path):
+    rng = np.random.default_rng(0)
+    c.write_image(tmp_path / "good.png", rng.integers(0, 256, (4, 4, 3), dtype=np.uint8))
+    png_with_size(tmp_path / "huge.png", 40000, 40000)
+    (tmp_path / "cut.jpg").write_bytes(b"\xff\xd8\xff\xe0\0\x10JFIF")
+    r = run("white-balance", "good.png", "huge.png", "cut.jpg", "-o", "out", "--from", "A", "--json", "r.json", cwd=tmp_path)
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    import json
+
+    report = json.load(open(tmp_path / "r.json"))
+    assert [f["ok"] for f in report["files"]] == [True, False, False]
+    assert "huge.png: huge.png" not in r.stderr and "cannot hold" in report["files"][1]["error"]
+    assert sorted(os.listdir(tmp_path / "out")) == ["good.png"]
+    r = run("white-balance", "good.png", "-o", "out2.png", "--from", "A", "--json", "-", cwd=tmp_path)
+    assert r.returncode == 0 and json.loads(r.stdout)["files"][0]["ok"]
