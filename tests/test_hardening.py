@@ -31,7 +31,7 @@ def peak_rss_mb_of_read(path):
         "import resource, chromata as c\n"
         "try:\n    c.read_image(%r); r = 'ok'\n"
         "except Exception as e:\n    r = type(e).__name__ + ': ' + str(e)\n"
-        "print(r); print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)\n" % str(path)
+        "print(r); print([int(l.split()[1]) // 1024 for l in open('/proc/self/status') if l.startswith('VmHWM')][0])\n" % str(path)
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stderr
@@ -40,7 +40,7 @@ def peak_rss_mb_of_read(path):
 
 
 def baseline_rss_mb():
-    code = "import resource, chromata\nprint(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)"
+    code = "import resource, chromata\nprint([int(l.split()[1]) // 1024 for l in open('/proc/self/status') if l.startswith('VmHWM')][0])"
     return int(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True).stdout)
 
 
@@ -143,7 +143,7 @@ def test_csv_of_100_MB_on_one_line_is_refused_in_bounded_memory(tmp_path):
         "import resource, chromata as c\n"
         "try:\n    c.Spectrum.read_csv(%r); r = 'ok'\n"
         "except Exception as e:\n    r = type(e).__name__ + ': ' + str(e)\n"
-        "print(r); print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)\n" % str(path)
+        "print(r); print([int(l.split()[1]) // 1024 for l in open('/proc/self/status') if l.startswith('VmHWM')][0])\n" % str(path)
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     result, rss = out.stdout.strip().splitlines()[-2:]
@@ -492,3 +492,15 @@ def test_cli_batch_survives_a_bad_file_and_reports_it(tmp_path):
     assert sorted(os.listdir(tmp_path / "out")) == ["good.png"]
     r = run("white-balance", "good.png", "-o", "out2.png", "--from", "A", "--json", "-", cwd=tmp_path)
     assert r.returncode == 0 and json.loads(r.stdout)["files"][0]["ok"]
+
+
+@pytest.mark.parametrize("name, dtype", [("a.png", np.uint16), ("a.tif", np.uint16), ("a.jpg", np.uint8), ("a.exr", np.float16), ("b.tif", np.float32)])
+def test_peak_memory_reading_a_valid_file_is_bounded(tmp_path, name, dtype):
+    # Issue 10's bound: peak memory ≤ 2 × the decoded size + 64 MB.
+    rng = np.random.default_rng(0)
+    shape = (1500, 2000, 3)
+    img = rng.integers(0, 256, shape).astype(dtype) if dtype == np.uint8 else (rng.random(shape) * (65535 if dtype == np.uint16 else 1)).astype(dtype)
+    c.write_image(tmp_path / name, img)
+    result, rss = peak_rss_mb_of_read(tmp_path / name)
+    assert result == "ok", result
+    assert rss - baseline_rss_mb() <= 2 * img.nbytes / 2**20 + 64
