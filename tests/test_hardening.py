@@ -25,11 +25,11 @@ def run(*args, cwd=None, timeout=120):
     )
 
 
-def peak_rss_mb_of_read(path):
-    """Reads `path` in a fresh process; returns (error type or "ok", peak RSS in MB)."""
+def peak_rss_mb_of_read(path, reader="c.read_image"):
+    """Reads `path` with `reader` in a fresh process; returns ("ok" or the error, peak RSS in MB)."""
     code = (
         "import resource, chromata as c\n"
-        "try:\n    c.read_image(%r); r = 'ok'\n"
+        f"try:\n    {reader}(%r); r = 'ok'\n"
         "except Exception as e:\n    r = type(e).__name__ + ': ' + str(e)\n"
         "print(r); print([int(l.split()[1]) // 1024 for l in open('/proc/self/status') if l.startswith('VmHWM')][0])\n" % str(path)
     )
@@ -139,16 +139,9 @@ def test_csv_of_100_MB_on_one_line_is_refused_in_bounded_memory(tmp_path):
     path = tmp_path / "wide.csv"
     with open(path, "w") as f:
         f.write("1," * (50 * 1024 * 1024))
-    code = (
-        "import resource, chromata as c\n"
-        "try:\n    c.Spectrum.read_csv(%r); r = 'ok'\n"
-        "except Exception as e:\n    r = type(e).__name__ + ': ' + str(e)\n"
-        "print(r); print([int(l.split()[1]) // 1024 for l in open('/proc/self/status') if l.startswith('VmHWM')][0])\n" % str(path)
-    )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
-    result, rss = out.stdout.strip().splitlines()[-2:]
+    result, rss = peak_rss_mb_of_read(path, "c.Spectrum.read_csv")
     assert result.startswith("ValueError") and "wide.csv: line 1" in result, result
-    assert int(rss) < baseline_rss_mb() + 64
+    assert rss < baseline_rss_mb() + 64
 
 
 # --- TIFF: sample formats, panics, layouts ------------------------------------------------------

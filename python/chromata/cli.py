@@ -344,7 +344,8 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
     if args.jobs < 1:
         raise CliError(f"-j/--jobs must be at least 1, got {args.jobs}")
     adaptation.matrix_chromatic_adaptation([0.3127, 0.329], [0.3127, 0.329], args.cat)
-    color_space(args.space)
+    if args.space is not None:
+        color_space(args.space)
     if args.auto is not None:
         key = "".join(ch for ch in args.auto.lower() if ch.isalnum())
         known = {"".join(ch for ch in m if ch.isalnum()): m for m in images.ESTIMATION_METHODS}
@@ -387,19 +388,25 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
             if os.path.lexists(dest) and not args.force:
                 raise CliError(f"{dest}: exists; pass --force to replace it")
             image, info = images.read_image(path)
+            # Float data (EXR, float TIFF) is scene-linear unless told otherwise; integer data is
+            # encoded. The space is the one the file identifies unless --space says otherwise.
+            encoded = args.encoded if args.encoded is not None else info["sample"] != "float"
+            detected = info["color_space"]
+            space = args.space or detected or ("sRGB" if info["sample"] != "float" else "Rec.709")
+            record.update(detected_space=detected, space=color_space(space).name, encoded=encoded)
             if args.auto:
-                est = images.estimate_illuminant(image, args.auto, args.space)
+                est = images.estimate_illuminant(image, args.auto, space, encoded)
                 src: Any = est["xy"]
             elif patch is not None:
                 src = None
             else:
                 src = args.source
             kwargs: dict[str, Any] = {"patch": patch} if patch is not None else {}
-            balanced = images.white_balance(image, src, target_xy, cat=args.cat, space=args.space, **kwargs)
+            balanced = images.white_balance(image, src, target_xy, cat=args.cat, space=space, encoded=encoded, **kwargs)
             if patch is not None:
                 x, y, w, h = patch
-                cs = color_space(args.space)
-                region = images._linear(image[y : y + h, x : x + w], cs, True).reshape(-1, 3)
+                cs = color_space(space)
+                region = images._linear(image[y : y + h, x : x + w], cs, encoded).reshape(-1, 3)
                 src_xy = images._neutral_xy(region.mean(0), cs)
             else:
                 src_xy = images.light_xy(src)
@@ -559,7 +566,14 @@ def build_parser() -> argparse.ArgumentParser:
     wb.add_argument("--cat", default="CAT16", help="chromatic adaptation transform (default CAT16)")
     wb.add_argument("--auto", help="estimate the source light: gray-world, white-patch, shades-of-gray, gray-edge")
     wb.add_argument("--patch", help="X,Y,W,H of a region that should be neutral")
-    wb.add_argument("--space", default="sRGB", help="the images' colour space (default sRGB)")
+    wb.add_argument(
+        "--space",
+        help="the images' colour space (default: the one the file identifies by its ICC profile or EXR "
+        "chromaticities; else sRGB for integer images, Rec.709 primaries for float images)",
+    )
+    enc = wb.add_mutually_exclusive_group()
+    enc.add_argument("--linear", dest="encoded", action="store_false", default=None, help="the samples are linear light (default for EXR and float TIFF)")
+    enc.add_argument("--encoded", dest="encoded", action="store_true", help="the samples carry the space's transfer function (default for 8/16-bit images)")
     wb.add_argument("-j", "--jobs", type=int, default=1, help="files processed at once")
     wb.add_argument("--force", action="store_true", help="replace existing outputs (and an input, if it is the output)")
     wb.add_argument("--json", nargs="?", const="-", metavar="PATH", help="a JSON report of what was applied to each file (to stdout, or to PATH)")
