@@ -81,7 +81,7 @@ def test_white_balance_equals_colour_science_pipeline_to_1_lsb():
     # against chromata's fused 16-bit kernel with dither.
     rng = np.random.default_rng(1)
     img = rng.integers(0, 65536, (64, 48, 3)).astype(np.uint16)
-    out = c.white_balance(img, "A", "D65", cat="Bradford")
+    out = c.white_balance(img, "A", "D65", cat="Bradford", highlights="clip")
     srgb = colour.RGB_COLOURSPACES["sRGB"].copy()
     srgb.use_derived_transformation_matrices(True)
     lin = colour.models.eotf_sRGB(img / 65535.0)
@@ -93,7 +93,7 @@ def test_white_balance_equals_colour_science_pipeline_to_1_lsb():
     assert np.abs(out.astype(float) - ref16).max() <= 1.0
     assert out.dtype == np.uint16
     # Without dither it rounds.
-    plain = c.white_balance(img, "A", "D65", cat="Bradford", dither=False)
+    plain = c.white_balance(img, "A", "D65", cat="Bradford", dither=False, highlights="clip")
     assert np.abs(plain.astype(float) - ref16).max() <= 0.51
 
 
@@ -202,7 +202,7 @@ def test_white_balance_command(tmp_path):
     assert ok["a.png"]["ok"] and not ok["bad.png"]["ok"] and r["failed"] == 1
     np.testing.assert_allclose(ok["a.png"]["source_xy"], c.white_point("A"))
     balanced, _ = c.read_image(out / "a.png")
-    np.testing.assert_array_equal(balanced, c.white_balance(img, "A", "D65", cat="CAT16"))
+    np.testing.assert_array_equal(balanced, c.white_balance(img, "A", cat="CAT16"))
     assert (tmp_path / "a.png").read_bytes() == before  # input intact
     # Existing outputs and inputs are not overwritten without --force.
     r = run("white-balance", str(tmp_path / "a.png"), "-o", str(out / "a.png"), "--from", "A")

@@ -24,7 +24,8 @@ def test_exr_is_white_balanced_as_linear_light_by_default(tmp_path):
     out, _ = c.read_image(tmp_path / "out.exr")
     # Independent construction: XYZ of Rec.709 linear → CAT16 from A to D65's xy → back, in float64.
     cs = c.color_space("Rec.709")
-    m = cs.matrix_XYZ_to_RGB @ c.matrix_chromatic_adaptation(c.white_point("A"), c.white_point("D65"), "CAT16") @ cs.matrix_RGB_to_XYZ
+    # The default target is the working space's own white (Rec.709: 0.3127, 0.3290).
+    m = cs.matrix_XYZ_to_RGB @ c.matrix_chromatic_adaptation(c.white_point("A"), cs.white, "CAT16") @ cs.matrix_RGB_to_XYZ
     expected = img.astype(np.float64) @ m.T
     np.testing.assert_allclose(out, expected, rtol=1e-6, atol=1e-6)
     record = json.load(open(tmp_path / "r.json"))["files"][0]

@@ -41,7 +41,7 @@ from .colorimetry import (
     xy_to_XYZ,
     xyY_to_XYZ,
 )
-from .images import ESTIMATION_METHODS, estimate_illuminant, light_xy, read_image, white_balance, write_image
+from .images import ESTIMATION_METHODS, HIGHLIGHT_MODES, estimate_illuminant, light_xy, read_image, white_balance, write_image
 from .rgb import (
     COLOR_SPACES,
     GAMUT_METHODS,
@@ -88,6 +88,7 @@ __all__ = [
     "get_max_decoded_bytes",
     "set_max_decoded_bytes",
     "ESTIMATION_METHODS",
+    "HIGHLIGHT_MODES",
     "estimate_illuminant",
     "light_xy",
     "read_image",

@@ -102,11 +102,12 @@ class Pipeline:
         encode: str,
         gamut: str | None = None,
         luminance: Sequence[float] = ...,
+        highlights: str = "clip",
     ) -> Pipeline: ...
     def apply(self, rgb: NDArray[np.float32] | NDArray[np.float64]) -> NDArray[Any]: ...
     @property
     def matrix(self) -> list[list[float]]: ...
-    def apply_image(self, image: NDArray[Any], dither_seed: int | None = None) -> NDArray[Any]: ...
+    def apply_image(self, image: NDArray[Any], dither_seed: int | None = None, count: bool = False) -> Any: ...
 
 _SpaceArg = tuple[str, list[list[float]], list[float], str]
 
@@ -144,9 +145,7 @@ def write_image(
     path: str | os.PathLike[str],
     samples: NDArray[Any],
     half: bool,
-    icc_profile: bytes | None,
-    chromaticities: Sequence[Sequence[float]] | None,
-    adopted_neutral: Sequence[float] | None,
+    meta: dict[str, Any],
     overwrite: bool,
 ) -> None: ...
 def set_num_threads(n: int) -> None: ...

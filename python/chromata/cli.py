@@ -361,7 +361,9 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
             raise CliError(f"--patch needs X,Y,W,H (four integers, W and H > 0), got {args.patch!r}")
     if args.source is not None:
         images.light_xy(args.source)
-    target_xy = images.light_xy(args.target)
+    target_xy = None if args.target is None else images.light_xy(args.target)
+    if args.to_space is not None:
+        color_space(args.to_space)
     _check_report_path(args.json, args.force)
 
     inputs = [pathlib.Path(p) for p in args.inputs]
@@ -380,7 +382,7 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
 
     def one(path: pathlib.Path) -> dict[str, Any]:
         dest = out / path.name if to_dir else out
-        record: dict[str, Any] = {"input": str(path), "output": str(dest), "cat": args.cat, "target": args.target}
+        record: dict[str, Any] = {"input": str(path), "output": str(dest), "cat": args.cat, "target": args.target, "options": {"highlights": args.highlights, "space": args.space, "to_space": args.to_space, "encoded": args.encoded}}
         _WARNINGS.records = []
         try:
             if dest.resolve() == path.resolve() and not args.force:
@@ -394,6 +396,8 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
             detected = info["color_space"]
             space = args.space or detected or ("sRGB" if info["sample"] != "float" else "Rec.709")
             record.update(detected_space=detected, space=color_space(space).name, encoded=encoded)
+            if detected is None and args.space is None and (info["icc_profile"] is not None or info["chromaticities"] is not None):
+                warnings.warn(f"the file's colour space is not a built-in one; processed as {space} (give --space to say which)", ChromataWarning)
             if args.auto:
                 est = images.estimate_illuminant(image, args.auto, space, encoded)
                 src: Any = est["xy"]
@@ -401,25 +405,25 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
                 src = None
             else:
                 src = args.source
-            kwargs: dict[str, Any] = {"patch": patch} if patch is not None else {}
-            balanced = images.white_balance(image, src, target_xy, cat=args.cat, space=space, encoded=encoded, **kwargs)
-            if patch is not None:
-                x, y, w, h = patch
-                cs = color_space(space)
-                region = images._linear(image[y : y + h, x : x + w], cs, encoded).reshape(-1, 3)
-                src_xy = images._neutral_xy(region.mean(0), cs)
-            else:
-                src_xy = images.light_xy(src)
-            images.write_image(dest, balanced, overwrite=args.force)
+            balanced, details = images._white_balance(
+                image, src, target_xy, args.cat, space, 1.0, patch, None, encoded, True, args.highlights, args.to_space
+            )
+            if info["sample"] == "float" and details["clipped_pixels"] is None:
+                rgb = balanced[..., :3]
+                details["out_of_range_pixels"] = int(np.count_nonzero(((rgb < 0) | (rgb > 1)).any(-1)))
+            images.write_image(dest, balanced, overwrite=args.force, metadata=info, color_space=args.to_space)
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                cct = tm.xy_to_CCT(src_xy)
+                cct = tm.xy_to_CCT([details["source_xy"], details["target_xy"]])
             record.update(
                 ok=True,
-                source_xy=[float(v) for v in src_xy],
-                CCT=float(cct[0]),
-                Duv=float(cct[1]),
-                temperature_tint=[float(v) for v in tm.xy_to_temperature_tint(src_xy)],
+                **details,
+                CCT=float(cct[0, 0]),
+                Duv=float(cct[0, 1]),
+                target_CCT=float(cct[1, 0]),
+                target_Duv=float(cct[1, 1]),
+                temperature_tint=[float(v) for v in tm.xy_to_temperature_tint(details["source_xy"])],
+                input_metadata=[k for k in images.METADATA_KEYS if info.get(k) is not None],
             )
         except (KeyboardInterrupt, SystemExit):
             raise
@@ -440,7 +444,9 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
             if len(inputs) > 1 and not _OPTIONS["quiet"]:
                 status = "ok" if record["ok"] else f"FAILED: {record['error']}"
                 print(f"[{k}/{len(inputs)}] {record['input']}: {status}", file=sys.stderr)
-    report = {"files": results, "failed": sum(not r["ok"] for r in results)}
+    from . import __version__
+
+    report = {"chromata_version": __version__, "files": results, "failed": sum(not r["ok"] for r in results)}
     if args.json is not None:
         _write_report(args.json, report, args.force)
     return report
@@ -450,7 +456,16 @@ def _print_white_balance(r: dict[str, Any]) -> None:
     for rec in r["files"]:
         if rec["ok"]:
             t, tint = rec["temperature_tint"]
-            print(f"{rec['input']} → {rec['output']}  (source {rec['CCT']:.0f} K, Duv {rec['Duv']:+.4f}; DNG {t:.0f} K / {tint:+.1f})")
+            clipped = rec.get("clipped_pixels")
+            if clipped is None:
+                clipped = rec.get("out_of_range_pixels", 0)
+                range_note = f"{100 * clipped / rec['pixels']:.2g} % outside [0, 1], kept"
+            else:
+                range_note = f"{100 * clipped / rec['pixels']:.2g} % clipped"
+            print(
+                f"{rec['input']} → {rec['output']}  (source {rec['CCT']:.0f} K, Duv {rec['Duv']:+.4f}; DNG {t:.0f} K / {tint:+.1f}; "
+                f"{rec['space']}{', linear' if not rec['encoded'] else ''}; highlights {rec['highlights']}, {range_note})"
+            )
     if r["failed"]:
         for rec in r["files"]:
             if not rec["ok"]:
@@ -562,7 +577,13 @@ def build_parser() -> argparse.ArgumentParser:
     wb.add_argument("inputs", nargs="+", help="image files (PNG, TIFF, EXR, JPEG)")
     wb.add_argument("-o", "--output", required=True, help="output file, or folder for several inputs")
     wb.add_argument("--from", dest="source", help='source light: "A", "3200K", "3200K,-0.003", "5500K/+10", "x,y"')
-    wb.add_argument("--to", dest="target", default="D65", help="target light (default D65)")
+    wb.add_argument("--to", dest="target", help="target light (default: the working space's own white, e.g. sRGB's 0.3127,0.3290; \"D65\" is the CIE illuminant)")
+    wb.add_argument("--to-space", help="write the result in this RGB space (converted, and tagged with its ICC profile or EXR chromaticities)")
+    wb.add_argument(
+        "--highlights",
+        choices=["preserve", "clip", "compress"],
+        help="near-clip colours: preserve (default for 8/16-bit images: whites stay white), clip (the plain adaptation; default for float data), compress (gamut compression)",
+    )
     wb.add_argument("--cat", default="CAT16", help="chromatic adaptation transform (default CAT16)")
     wb.add_argument("--auto", help="estimate the source light: gray-world, white-patch, shades-of-gray, gray-edge")
     wb.add_argument("--patch", help="X,Y,W,H of a region that should be neutral")

@@ -46,7 +46,7 @@ def _wb_block(block: Any, kwargs: dict[str, Any]) -> Any:
     return wb(block, **kwargs)
 
 
-def white_balance(arr: Any, source: Any, target: Any = "D65", **kwargs: Any) -> Any:
+def white_balance(arr: Any, source: Any, target: Any = None, **kwargs: Any) -> Any:
     """`chromata.white_balance` over a dask array `(H, W, C)` with a fixed source light (a
     light spec or xy; estimation and patches need the whole image, use the in-memory function).
     Dithering is deterministic per block."""
@@ -67,8 +67,8 @@ def _wb_file(path: str, output_dir: str, options: dict[str, Any], threads: int |
         _core.set_num_threads(threads)
     dest = os.path.join(output_dir, os.path.basename(path))
     try:
-        image, _ = read_image(path)
-        write_image(dest, wb(image, **options))
+        image, info = read_image(path)
+        write_image(dest, wb(image, **options), metadata=info)
         return {"input": path, "output": dest, "ok": True}
     except (ValueError, OSError) as e:
         return {"input": path, "output": dest, "ok": False, "error": str(e)}
@@ -78,7 +78,7 @@ def white_balance_files(
     paths: Sequence[str | os.PathLike[str]],
     output_dir: str | os.PathLike[str],
     source: Any,
-    target: Any = "D65",
+    target: Any = None,
     *,
     threads: int | None = 1,
     npartitions: int | None = None,

@@ -27,17 +27,21 @@ from .colorimetry import ILLUMINANTS, XYZ_to_xy, _inside_spectral_locus, white_p
 from .rgb import COLOR_SPACES, ColorSpace, _pipeline, color_space
 from .temperature import CCT_to_xy, temperature_tint_to_xy, xy_to_CCT, xy_to_temperature_tint
 
-__all__ = ["read_image", "write_image", "white_balance", "estimate_illuminant", "light_xy", "ESTIMATION_METHODS"]
+__all__ = ["read_image", "write_image", "METADATA_KEYS", "HIGHLIGHT_MODES", "white_balance", "estimate_illuminant", "light_xy", "ESTIMATION_METHODS"]
 
 ESTIMATION_METHODS: tuple[str, ...] = ("gray-world", "white-patch", "shades-of-gray", "gray-edge")
 
 
 def read_image(path: str | os.PathLike[str]) -> tuple[NDArray[Any], dict[str, Any]]:
     """Reads an image: `(H, W, C)` samples (uint8, uint16, float16 or float32, as stored) and a
-    dict with "format", "bit_depth", "sample" ("uint" or "float"), "channels", "alpha",
-    "icc_profile" (bytes or None), "chromaticities" and "adopted_neutral" (EXR, else None), and
-    "color_space" (a built-in space when the file identifies one, else None). A missing file is
-    FileNotFoundError; a truncated, corrupt or unsupported one ValueError."""
+    dict with "format", "bit_depth", "sample" ("uint" or "float"), "channels", "alpha", the
+    file's metadata — "icc_profile" (bytes), "exif" (TIFF-structured bytes, PNG/JPEG), "xmp"
+    (bytes), "dpi" ((x, y) pixels per inch), "chromaticities" (EXR chromaticities or PNG cHRM: xy
+    of red, green, blue, white), "adopted_neutral" (EXR), "gamma" (PNG gAMA), "srgb_intent" (PNG
+    sRGB) — each None when absent, and "color_space" (the built-in space the file identifies by
+    its ICC profile, sRGB chunk or chromaticities, else None). Pass the dict as
+    `write_image(..., metadata=info)` to keep it. A missing file is FileNotFoundError; a
+    truncated, corrupt or unsupported one ValueError."""
     arr, kind, info = _core.read_image(os.fspath(path))
     if kind == "f16":
         arr = arr.view(np.float16)
@@ -49,16 +53,24 @@ def read_image(path: str | os.PathLike[str]) -> tuple[NDArray[Any], dict[str, An
     return arr, info
 
 
+METADATA_KEYS: tuple[str, ...] = ("icc_profile", "exif", "xmp", "dpi", "chromaticities", "adopted_neutral", "gamma", "srgb_intent")
+"""The keys of `read_image`'s info that `write_image(metadata=...)` writes back."""
+
+_COLOUR_IDENTITY = ("icc_profile", "chromaticities", "adopted_neutral", "gamma", "srgb_intent")
+
+
 def _identify(info: dict[str, Any]) -> str | None:
     name: str | None
+    if info.get("icc_profile") is None and info.get("srgb_intent") is not None:
+        return "sRGB"  # the PNG sRGB chunk
     chroma = info.get("chromaticities")
-    if chroma is not None:
+    if chroma is not None and info.get("icc_profile") is None:
         for name in COLOR_SPACES:
             cs = color_space(name)
             ref = np.vstack([cs.primaries, cs.white])
             if np.allclose(np.array(chroma), ref, atol=2e-4):
                 return name
-        warnings.warn("the EXR chromaticities match no built-in colour space; not guessing one", ChromataWarning, stacklevel=3)
+        warnings.warn("the file's chromaticities match no built-in colour space; not guessing one", ChromataWarning, stacklevel=3)
         return None
     icc = info.get("icc_profile")
     if icc is not None:
@@ -84,14 +96,18 @@ def write_image(
     *,
     overwrite: bool = False,
     icc_profile: bytes | None = None,
+    metadata: dict[str, Any] | None = None,
 ) -> None:
     """Writes `(H, W)` or `(H, W, C)` samples (C = 1–4; 2 and 4 carry alpha) by the file's
     extension. uint8/uint16 are written as they are; float32 as 32-bit float (TIFF, EXR) unless
     `bit_depth` asks otherwise: 16 → half float in EXR, uint16 in PNG/TIFF (values in [0, 1]
     scaled, rounded); 8 → uint8. `color_space` records the space's chromaticities and white in
     EXR, or embeds the space's standard ICC profile in PNG, TIFF and JPEG (sRGB, Display P3,
-    DCI-P3, Rec.2020, Rec.2100 PQ/HLG, Adobe RGB, ProPhoto RGB, ACES2065-1, ACEScg). Atomic; an
-    existing file is replaced only with `overwrite=True`."""
+    DCI-P3, Rec.2020, Rec.2100 PQ/HLG, Adobe RGB, ProPhoto RGB, ACES2065-1, ACEScg).
+    `metadata` (the info dict of `read_image`) writes the source file's ICC profile, EXIF, XMP,
+    resolution and colour chunks back (those the format holds); `color_space` then replaces its
+    colour identity (ICC profile, chromaticities, gamma, sRGB chunk) and keeps the rest.
+    Atomic; an existing file is replaced only with `overwrite=True`."""
     a = image_array(image)
     ext = os.path.splitext(os.fspath(path))[1].lower()
     if not overwrite and os.path.lexists(path):
@@ -114,17 +130,22 @@ def write_image(
             a = ((a.astype(np.uint32) * 255 + 32767) // 65535).astype(np.uint8)
         elif bit_depth == 16 and a.dtype == np.uint8:
             a = a.astype(np.uint16) * 257
-    chroma = neutral = None
+    meta: dict[str, Any] = {k: None for k in METADATA_KEYS}
+    if metadata is not None:
+        meta.update({k: metadata.get(k) for k in METADATA_KEYS})
     if color_space is not None:
         cs = _space(color_space)
+        meta.update({k: None for k in _COLOUR_IDENTITY})
         if ext == ".exr":
-            chroma = [list(map(float, p)) for p in cs.primaries] + [list(map(float, cs.white))]
-            neutral = list(map(float, cs.white))
+            meta["chromaticities"] = [list(map(float, p)) for p in cs.primaries] + [list(map(float, cs.white))]
+            meta["adopted_neutral"] = list(map(float, cs.white))
         elif icc_profile is None:
             icc_profile = _core.icc_profile_for(cs.name)
             if icc_profile is None:
                 warnings.warn(f"no standard ICC profile for {cs.name}; the file is written untagged", ChromataWarning, stacklevel=2)
-    _core.write_image(os.fspath(path), np.ascontiguousarray(a), half, icc_profile, chroma, neutral, overwrite)
+    if icc_profile is not None:
+        meta["icc_profile"] = icc_profile
+    _core.write_image(os.fspath(path), np.ascontiguousarray(a), half, meta, overwrite)
 
 
 def _space(cs: str | ColorSpace) -> ColorSpace:
@@ -228,10 +249,18 @@ def _neutral_xy(rgb_linear: NDArray[np.float64], cs: ColorSpace) -> NDArray[np.f
     return XYZ_to_xy(cs.matrix_RGB_to_XYZ @ rgb_linear)
 
 
+HIGHLIGHT_MODES: tuple[str, ...] = ("preserve", "clip", "compress")
+"""How `white_balance` treats colours at the top of the range: "preserve" (the default for
+encoded 8/16-bit images: near-clip highlights blend back to the input so that whites stay white;
+formula in the guide), "clip" (the plain adaptation, clipped per channel on quantisation; the
+default for float data, which is not clipped at all), "compress" (ACES reference gamut
+compression of the adapted colours)."""
+
+
 def white_balance(
     image: ArrayLike,
     source: Any = None,
-    target: Any = "D65",
+    target: Any = None,
     cat: str = "CAT16",
     space: str | ColorSpace = "sRGB",
     degree: float = 1.0,
@@ -240,6 +269,8 @@ def white_balance(
     neutral: ArrayLike | None = None,
     encoded: bool = True,
     dither: bool = True,
+    highlights: str | None = None,
+    to_space: str | ColorSpace | None = None,
 ) -> NDArray[Any]:
     """Adapts an image shot under `source` to `target` light.
 
@@ -247,15 +278,42 @@ def white_balance(
     copied untouched), in `space`, encoded with its transfer function unless `encoded=False`.
     `source`: a light (see `light_xy`: "A", "3200K", "3200K,-0.003", "5500K/+10", "x,y", xy,
     XYZ), or give `neutral=` (an RGB of the image, encoded like it, that should be neutral) or
-    `patch=(x, y, w, h)` (a region that should be neutral). The work is linear: decode → one
-    fused matrix (RGB → XYZ, `cat` from source to target white with `degree`, XYZ → RGB) → encode.
-    Integer images are processed in float32 and quantised back with ±½ LSB dither (error ≤ 1 LSB)
-    unless `dither=False`. Returns an array of the input's dtype and shape.
+    `patch=(x, y, w, h)` (a region that should be neutral). `target`: a light; by default the
+    working space's own white (sRGB's is 0.3127, 0.3290), so that a neutral comes out exactly
+    neutral ("D65" names the CIE illuminant, 0.31272, 0.32903). The work is linear: decode →
+    one fused matrix (RGB → XYZ, `cat` from source to target white with `degree`, XYZ → RGB of
+    `to_space`, default `space`) → encode. `highlights`: see `HIGHLIGHT_MODES` (default "preserve"
+    for encoded 8/16-bit images, "clip" otherwise). Integer images are processed in float32 and
+    quantised back with ±½ LSB dither (error ≤ 1 LSB) unless `dither=False`. Returns an array of
+    the input's dtype and shape.
     """
+    return _white_balance(image, source, target, cat, space, degree, patch, neutral, encoded, dither, highlights, to_space)[0]
+
+
+def _white_balance(
+    image: ArrayLike,
+    source: Any,
+    target: Any,
+    cat: str,
+    space: str | ColorSpace,
+    degree: float,
+    patch: Sequence[int] | None,
+    neutral: ArrayLike | None,
+    encoded: bool,
+    dither: bool,
+    highlights: str | None,
+    to_space: str | ColorSpace | None,
+) -> tuple[NDArray[Any], dict[str, Any]]:
+    """`white_balance` and what decided its result (the CLI's report)."""
     a = image_array(image)
     if a.ndim != 3 or a.shape[-1] < 3:
         raise ValueError(f"an image must have shape (H, W, C) with C ≥ 3, got {a.shape}")
     cs = _space(space)
+    out_cs = cs if to_space is None else _space(to_space)
+    integer = a.dtype in (np.uint8, np.uint16)
+    mode = highlights if highlights is not None else ("preserve" if integer and encoded else "clip")
+    if mode not in HIGHLIGHT_MODES:
+        raise ValueError(f"unknown highlight mode {mode!r}; known: {', '.join(HIGHLIGHT_MODES)}")
     if patch is not None:
         x, y, w, h = (int(v) for v in patch)
         if w <= 0 or h <= 0 or x < 0 or y < 0 or x + w > a.shape[1] or y + h > a.shape[0]:
@@ -270,20 +328,40 @@ def white_balance(
         src_xy = light_xy(source)
     else:
         raise ValueError("give the source light (source=...), a neutral RGB (neutral=...) or a neutral patch (patch=...)")
-    dst_xy = light_xy(target)
-    m = cs.matrix_XYZ_to_RGB @ matrix_chromatic_adaptation(src_xy, dst_xy, cat, degree) @ cs.matrix_RGB_to_XYZ
-    tf = cs.transfer if encoded else "linear"
-    pipe = _pipeline(tf, tuple(map(tuple, m.tolist())), tf, None, None)
-    if a.dtype in (np.uint8, np.uint16):
-        return np.asarray(pipe.apply_image(a, 0x5EED if dither else None))
-    if a.dtype == np.float32:
-        return np.asarray(pipe.apply_image(a))
-    if a.dtype == np.float16:
-        return np.asarray(pipe.apply_image(a.astype(np.float32))).astype(np.float16)
-    f = as_float64(a, "image")
-    out = f.copy()
-    out[..., :3] = pipe.apply(np.ascontiguousarray(f[..., :3]))
-    return out
+    dst_xy = np.asarray(cs.white, dtype=np.float64) if target is None else light_xy(target)
+    m = out_cs.matrix_XYZ_to_RGB @ matrix_chromatic_adaptation(src_xy, dst_xy, cat, degree) @ cs.matrix_RGB_to_XYZ
+    dec = cs.transfer if encoded else "linear"
+    enc = out_cs.transfer if encoded else "linear"
+    gamut = "compress" if mode == "compress" else None
+    blend = "preserve" if mode == "preserve" else "clip"
+    pipe = _pipeline(dec, tuple(map(tuple, m.tolist())), enc, gamut, tuple(out_cs.matrix_RGB_to_XYZ[1]), blend)
+    clipped: int | None = None
+    if integer:
+        out, clipped = pipe.apply_image(a, 0x5EED if dither else None, count=True)
+        out = np.asarray(out)
+    elif a.dtype == np.float32:
+        out = np.asarray(pipe.apply_image(a))
+    elif a.dtype == np.float16:
+        out = np.asarray(pipe.apply_image(a.astype(np.float32))).astype(np.float16)
+    else:
+        f = as_float64(a, "image")
+        out = f.copy()
+        out[..., :3] = pipe.apply(np.ascontiguousarray(f[..., :3]))
+    details = {
+        "space": cs.name,
+        "output_space": out_cs.name,
+        "encoded": bool(encoded),
+        "source_xy": [float(v) for v in src_xy],
+        "target_xy": [float(v) for v in dst_xy],
+        "cat": cat,
+        "degree": float(degree),
+        "matrix": m.tolist(),
+        "highlights": mode,
+        "dither": bool(dither) if integer else None,
+        "clipped_pixels": clipped,
+        "pixels": int(a.shape[0] * a.shape[1]),
+    }
+    return out, details
 
 
 def estimate_illuminant(

@@ -207,9 +207,14 @@ def _as_float(a: ArrayLike) -> NDArray[Any]:
 
 @functools.lru_cache(maxsize=256)
 def _pipeline(
-    decode: str, matrix: tuple[tuple[float, ...], ...], encode: str, gamut: str | None, luminance: tuple[float, ...] | None
+    decode: str,
+    matrix: tuple[tuple[float, ...], ...],
+    encode: str,
+    gamut: str | None,
+    luminance: tuple[float, ...] | None,
+    highlights: str = "clip",
 ) -> Any:
-    return _core.Pipeline(decode, [list(r) for r in matrix], encode, gamut, list(luminance or (0.2126, 0.7152, 0.0722)))
+    return _core.Pipeline(decode, [list(r) for r in matrix], encode, gamut, list(luminance or (0.2126, 0.7152, 0.0722)), highlights)
 
 
 def _cat_key(cat: Any) -> Any:

@@ -558,13 +558,14 @@ struct PyPipeline {
 #[pymethods]
 impl PyPipeline {
     #[new]
-    #[pyo3(signature = (decode, matrix, encode, gamut=None, luminance=[0.2126, 0.7152, 0.0722]))]
+    #[pyo3(signature = (decode, matrix, encode, gamut=None, luminance=[0.2126, 0.7152, 0.0722], highlights="clip"))]
     fn new(
         decode: &str,
         matrix: [[f64; 3]; 3],
         encode: &str,
         gamut: Option<&str>,
         luminance: [f64; 3],
+        highlights: &str,
     ) -> PyResult<Self> {
         let decode = Transfer::from_name(decode).map_err(to_py_err)?;
         let encode = Transfer::from_name(encode).map_err(to_py_err)?;
@@ -575,7 +576,17 @@ impl PyPipeline {
         if !matrix.iter().flatten().all(|v| v.is_finite()) {
             return Err(pyo3::exceptions::PyValueError::new_err("the transform matrix must be finite"));
         }
-        Ok(PyPipeline { inner: Pipeline::new(decode, Mat3(matrix), gamut, encode) })
+        let inner = Pipeline::new(decode, Mat3(matrix), gamut, encode);
+        let inner = match highlights {
+            "clip" => inner,
+            "preserve" => inner.preserving_highlights(),
+            other => {
+                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "unknown highlight mode {other:?}; known: clip, preserve"
+                )))
+            }
+        };
+        Ok(PyPipeline { inner })
     }
 
     /// Applies the transform to `(..., 3)` float32 (→ float32) or float64 (→ float64) data.
@@ -610,13 +621,16 @@ impl PyPipeline {
     }
 
     /// An image `(H, W, C)`, C ≥ 3 (extra channels such as alpha are copied): uint8 / uint16 in
-    /// one fused integer pass (dithered when `dither_seed` is given), float32 as float32.
-    #[pyo3(signature = (image, dither_seed=None))]
+    /// one fused integer pass (dithered when `dither_seed` is given), float32 as float32. With
+    /// `count=True`, returns `(image, clipped)`: how many pixels of an integer image had a channel
+    /// outside [0, 1] before quantisation (None for float32, which is not clipped).
+    #[pyo3(signature = (image, dither_seed=None, count=false))]
     fn apply_image<'py>(
         &self,
         py: Python<'py>,
         image: ImageArray<'py>,
         dither_seed: Option<u64>,
+        count: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         fn channels(shape: &[usize]) -> PyResult<usize> {
             match shape.last() {
@@ -631,21 +645,30 @@ impl PyPipeline {
                 let a = input(&$a, None, "image")?;
                 let c = channels(a.shape())?;
                 let out = unsafe { PyArrayDyn::<$t>::new(py, a.shape(), false) };
-                {
+                let clipped = {
                     let dst = unsafe { out.as_slice_mut() }
                         .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
                     let f = $body;
-                    detach(py, || f(a.data(), dst, c));
+                    detach(py, || f(a.data(), dst, c))
+                };
+                if count {
+                    Ok((out, clipped).into_pyobject(py)?.into_any())
+                } else {
+                    Ok(out.into_any())
                 }
-                Ok(out.into_any())
             }};
         }
         match image {
-            ImageArray::U8(a) => run!(a, u8, |s: &[u8], d: &mut [u8], c| self.inner.apply_int(s, d, c, dither_seed)),
-            ImageArray::U16(a) => {
-                run!(a, u16, |s: &[u16], d: &mut [u16], c| self.inner.apply_int(s, d, c, dither_seed))
+            ImageArray::U8(a) => {
+                run!(a, u8, |s: &[u8], d: &mut [u8], c| Some(self.inner.apply_int(s, d, c, dither_seed)))
             }
-            ImageArray::F32(a) => run!(a, f32, |s: &[f32], d: &mut [f32], c| self.inner.apply_f32_channels(s, d, c)),
+            ImageArray::U16(a) => {
+                run!(a, u16, |s: &[u16], d: &mut [u16], c| Some(self.inner.apply_int(s, d, c, dither_seed)))
+            }
+            ImageArray::F32(a) => run!(a, f32, |s: &[f32], d: &mut [f32], c| {
+                self.inner.apply_f32_channels(s, d, c);
+                None::<usize>
+            }),
         }
     }
 }
@@ -678,6 +701,11 @@ fn read_image<'py>(
     info.set_item("icc_profile", img.meta.icc_profile.map(|b| pyo3::types::PyBytes::new(py, &b).unbind()))?;
     info.set_item("chromaticities", img.meta.chromaticities)?;
     info.set_item("adopted_neutral", img.meta.adopted_neutral)?;
+    info.set_item("exif", img.meta.exif.map(|b| pyo3::types::PyBytes::new(py, &b).unbind()))?;
+    info.set_item("xmp", img.meta.xmp.map(|b| pyo3::types::PyBytes::new(py, &b).unbind()))?;
+    info.set_item("dpi", img.meta.dpi)?;
+    info.set_item("gamma", img.meta.gamma)?;
+    info.set_item("srgb_intent", img.meta.srgb_intent)?;
     Ok((arr, kind, info))
 }
 
@@ -688,22 +716,34 @@ enum AnyImage<'py> {
     F32(PyReadonlyArrayDyn<'py, f32>),
 }
 
+/// What a file records besides its samples, from Python (the keys of `read_image`'s info).
+#[derive(FromPyObject, Default)]
+#[pyo3(from_item_all)]
+struct PyMetadata {
+    icc_profile: Option<Vec<u8>>,
+    chromaticities: Option<[[f64; 2]; 4]>,
+    adopted_neutral: Option<[f64; 2]>,
+    exif: Option<Vec<u8>>,
+    xmp: Option<Vec<u8>>,
+    dpi: Option<[f64; 2]>,
+    gamma: Option<f64>,
+    srgb_intent: Option<u8>,
+}
+
 /// Writes `(H, W, C)` samples; `half=True` stores uint16 bit patterns as half floats (EXR).
 #[pyfunction]
-#[pyo3(signature = (path, samples, half, icc_profile, chromaticities, adopted_neutral, overwrite))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (path, samples, half, meta, overwrite))]
 fn write_image(
     py: Python<'_>,
     path: std::path::PathBuf,
     samples: AnyImage<'_>,
     half: bool,
-    icc_profile: Option<Vec<u8>>,
-    chromaticities: Option<[[f64; 2]; 4]>,
-    adopted_neutral: Option<[f64; 2]>,
+    meta: PyMetadata,
     overwrite: bool,
 ) -> PyResult<()> {
     use chromata::image::{Metadata, Samples};
-    let meta = Metadata { icc_profile, chromaticities, adopted_neutral };
+    let PyMetadata { icc_profile, chromaticities, adopted_neutral, exif, xmp, dpi, gamma, srgb_intent } = meta;
+    let meta = Metadata { icc_profile, chromaticities, adopted_neutral, exif, xmp, dpi, gamma, srgb_intent };
     let dims = |shape: &[usize]| -> PyResult<(usize, usize, usize)> {
         match shape {
             [h, w] => Ok((*h, *w, 1)),

@@ -173,6 +173,8 @@ pub struct Pipeline {
     pub encode: Transfer,
     /// The matrix is the identity: skipped, so that one channel's NaN or ∞ stays its own.
     identity: bool,
+    /// Highlight preservation, when asked for (`preserving_highlights`).
+    highlights: Option<HighlightBlend>,
     fast: OnceLock<(Option<FloatLut>, [[f32; 3]; 3], Option<FloatLut>)>,
     /// Decoded value of every 8- and 16-bit code, built on first use.
     decode_u8: OnceLock<Vec<f32>>,
@@ -181,7 +183,63 @@ pub struct Pipeline {
 
 impl Clone for Pipeline {
     fn clone(&self) -> Self {
-        Pipeline::new(self.decode, self.matrix, self.gamut, self.encode)
+        let p = Pipeline::new(self.decode, self.matrix, self.gamut, self.encode);
+        Pipeline { highlights: self.highlights, ..p }
+    }
+}
+
+/// Highlight preservation for display-referred images, whose clipped whites and near-clip
+/// highlights carry no colour the adaptation could correct (a white background under a warm
+/// light is recorded white, and adapting it turns it cyan). Above a knee in the brightest linear
+/// input channel `m`, the result is blended from the adapted colour `o = M·rgb` back to the
+/// input `rgb`:
+///
+/// `out = o + w·(rgb − o)`, with `w = 0` for `m ≤ k`, `w = 1` for `m ≥ 1`, and in between
+/// `w = max(s(t), min(1, 4t)·c)`, `t = (m − k)/(1 − k)`, `s(t) = t²(3 − 2t)`,
+/// `c = max over channels with o > 1 of (o − 1)/(o − rgb)` (the least blend that brings `o` back
+/// into range), and the knee `k = 0.8` (linear; sRGB code 231 of 255).
+///
+/// So: below the knee the result is the plain adaptation (colour-science's, clipping included);
+/// a white (or any input with a clipped channel) stays as it is; the blend is continuous; it
+/// never creates a clipped pixel (a mix of two in-range colours is in range), and above the ramp
+/// it removes the clipping the plain adaptation would cause.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HighlightBlend {
+    /// The knee k, in linear light.
+    pub knee: f32,
+}
+
+impl HighlightBlend {
+    /// The knee of `HighlightBlend`: 0.8 in linear light.
+    pub const KNEE: f32 = 0.8;
+
+    /// The weight w of the input colour, for brightest input channel `m`, input `rgb` and
+    /// adapted colour `o`.
+    #[inline]
+    pub fn weight(&self, m: f32, rgb: [f32; 3], o: [f32; 3]) -> f32 {
+        if m >= 1.0 {
+            return 1.0;
+        }
+        let t = ((m - self.knee) / (1.0 - self.knee)).clamp(0.0, 1.0);
+        let smooth = t * t * (3.0 - 2.0 * t);
+        let mut least = 0.0f32;
+        for k in 0..3 {
+            if o[k] > 1.0 {
+                least = least.max((o[k] - 1.0) / (o[k] - rgb[k]));
+            }
+        }
+        smooth.max((4.0 * t).min(1.0) * least).clamp(0.0, 1.0)
+    }
+
+    /// Blends the adapted colour `o` towards the input `rgb` (linear light).
+    #[inline]
+    pub fn apply(&self, rgb: [f32; 3], o: [f32; 3]) -> [f32; 3] {
+        let m = rgb[0].max(rgb[1]).max(rgb[2]);
+        if !(m > self.knee) {
+            return o;
+        }
+        let w = self.weight(m, rgb, o);
+        [o[0] + w * (rgb[0] - o[0]), o[1] + w * (rgb[1] - o[1]), o[2] + w * (rgb[2] - o[2])]
     }
 }
 
@@ -195,17 +253,36 @@ impl Pipeline {
             gamut,
             encode,
             identity: matrix.0 == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            highlights: None,
             fast: OnceLock::new(),
             decode_u8: OnceLock::new(),
             decode_u16: OnceLock::new(),
         }
     }
 
-    /// One pixel, exactly (float64).
+    /// The same transform with highlight preservation (see `HighlightBlend`) after the matrix.
+    pub fn preserving_highlights(mut self) -> Self {
+        self.highlights = Some(HighlightBlend { knee: HighlightBlend::KNEE });
+        self
+    }
+
+    /// The highlight blend, when preservation is on.
+    pub fn highlights(&self) -> Option<HighlightBlend> {
+        self.highlights
+    }
+
+    /// One pixel, exactly (float64; the highlight blend in float32).
     #[inline]
     pub fn apply_pixel(&self, rgb: [f64; 3]) -> [f64; 3] {
         let lin = rgb.map(|v| self.decode.decode(v));
-        let mixed = if self.identity { lin } else { self.matrix.mul_vec(lin) };
+        let mut mixed = if self.identity { lin } else { self.matrix.mul_vec(lin) };
+        if let Some(h) = self.highlights {
+            let m = lin[0].max(lin[1]).max(lin[2]);
+            if m > h.knee as f64 {
+                let w = h.weight(m as f32, lin.map(|v| v as f32), mixed.map(|v| v as f32)) as f64;
+                mixed = [0, 1, 2].map(|k| mixed[k] + w * (lin[k] - mixed[k]));
+            }
+        }
         let out = self.gamut.apply(mixed);
         out.map(|v| self.encode.encode(v))
     }
@@ -246,7 +323,7 @@ impl Pipeline {
     /// cache: decode the block, matrix, gamut, encode).
     pub fn apply_f32(&self, src: &[f32], dst: &mut [f32]) {
         let (dec, m, enc) = self.fast();
-        let (gamut, identity) = (self.gamut, self.identity);
+        let (gamut, identity, highlights) = (self.gamut, self.identity, self.highlights);
         let run = |s: &[f32], d: &mut [f32]| {
             let mut buf = [0.0f32; 3 * BLOCK];
             for (sb, db) in s.chunks(3 * BLOCK).zip(d.chunks_mut(3 * BLOCK)) {
@@ -262,6 +339,9 @@ impl Pipeline {
                         p[0] = m[0][0] * r + m[0][1] * g + m[0][2] * b;
                         p[1] = m[1][0] * r + m[1][1] * g + m[1][2] * b;
                         p[2] = m[2][0] * r + m[2][1] * g + m[2][2] * b;
+                        if let Some(h) = highlights {
+                            p.copy_from_slice(&h.apply([r, g, b], [p[0], p[1], p[2]]));
+                        }
                     }
                     if gamut != Gamut::Keep {
                         let o = gamut.apply([p[0] as f64, p[1] as f64, p[2] as f64]);
@@ -336,14 +416,23 @@ impl Pipeline {
     /// 8/16-bit images `(n, channels)` in one fused pass: decode by a table over every code,
     /// the matrix in float32, encode, quantise with rectangular dither (±½ LSB, so the error
     /// stays within 1 LSB) or plain rounding. Channels beyond the first three (alpha) are
-    /// copied untouched.
-    pub fn apply_int<T: IntSample>(&self, src: &[T], dst: &mut [T], channels: usize, dither_seed: Option<u64>) {
+    /// copied untouched. Returns how many pixels had a channel outside [0, 1] (or NaN) before
+    /// quantisation, i.e. were clipped.
+    pub fn apply_int<T: IntSample>(
+        &self,
+        src: &[T],
+        dst: &mut [T],
+        channels: usize,
+        dither_seed: Option<u64>,
+    ) -> usize {
         let (_, m, enc) = self.fast();
+        let highlights = self.highlights;
         let max = T::MAX as f32;
         let decode = T::decode_table(self)
             .get_or_init(|| (0..=T::MAX).map(|c| self.decode.decode(c as f64 / T::MAX as f64) as f32).collect());
         let gamut = self.gamut;
-        let run = |offset: usize, s: &[T], d: &mut [T]| {
+        let run = |offset: usize, s: &[T], d: &mut [T]| -> usize {
+            let mut clipped = 0;
             for (p, (a, b)) in s.chunks_exact(channels).zip(d.chunks_exact_mut(channels)).enumerate() {
                 let (r, g, bl) =
                     (decode[a[0].to_u32() as usize], decode[a[1].to_u32() as usize], decode[a[2].to_u32() as usize]);
@@ -352,9 +441,13 @@ impl Pipeline {
                     m[1][0] * r + m[1][1] * g + m[1][2] * bl,
                     m[2][0] * r + m[2][1] * g + m[2][2] * bl,
                 ];
+                if let Some(h) = highlights {
+                    o = h.apply([r, g, bl], o);
+                }
                 if gamut != Gamut::Keep {
                     o = gamut.apply(o.map(|v| v as f64)).map(|v| v as f32);
                 }
+                clipped += usize::from(!o.iter().all(|v| (0.0..=1.0).contains(v)));
                 if let Some(l) = enc {
                     o = o.map(|v| l.eval(v));
                 }
@@ -366,17 +459,19 @@ impl Pipeline {
                 }
                 b[3..].copy_from_slice(&a[3..]);
             }
+            clipped
         };
         let per = PIXELS_PER_TASK * channels;
         if src.len() < per {
-            run(0, src, dst);
+            run(0, src, dst)
         } else {
             crate::parallel::install(|| {
                 src.par_chunks(per)
                     .zip(dst.par_chunks_mut(per))
                     .enumerate()
-                    .for_each(|(k, (s, d))| run(k * PIXELS_PER_TASK, s, d))
-            });
+                    .map(|(k, (s, d))| run(k * PIXELS_PER_TASK, s, d))
+                    .sum()
+            })
         }
     }
 
@@ -401,6 +496,44 @@ const BLOCK: usize = 1024;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn preserved_highlights_keep_white_and_create_no_clipping() {
+        // sRGB linear, CAT16 from 3200 K Planckian to D65: the blue channel is amplified ~1.7×.
+        let cs = crate::rgb::color_space("sRGB").unwrap();
+        let source = crate::chromaticity::xy_to_xyz([0.4234, 0.3990]);
+        let cat = crate::adaptation::Cat::from_name("CAT16").unwrap();
+        let cat = crate::adaptation::matrix_chromatic_adaptation(source, cs.white_xyz(), cat, (1.0, 1.0)).unwrap();
+        let m = cs.xyz_to_rgb * cat * cs.rgb_to_xyz;
+        let p = Pipeline::new(Transfer::Srgb, m, Gamut::Keep, Transfer::Srgb).preserving_highlights();
+        let h = p.highlights().unwrap();
+        // White stays white, exactly.
+        let mut out = [0u16; 3];
+        p.apply_int(&[65535u16, 65535, 65535], &mut out, 3, None);
+        assert_eq!(out, [65535; 3]);
+        // Below the knee: the plain adaptation.
+        let plain = Pipeline::new(Transfer::Srgb, m, Gamut::Keep, Transfer::Srgb);
+        let dark = [0.3, 0.25, 0.9];
+        assert_eq!(p.apply_pixel(dark), plain.apply_pixel(dark));
+        // On a grid of in-range inputs: no new clipping where the plain result is in range, and
+        // none at all past the ramp (t ≥ ¼).
+        let n = 40;
+        let mut worst = 0.0f64;
+        for i in 0..=n {
+            for j in 0..=n {
+                for k in 0..=n {
+                    let lin = [i, j, k].map(|v| v as f32 / n as f32);
+                    let o = [0, 1, 2].map(|r| (0..3).map(|c| m.0[r][c] as f32 * lin[c]).sum::<f32>());
+                    let mx = lin[0].max(lin[1]).max(lin[2]);
+                    let plain_in_range = o.iter().all(|&v| v <= 1.0);
+                    if plain_in_range || mx >= h.knee + 0.25 * (1.0 - h.knee) {
+                        worst = worst.max(h.apply(lin, o).iter().fold(0.0f32, |a, &v| a.max(v)) as f64);
+                    }
+                }
+            }
+        }
+        assert!(worst <= 1.0 + 1e-6, "{worst}");
+    }
 
     #[test]
     fn float_lut_matches_exact_transfer() {

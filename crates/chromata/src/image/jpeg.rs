@@ -1,6 +1,8 @@
 //! JPEG (ITU-T T.81) through `zune-jpeg` in strict mode: a truncated or corrupt file is an
 //! error (the lenient mode would fill the missing part with grey). Grey files decode to one
-//! channel, all others to RGB; the APP2 ICC profile is kept.
+//! channel, all others to RGB; the APP2 ICC profile, the APP1 EXIF and XMP segments and the JFIF
+//! density are kept. Written by the `image` crate's encoder (quality 95), with the metadata
+//! segments spliced in after its JFIF header.
 
 use super::limits::{check_claim, zeroed, Expansion};
 use super::{Format, Image, Metadata, Pixels};
@@ -24,8 +26,79 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
     let (w, h) = (info.width as u128, info.height as u128);
     let decoded = w * h * channels as u128;
     check_claim(path, &format!("{w}×{h} pixels"), decoded, decoded, len, Expansion::Jpeg)?;
-    let meta = Metadata { icc_profile: decoder.icc_profile(), ..Default::default() };
+    // JFIF density: unit 1 is dots per inch, 2 dots per centimetre, 0 only an aspect ratio.
+    let per_inch = match info.pixel_density {
+        1 => Some(1.0),
+        2 => Some(2.54),
+        _ => None,
+    };
+    let dpi = per_inch
+        .filter(|_| info.x_density > 0 && info.y_density > 0)
+        .map(|k| [info.x_density as f64 * k, info.y_density as f64 * k]);
+    let meta = Metadata {
+        icc_profile: decoder.icc_profile(),
+        exif: decoder.exif().cloned(),
+        xmp: decoder.xmp().cloned(),
+        dpi,
+        ..Default::default()
+    };
     let mut buf: Vec<u8> = zeroed(path, decoded as usize)?;
     decoder.decode_into(&mut buf).map_err(bad)?;
     Ok(Image { width: w as usize, height: h as usize, channels, pixels: Pixels::U8(buf), format: Format::Jpeg, meta })
+}
+
+/// The APP1 signature of an XMP packet (XMP Specification Part 3, 1.1.3).
+const XMP_SIGNATURE: &[u8] = b"http://ns.adobe.com/xap/1.0/\0";
+/// Longest body of one marker segment: the 16-bit length counts itself.
+const MAX_SEGMENT: usize = 65533;
+
+pub(super) fn encode<W: std::io::Write>(image: &super::View<'_>, mut out: W, path: &Path) -> Result<()> {
+    use image::ImageEncoder;
+    let super::Samples::U8(bytes) = image.samples else {
+        return Err(crate::invalid!("JPEG holds 8-bit samples only; pass bit_depth=8"));
+    };
+    let color = if image.channels == 1 { image::ExtendedColorType::L8 } else { image::ExtendedColorType::Rgb8 };
+    let mut encoded = Vec::new();
+    let mut enc = image::codecs::jpeg::JpegEncoder::new_with_quality(&mut encoded, 95);
+    if let Some(icc) = &image.meta.icc_profile {
+        let _ = enc.set_icc_profile(icc.clone());
+    }
+    enc.write_image(bytes, image.width as u32, image.height as u32, color)
+        .map_err(|e| Error::file(path, format!("cannot encode JPEG ({e})")))?;
+    let meta = image.meta;
+    // After SOI and the JFIF APP0 segment (which must come first).
+    let mut at = 2;
+    if encoded.len() > 18 && encoded[2..4] == [0xFF, 0xE0] && &encoded[6..11] == b"JFIF\0" {
+        if let Some([x, y]) = meta.dpi {
+            let d = |v: f64| (v.round().clamp(1.0, 65535.0) as u16).to_be_bytes();
+            encoded[13] = 1; // dots per inch
+            encoded[14..16].copy_from_slice(&d(x));
+            encoded[16..18].copy_from_slice(&d(y));
+        }
+        at = 4 + u16::from_be_bytes([encoded[4], encoded[5]]) as usize;
+    }
+    let mut segments = Vec::new();
+    let mut app1 = |signature: &[u8], body: &[u8], what: &str| -> Result<()> {
+        if signature.len() + body.len() > MAX_SEGMENT {
+            return Err(Error::file(
+                path,
+                format!("the {what} block ({} bytes) does not fit one JPEG segment", body.len()),
+            ));
+        }
+        segments.extend_from_slice(&[0xFF, 0xE1]);
+        segments.extend_from_slice(&((signature.len() + body.len() + 2) as u16).to_be_bytes());
+        segments.extend_from_slice(signature);
+        segments.extend_from_slice(body);
+        Ok(())
+    };
+    if let Some(exif) = &meta.exif {
+        app1(b"Exif\0\0", exif, "EXIF")?;
+    }
+    if let Some(xmp) = &meta.xmp {
+        app1(XMP_SIGNATURE, xmp, "XMP")?;
+    }
+    let io = |e| crate::atomic::encode_error(path, "JPEG", e);
+    out.write_all(&encoded[..at]).map_err(io)?;
+    out.write_all(&segments).map_err(io)?;
+    out.write_all(&encoded[at..]).map_err(io)
 }

@@ -110,15 +110,28 @@ impl Pixels {
     }
 }
 
-/// What a file says about its pixels besides the samples: kept on reading, written back.
+/// What a file says about its pixels besides the samples: kept on reading, written back, so
+/// that a processed photograph keeps its colour identity and its camera data.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Metadata {
     /// An embedded ICC profile (PNG iCCP, TIFF tag 34675, JPEG APP2).
     pub icc_profile: Option<Vec<u8>>,
-    /// OpenEXR chromaticities: red, green, blue, white xy.
+    /// Primaries and white, xy of red, green, blue, white: OpenEXR `chromaticities` or PNG cHRM.
     pub chromaticities: Option<[[f64; 2]; 4]>,
     /// OpenEXR adoptedNeutral xy.
     pub adopted_neutral: Option<[f64; 2]>,
+    /// EXIF as a TIFF-structured block (byte-order mark, IFD0, ...): PNG eXIf, the JPEG APP1
+    /// "Exif" segment after its 6-byte header.
+    pub exif: Option<Vec<u8>>,
+    /// An XMP packet (UTF-8 XML): PNG iTXt "XML:com.adobe.xmp", JPEG APP1, TIFF tag 700.
+    pub xmp: Option<Vec<u8>>,
+    /// Resolution in pixels per inch, x and y (PNG pHYs in metres, JFIF density, TIFF
+    /// X/YResolution in inches or centimetres).
+    pub dpi: Option<[f64; 2]>,
+    /// PNG gAMA: the file gamma (0.45455 for a 2.2 encoding).
+    pub gamma: Option<f64>,
+    /// PNG sRGB: the rendering intent (0 perceptual … 3 absolute colorimetric).
+    pub srgb_intent: Option<u8>,
 }
 
 /// An image and what its file said.
@@ -203,11 +216,6 @@ impl Pod for u8 {}
 impl Pod for u16 {}
 impl Pod for f32 {}
 
-pub(crate) fn as_bytes<T: Pod>(v: &[T]) -> &[u8] {
-    // SAFETY: u8/u16/f32 have no padding or invalid bit patterns; the length covers the slice.
-    unsafe { std::slice::from_raw_parts(v.as_ptr() as *const u8, std::mem::size_of_val(v)) }
-}
-
 pub(crate) fn as_bytes_mut<T: Pod>(v: &mut [T]) -> &mut [u8] {
     // SAFETY: as above, and every byte pattern is a valid u8/u16/f32.
     unsafe { std::slice::from_raw_parts_mut(v.as_mut_ptr() as *mut u8, std::mem::size_of_val(v)) }
@@ -246,7 +254,8 @@ pub fn write_samples(
     crate::atomic::write_with(path, overwrite, "pass overwrite=True", |w| match format {
         Format::Exr => exr::encode(&image, w, path),
         Format::Tiff => tiff::encode(&image, w, path),
-        Format::Png | Format::Jpeg => encode_with_image_crate(&image, &format, path, w),
+        Format::Png => png::encode(&image, w, path),
+        Format::Jpeg => jpeg::encode(&image, w, path),
     })
 }
 
@@ -278,52 +287,6 @@ fn check_encodable(image: &View<'_>, format: &Format) -> Result<()> {
             Err(invalid!("half-float samples can only be written to OpenEXR (.exr)"))
         }
         _ => Ok(()),
-    }
-}
-
-#[allow(clippy::needless_pass_by_value)]
-fn encode_with_image_crate<W: std::io::Write + std::io::Seek>(
-    image: &View<'_>,
-    format: &Format,
-    path: &Path,
-    out: W,
-) -> Result<()> {
-    use image::{ExtendedColorType, ImageEncoder};
-    let (w, h) = (image.width as u32, image.height as u32);
-    let c = image.channels;
-    let (bytes, color): (&[u8], ExtendedColorType) = match image.samples {
-        Samples::U8(v) => (
-            v,
-            [ExtendedColorType::L8, ExtendedColorType::La8, ExtendedColorType::Rgb8, ExtendedColorType::Rgba8][c - 1],
-        ),
-        Samples::U16(v) => (
-            as_bytes(v),
-            [ExtendedColorType::L16, ExtendedColorType::La16, ExtendedColorType::Rgb16, ExtendedColorType::Rgba16]
-                [c - 1],
-        ),
-        Samples::F32(v) => (as_bytes(v), if c == 3 { ExtendedColorType::Rgb32F } else { ExtendedColorType::Rgba32F }),
-        Samples::F16(_) => unreachable!("refused by check_encodable"),
-    };
-    let err = |e: image::ImageError| match e {
-        image::ImageError::IoError(e) => crate::atomic::encode_error(path, format.name(), e),
-        e => invalid!("{}: cannot encode {} ({e})", path.display(), format.name()),
-    };
-    match format {
-        Format::Png => {
-            let mut enc = image::codecs::png::PngEncoder::new(out);
-            if let Some(icc) = &image.meta.icc_profile {
-                let _ = enc.set_icc_profile(icc.clone());
-            }
-            enc.write_image(bytes, w, h, color).map_err(err)
-        }
-        Format::Jpeg => {
-            let mut enc = image::codecs::jpeg::JpegEncoder::new_with_quality(out, 95);
-            if let Some(icc) = &image.meta.icc_profile {
-                let _ = enc.set_icc_profile(icc.clone());
-            }
-            enc.write_image(bytes, w, h, color).map_err(err)
-        }
-        Format::Exr | Format::Tiff => unreachable!("written by their own modules"),
     }
 }
 

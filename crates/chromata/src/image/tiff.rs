@@ -74,7 +74,9 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
     // The decoder's buffer, plus our interleaved copy for planar files.
     check_claim(path, &format!("{w}×{h}×{channels} samples of {bits} bits"), raw, raw, len, Expansion::Tiff)?;
     let planar = d.find_tag_unsigned::<u16>(Tag::PlanarConfiguration).map_err(err)?.unwrap_or(1) == 2;
-    let icc_profile = icc_tag(&mut d);
+    let icc_profile = bytes_tag(&mut d, Tag::IccProfile);
+    let xmp = bytes_tag(&mut d, Tag::Unknown(XMP_TAG));
+    let dpi = resolution(&mut d);
     let mut result = DecodingResult::U8(Vec::new());
     let layout = d.read_image_to_buffer(&mut result).map_err(err)?;
     let n = w as usize * h as usize * channels;
@@ -101,7 +103,7 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
         }
         _ => return Err(Error::file(path, "unsupported sample type")),
     };
-    let meta = Metadata { icc_profile, ..Default::default() };
+    let meta = Metadata { icc_profile, xmp, dpi, ..Default::default() };
     Ok(Image { width: w as usize, height: h as usize, channels, pixels, format: Format::Tiff, meta })
 }
 
@@ -122,9 +124,26 @@ fn interleave<T: Copy + Default>(mut v: Vec<T>, n: usize, channels: usize, plana
     out
 }
 
-/// The ICC profile tag, whatever type it was stored with (BYTE or UNDEFINED).
-fn icc_tag<R: std::io::Read + std::io::Seek>(d: &mut Decoder<R>) -> Option<Vec<u8>> {
-    match d.find_tag(Tag::IccProfile).ok()?? {
+/// The XMP packet's tag (XMP Specification Part 3, 1.1.4).
+const XMP_TAG: u16 = 700;
+
+/// X and Y resolution in pixels per inch (ResolutionUnit 2 inch, the default; 3 centimetre).
+fn resolution<R: std::io::Read + std::io::Seek>(d: &mut Decoder<R>) -> Option<[f64; 2]> {
+    let per_inch = match d.find_tag_unsigned::<u16>(Tag::ResolutionUnit).ok()?.unwrap_or(2) {
+        2 => 1.0,
+        3 => 2.54,
+        _ => return None,
+    };
+    let mut value = |tag| match d.find_tag(tag).ok()?? {
+        Value::Rational(n, m) if m != 0 && n != 0 => Some(n as f64 / m as f64 * per_inch),
+        _ => None,
+    };
+    Some([value(Tag::XResolution)?, value(Tag::YResolution)?])
+}
+
+/// A byte-string tag, whatever type it was stored with (BYTE or UNDEFINED).
+fn bytes_tag<R: std::io::Read + std::io::Seek>(d: &mut Decoder<R>, tag: Tag) -> Option<Vec<u8>> {
+    match d.find_tag(tag).ok()?? {
         Value::List(items) => items
             .into_iter()
             .map(|v| match v {
@@ -172,6 +191,20 @@ pub(super) fn encode<W: std::io::Write + std::io::Seek>(image: &View<'_>, out: W
         if let Some(icc) = &image.meta.icc_profile {
             img.encoder().write_tag(Tag::IccProfile, icc.as_slice())?;
         }
+        if let Some(xmp) = &image.meta.xmp {
+            img.encoder().write_tag(Tag::Unknown(XMP_TAG), xmp.as_slice())?;
+        }
+        if let Some([x, y]) = image.meta.dpi {
+            // Four decimals of a dot per inch, as a fraction.
+            let rational = |v: f64| {
+                let n = (v * 10_000.0).round().clamp(1.0, u32::MAX as f64) as u32;
+                let g = gcd(n, 10_000);
+                ::tiff::encoder::Rational { n: n / g, d: 10_000 / g }
+            };
+            img.resolution_unit(::tiff::tags::ResolutionUnit::Inch);
+            img.x_resolution(rational(x));
+            img.y_resolution(rational(y));
+        }
         Ok(())
     }
     match image.samples {
@@ -179,5 +212,13 @@ pub(super) fn encode<W: std::io::Write + std::io::Seek>(image: &View<'_>, out: W
         Samples::U16(v) => write!(colortype::Gray16, colortype::RGB16, v),
         Samples::F32(v) => write!(colortype::Gray32Float, colortype::RGB32Float, v),
         Samples::F16(_) => Err(crate::invalid!("half-float samples can only be written to OpenEXR (.exr)")),
+    }
+}
+
+fn gcd(a: u32, b: u32) -> u32 {
+    if b == 0 {
+        a.max(1)
+    } else {
+        gcd(b, a % b)
     }
 }
