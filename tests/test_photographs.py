@@ -2,6 +2,8 @@
 is the one the file identifies, and float data is linear light."""
 
 import json
+import os
+import struct
 import subprocess
 import sys
 
@@ -54,3 +56,118 @@ def test_linear_and_encoded_flags_override(tmp_path):
     assert r.returncode == 0 and rec["encoded"] is True and rec["space"] == "sRGB"
     r = run("white-balance", "f.tif", "-o", "o2.tif", "--from", "A", "--linear", "--encoded", cwd=tmp_path)
     assert r.returncode == 2 and "not allowed with" in r.stderr
+
+
+def photo_with_metadata(path, fmt):
+    """A photograph as a camera or editor writes it: an Adobe RGB ICC profile, EXIF (Make, Model,
+    exposure, ISO, a GPS position), 300 dpi and, where the format holds one, XMP."""
+    from PIL import Image
+
+    rng = np.random.default_rng(7)
+    img = Image.fromarray(rng.integers(30, 220, (24, 32, 3), dtype=np.uint8))
+    exif = Image.Exif()
+    exif[271], exif[272], exif[274] = "Canon", "Canon EOS 5D Mark II", 1
+    sub = exif.get_ifd(0x8769)
+    sub[0x829A] = 1 / 250  # ExposureTime
+    sub[0x8827] = 400  # ISO
+    sub[0x9003] = "2026:12:15 10:00:00"
+    exif.get_ifd(0x8825)[2] = (52.0, 30.0, 0.0)  # GPS latitude
+    icc = c._core.icc_profile_for("Adobe RGB (1998)")
+    xmp = b'<x:xmpmeta xmlns:x="adobe:ns:meta/"><rdf:RDF xmlns:rdf="http://www.w3.org/1999/02/22-rdf-syntax-ns#"/></x:xmpmeta>'
+    kwargs = {"exif": exif.tobytes(), "icc_profile": icc, "dpi": (300, 300)}
+    if fmt == "JPEG":
+        kwargs.update(quality=95, xmp=xmp)
+    img.save(path, fmt, **kwargs)
+    return icc
+
+
+def exif_of(im):
+    e = im.getexif()
+    gps = {k: tuple(float(x) for x in v) if isinstance(v, tuple) else v for k, v in e.get_ifd(0x8825).items()}
+    return {k: e.get(k) for k in (271, 272, 274)}, dict(e.get_ifd(0x8769)), gps
+
+
+@pytest.mark.parametrize("name, fmt", [("photo.jpg", "JPEG"), ("photo.png", "PNG"), ("photo.tif", "TIFF")])
+def test_white_balance_keeps_profile_exif_xmp_and_dpi(tmp_path, name, fmt):
+    from PIL import Image
+
+    icc = photo_with_metadata(tmp_path / name, fmt)
+    out = "out" + os.path.splitext(name)[1]
+    r = run("white-balance", name, "-o", out, "--from", "3200K", "--json", "r.json", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    src, dst = Image.open(tmp_path / name), Image.open(tmp_path / out)
+    assert dst.info["icc_profile"] == icc
+    assert exif_of(dst) == exif_of(src)
+    np.testing.assert_allclose([float(v) for v in dst.info["dpi"]], [float(v) for v in src.info["dpi"]], rtol=1e-4)
+    if fmt == "JPEG":
+        assert dst.info.get("xmp") == src.info.get("xmp")
+    record = json.load(open(tmp_path / "r.json"))["files"][0]
+    assert record["detected_space"] == "Adobe RGB (1998)" and record["space"] == "Adobe RGB (1998)"
+    for key in ("source_xy", "target_xy", "CCT", "Duv", "target_CCT", "cat", "degree", "matrix", "highlights", "clipped_pixels"):
+        assert key in record, key
+    assert json.load(open(tmp_path / "r.json"))["chromata_version"] == c.__version__
+
+
+def test_to_space_converts_and_retags(tmp_path):
+    from PIL import Image
+
+    photo_with_metadata(tmp_path / "p.jpg", "JPEG")
+    r = run("white-balance", "p.jpg", "-o", "p2.png", "--from", "D50", "--to-space", "sRGB", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    out = Image.open(tmp_path / "p2.png")
+    assert c._core.icc_identify(out.info["icc_profile"]) == "sRGB"
+    assert exif_of(out)[0][271] == "Canon"  # the camera data stays
+    decoded, _ = c.read_image(tmp_path / "p.jpg")
+    api = c.white_balance(decoded, "D50", space="Adobe RGB (1998)", to_space="sRGB", dither=False)
+    assert np.abs(np.asarray(out).astype(int) - api.astype(int)).max() <= 1
+
+
+def test_exr_keeps_its_chromaticities(tmp_path):
+    img = np.random.default_rng(1).random((8, 8, 3)).astype(np.float16)
+    c.write_image(tmp_path / "a.exr", img, color_space="ACEScg")
+    r = run("white-balance", "a.exr", "-o", "b.exr", "--from", "D50", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert c.read_image(tmp_path / "b.exr")[1]["color_space"] == "ACEScg"
+
+
+def test_unknown_profile_is_a_visible_warning_or_with_strict_an_error(tmp_path):
+    icc = bytearray(c._core.icc_profile_for("sRGB"))
+    # Move the red colorant (rXYZ) so the profile matches no built-in space.
+    at = icc.index(b"XYZ ", icc.index(b"rXYZ") + 12 if b"rXYZ" in icc[128:] else 0)
+    tags = struct.unpack(">I", icc[128:132])[0]
+    for k in range(tags):
+        sig, off, size = struct.unpack(">4sII", icc[132 + 12 * k : 144 + 12 * k])
+        if sig == b"rXYZ":
+            icc[off + 8 : off + 12] = struct.pack(">i", struct.unpack(">i", icc[off + 8 : off + 12])[0] + 3000)
+    del at
+    c.write_image(tmp_path / "odd.png", np.full((4, 4, 3), 128, np.uint8), icc_profile=bytes(icc))
+    r = run("white-balance", "odd.png", "-o", "o.png", "--from", "A", cwd=tmp_path)
+    assert r.returncode == 0 and "warning" in r.stderr and "processed as sRGB" in r.stderr, r.stderr
+    r = run("white-balance", "odd.png", "-o", "o2.png", "--from", "A", "--strict", cwd=tmp_path)
+    assert r.returncode == 1 and "--strict" in r.stderr, r.stderr
+    r = run("white-balance", "odd.png", "-o", "o3.png", "--from", "A", "--quiet", cwd=tmp_path)
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+
+
+def test_highlights_preserve_keeps_white_and_matches_clip_below_the_knee():
+    rng = np.random.default_rng(9)
+    img = rng.integers(0, 256, (64, 64, 3)).astype(np.uint8)
+    img[:8] = 255  # a white background
+    img[8:16] = [250, 248, 245]  # a near-white
+    preserve = c.white_balance(img, "3200K")
+    clip = c.white_balance(img, "3200K", highlights="clip")
+    assert np.abs(preserve[:8].astype(int) - 255).max() <= 1
+    assert clip[:8, :, 0].max() < 200  # the plain adaptation turns white cyan
+    # Below the knee (brightest linear channel ≤ 0.8, i.e. sRGB code ≤ 231) the two agree exactly.
+    lin_max = c.color_space("sRGB").decode(img / 255.0).max(-1)
+    below = lin_max <= 0.8
+    assert below.sum() > 1000
+    np.testing.assert_array_equal(preserve[below], clip[below])
+    # The near-white keeps a smooth, unclipped colour and the blend adds no clipped pixel.
+    assert preserve[8:16].min() > 200
+    _, d_clip = c.images._white_balance(img, "3200K", None, "CAT16", "sRGB", 1.0, None, None, True, True, "clip", None)
+    _, d_keep = c.images._white_balance(img, "3200K", None, "CAT16", "sRGB", 1.0, None, None, True, True, "preserve", None)
+    assert d_keep["clipped_pixels"] < d_clip["clipped_pixels"]
+    # "compress" maps out-of-range colours smoothly into the gamut.
+    comp = c.white_balance(img.astype(np.uint16) * 257, "3200K", highlights="compress")
+    assert comp.dtype == np.uint16

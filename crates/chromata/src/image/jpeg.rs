@@ -11,7 +11,8 @@ use std::path::Path;
 use zune_jpeg::zune_core::colorspace::ColorSpace;
 use zune_jpeg::zune_core::options::DecoderOptions;
 
-pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path, len: u64) -> Result<Image> {
+pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(mut reader: R, path: &Path, len: u64) -> Result<Image> {
+    let density = jfif_density(reader.fill_buf().map_err(|e| Error::io(path, &e))?);
     let bad = |e: zune_jpeg::errors::DecodeErrors| {
         Error::file(path, format!("cannot decode JPEG ({e}); the file is truncated or corrupt"))
     };
@@ -26,15 +27,7 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
     let (w, h) = (info.width as u128, info.height as u128);
     let decoded = w * h * channels as u128;
     check_claim(path, &format!("{w}×{h} pixels"), decoded, decoded, len, Expansion::Jpeg)?;
-    // JFIF density: unit 1 is dots per inch, 2 dots per centimetre, 0 only an aspect ratio.
-    let per_inch = match info.pixel_density {
-        1 => Some(1.0),
-        2 => Some(2.54),
-        _ => None,
-    };
-    let dpi = per_inch
-        .filter(|_| info.x_density > 0 && info.y_density > 0)
-        .map(|k| [info.x_density as f64 * k, info.y_density as f64 * k]);
+    let dpi = density;
     let meta = Metadata {
         icc_profile: decoder.icc_profile(),
         exif: decoder.exif().cloned(),
@@ -101,4 +94,19 @@ pub(super) fn encode<W: std::io::Write>(image: &super::View<'_>, mut out: W, pat
     out.write_all(&encoded[..at]).map_err(io)?;
     out.write_all(&segments).map_err(io)?;
     out.write_all(&encoded[at..]).map_err(io)
+}
+
+/// The JFIF APP0 density as pixels per inch (JFIF 1.02: unit 1 dots per inch, 2 per centimetre,
+/// 0 only an aspect ratio), from the file's first bytes.
+fn jfif_density(head: &[u8]) -> Option<[f64; 2]> {
+    if head.len() < 18 || head[..4] != [0xFF, 0xD8, 0xFF, 0xE0] || &head[6..11] != b"JFIF\0" {
+        return None;
+    }
+    let per_inch = match head[13] {
+        1 => 1.0,
+        2 => 2.54,
+        _ => return None,
+    };
+    let (x, y) = (u16::from_be_bytes([head[14], head[15]]), u16::from_be_bytes([head[16], head[17]]));
+    (x > 0 && y > 0).then(|| [x as f64 * per_inch, y as f64 * per_inch])
 }

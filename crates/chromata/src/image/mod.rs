@@ -9,6 +9,7 @@ use crate::error::{Error, Result};
 use crate::invalid;
 use std::path::Path;
 
+mod exif;
 mod exr;
 pub(crate) mod guard;
 mod jpeg;

@@ -77,6 +77,8 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
     let icc_profile = bytes_tag(&mut d, Tag::IccProfile);
     let xmp = bytes_tag(&mut d, Tag::Unknown(XMP_TAG));
     let dpi = resolution(&mut d);
+    let has_exif = d.find_tag(Tag::ExifDirectory).ok().flatten().is_some();
+    let ifd0 = d.ifd_pointer();
     let mut result = DecodingResult::U8(Vec::new());
     let layout = d.read_image_to_buffer(&mut result).map_err(err)?;
     let n = w as usize * h as usize * channels;
@@ -103,7 +105,12 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
         }
         _ => return Err(Error::file(path, "unsupported sample type")),
     };
-    let meta = Metadata { icc_profile, xmp, dpi, ..Default::default() };
+    // The EXIF sub-IFD, read raw once the pixels are decoded.
+    let exif = match (has_exif, ifd0) {
+        (true, Some(p)) => super::exif::from_tiff(d.inner(), p.0),
+        _ => None,
+    };
+    let meta = Metadata { icc_profile, xmp, dpi, exif, ..Default::default() };
     Ok(Image { width: w as usize, height: h as usize, channels, pixels, format: Format::Tiff, meta })
 }
 
@@ -166,16 +173,27 @@ pub(super) fn encode<W: std::io::Write + std::io::Seek>(image: &View<'_>, out: W
     };
     let (w, h, c) = (image.width as u32, image.height as u32, image.channels);
     let mut enc = TiffEncoder::new(out).map_err(err)?;
+    // EXIF and GPS sub-IFDs first (unlinked directories), then the image's IFD points at them.
+    let (descriptive, subs) = image.meta.exif.as_deref().and_then(super::exif::parse).unwrap_or_default();
+    let mut pointers = Vec::new();
+    for (tag, entries) in &subs {
+        let mut dir = enc.extra_directory().map_err(err)?;
+        for e in entries {
+            write_raw(&mut dir, e).map_err(err)?;
+        }
+        pointers.push((*tag, dir.finish_with_offsets().map_err(err)?.offset));
+    }
+    let extra = Extra { descriptive: &descriptive, pointers: &pointers };
     // Grey and RGB colour types, with the remaining channel declared as unassociated alpha.
     macro_rules! write {
         ($grey:ty, $rgb:ty, $data:expr) => {{
             if c <= 2 {
                 let mut img = enc.new_image::<$grey>(w, h).map_err(err)?;
-                tags(&mut img, image, c == 2).map_err(err)?;
+                tags(&mut img, image, c == 2, &extra).map_err(err)?;
                 img.write_data($data).map_err(err)
             } else {
                 let mut img = enc.new_image::<$rgb>(w, h).map_err(err)?;
-                tags(&mut img, image, c == 4).map_err(err)?;
+                tags(&mut img, image, c == 4, &extra).map_err(err)?;
                 img.write_data($data).map_err(err)
             }
         }};
@@ -184,9 +202,16 @@ pub(super) fn encode<W: std::io::Write + std::io::Seek>(image: &View<'_>, out: W
         img: &mut ::tiff::encoder::ImageEncoder<'_, W, C, K>,
         image: &View<'_>,
         alpha: bool,
+        extra: &Extra<'_>,
     ) -> ::tiff::TiffResult<()> {
         if alpha {
             img.extra_samples(&[ExtraSamples::UnassociatedAlpha])?;
+        }
+        for e in extra.descriptive {
+            write_raw(img.encoder(), e)?;
+        }
+        for &(tag, offset) in extra.pointers {
+            img.encoder().write_tag(Tag::from_u16_exhaustive(tag), offset)?;
         }
         if let Some(icc) = &image.meta.icc_profile {
             img.encoder().write_tag(Tag::IccProfile, icc.as_slice())?;
@@ -220,5 +245,72 @@ fn gcd(a: u32, b: u32) -> u32 {
         a.max(1)
     } else {
         gcd(b, a % b)
+    }
+}
+
+/// What the image's IFD gets besides its own tags: EXIF's descriptive IFD0 entries and the
+/// pointers to the sub-IFDs written before it.
+struct Extra<'a> {
+    descriptive: &'a [super::exif::Entry],
+    pointers: &'a [(u16, u32)],
+}
+
+/// Raw values of one TIFF field type, in the machine's byte order (the writer's).
+macro_rules! raw_types {
+    ($($name:ident = $ty:ident, $len:literal;)*) => {
+        $(
+            struct $name<'a>(&'a [u8], usize);
+            impl ::tiff::encoder::TiffValue for $name<'_> {
+                const BYTE_LEN: u8 = $len;
+                const FIELD_TYPE: ::tiff::tags::Type = ::tiff::tags::Type::$ty;
+                fn count(&self) -> usize {
+                    self.1
+                }
+                fn data(&self) -> std::borrow::Cow<'_, [u8]> {
+                    std::borrow::Cow::Borrowed(self.0)
+                }
+            }
+        )*
+    };
+}
+
+raw_types! {
+    RawByte = BYTE, 1; RawAscii = ASCII, 1; RawShort = SHORT, 2; RawLong = LONG, 4;
+    RawRational = RATIONAL, 8; RawSByte = SBYTE, 1; RawUndefined = UNDEFINED, 1; RawSShort = SSHORT, 2;
+    RawSLong = SLONG, 4; RawSRational = SRATIONAL, 8; RawFloat = FLOAT, 4; RawDouble = DOUBLE, 8;
+}
+
+/// Writes one EXIF entry as it was (type and bytes), converted to the machine's byte order.
+fn write_raw<W: std::io::Write + std::io::Seek, K: ::tiff::encoder::TiffKind>(
+    dir: &mut ::tiff::encoder::DirectoryEncoder<'_, W, K>,
+    e: &super::exif::Entry,
+) -> ::tiff::TiffResult<()> {
+    let mut data = e.data.clone();
+    if cfg!(target_endian = "big") {
+        let unit = match e.typ {
+            3 | 8 => 2,
+            4 | 5 | 9 | 10 | 11 => 4,
+            12 => 8,
+            _ => 1,
+        };
+        if unit > 1 {
+            data.chunks_exact_mut(unit).for_each(|c| c.reverse());
+        }
+    }
+    let (d, n, tag) = (&data[..], e.count as usize, Tag::from_u16_exhaustive(e.tag));
+    match e.typ {
+        1 => dir.write_tag(tag, RawByte(d, n)),
+        2 => dir.write_tag(tag, RawAscii(d, n)),
+        3 => dir.write_tag(tag, RawShort(d, n)),
+        4 | 13 => dir.write_tag(tag, RawLong(d, n)),
+        5 => dir.write_tag(tag, RawRational(d, n)),
+        6 => dir.write_tag(tag, RawSByte(d, n)),
+        7 => dir.write_tag(tag, RawUndefined(d, n)),
+        8 => dir.write_tag(tag, RawSShort(d, n)),
+        9 => dir.write_tag(tag, RawSLong(d, n)),
+        10 => dir.write_tag(tag, RawSRational(d, n)),
+        11 => dir.write_tag(tag, RawFloat(d, n)),
+        12 => dir.write_tag(tag, RawDouble(d, n)),
+        _ => Ok(()), // 64-bit BigTIFF types have no place in a classic TIFF
     }
 }
