@@ -273,10 +273,19 @@ def bench_images() -> None:
             "r = subprocess.run(sys.argv[1:]); t = time.perf_counter() - t; "
             "print(t, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024); sys.exit(r.returncode)"
         )
-        r = subprocess.run([sys.executable, "-c", launcher, sys.executable, "-m", "chromata", "white-balance", src, "-o", out,
-                            "--from", "A", "--cat", "Bradford"], capture_output=True, text=True)
-        assert r.returncode == 0, r.stderr
-        t_cli, peak_cli = (float(v) for v in r.stdout.split()[-2:])
+        def cli(output: str, *options: str) -> tuple[float, float]:
+            r = subprocess.run([sys.executable, "-c", launcher, sys.executable, "-m", "chromata", "white-balance", src, "-o", output,
+                                "--from", "A", "--cat", "Bradford", "--force", *options], capture_output=True, text=True)
+            assert r.returncode == 0, r.stderr
+            t, peak = (float(v) for v in r.stdout.split()[-2:])
+            return t, peak
+
+        # The plain adaptation to the CIE D65 white, as colour-science computes it.
+        t_cli, peak_cli = min(cli(out, "--highlights", "clip", "--to", "D65") for _ in range(3))
+        # Highlight preservation (the default for 8/16-bit images) against the plain result,
+        # interleaved, best of three each.
+        runs = [(cli(os.path.join(d, "keep.tif")), cli(os.path.join(d, "plain.tif"), "--highlights", "clip")) for _ in range(3)]
+        t_keep, t_plain = min(r[0][0] for r in runs), min(r[1][0] for r in runs)
 
         def peer() -> None:
             a = tifffile.imread(src)
@@ -296,6 +305,12 @@ def bench_images() -> None:
         theirs = tifffile.imread(os.path.join(d, "peer.tif")).astype(np.int32)
         assert np.abs(mine - theirs).max() <= 2, np.abs(mine - theirs).max()
     record("white-balance 24 MP 16-bit TIFF end to end (CLI, incl. Python start-up)", "tifffile + colour-science", t_cli, t_peer)
+    record("white-balance CLI 24 MP 16-bit, --highlights preserve (default)", "the same with --highlights clip", t_keep, t_plain,
+           "ratio < 1: preserve is slower by 1/ratio")
+    t_k = best_of(lambda: ch.white_balance(img16, "A"))
+    t_c = best_of(lambda: ch.white_balance(img16, "A", highlights="clip"))
+    record("white_balance in memory, 24 MP uint16, highlights preserve", "the same, highlights clip", t_k, t_c,
+           "random codes: ~25 % of pixels above the knee, a worst case")
     MEMORY.append(("decoded 24 MP 16-bit image", img16.nbytes / 2**20))
     MEMORY.append(("chromata white-balance command: peak RSS of the process", peak_cli))
     MEMORY.append(("tifffile + colour-science: peak allocated", peak_peer))

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 limit=(-runs="${1:-1000000}")
 if [[ "${1:-}" == "--seconds" ]]; then limit=(-max_total_time="$2"); fi
-read -r -a targets <<< "${FUZZ_TARGETS:-png tiff exr jpeg icc csv jakob_table}"
+read -r -a targets <<< "${FUZZ_TARGETS:-png tiff exr jpeg icc csv jakob_table exif}"
 for t in "${targets[@]}"; do
   mkdir -p "fuzz/corpus/$t"
   echo "== fuzz $t ${limit[*]}"

@@ -9,7 +9,7 @@ macro_rules! table {
         pub fn $fn_name() -> &'static SpectralTable {
             static CELL: OnceLock<SpectralTable> = OnceLock::new();
             CELL.get_or_init(|| {
-                let text = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/cie/", $file));
+                let text = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/data/cie/", $file));
                 parse(text, concat!("data/cie/", $file)).expect("embedded CIE table is well formed")
             })
         }

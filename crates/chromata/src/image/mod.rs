@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 use crate::invalid;
 use std::path::Path;
 
-mod exif;
+pub mod exif;
 mod exr;
 pub(crate) mod guard;
 mod jpeg;

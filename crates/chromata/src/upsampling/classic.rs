@@ -57,7 +57,7 @@ pub fn delta_basis(model: &ForwardModel, at: [f64; 3]) -> [Vec<f64>; 3] {
 /// [white, cyan, magenta, yellow, red, green, blue].
 pub fn smits_basis(wavelengths: &[f64]) -> Result<Vec<Vec<f64>>> {
     let t = parse(
-        include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/upsampling/smits1999_basis.csv")),
+        include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/data/upsampling/smits1999_basis.csv")),
         "smits1999_basis.csv",
     )?;
     let s = Spectrum::new(t.wavelengths.clone(), t.values.clone(), vec![7])?.with_interpolation(Interpolation::Linear);
@@ -110,7 +110,7 @@ pub fn smits(basis: &[Vec<f64>], rgb: [f64; 3]) -> Vec<f64> {
 /// Mallett & Yuksel's published sRGB basis on `wavelengths` (linear, constant ends).
 pub fn mallett_published(wavelengths: &[f64]) -> Result<[Vec<f64>; 3]> {
     let t = parse(
-        include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/upsampling/mallett2019_srgb_basis.csv")),
+        include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/data/upsampling/mallett2019_srgb_basis.csv")),
         "mallett2019_srgb_basis.csv",
     )?;
     let s = Spectrum::new(t.wavelengths.clone(), t.values.clone(), vec![3])?.with_interpolation(Interpolation::Linear);
