@@ -199,7 +199,7 @@ def test_glassner():
 
 def test_smits_written_out():
     # Smits (1999): for r ≤ g ≤ b the spectrum is r·white + (g − r)·cyan + (b − g)·blue.
-    t = c.Spectrum.read_csv(pathlib.Path(__file__).resolve().parents[1] / "data" / "upsampling" / "smits1999_basis.csv")
+    t = c.Spectrum.read_csv(pathlib.Path(__file__).resolve().parents[1] / "crates" / "chromata" / "data" / "upsampling" / "smits1999_basis.csv")
     basis = t.interpolate(WL, "linear").values
     r, g, b = 0.1, 0.3, 0.6
     expected = r * basis[0] + (g - r) * basis[1] + (b - g) * basis[6]

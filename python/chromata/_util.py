@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+
+from . import _core
 
 __all__ = ["ChromataWarning", "as_float64", "as_float", "image_array"]
 
@@ -58,3 +61,17 @@ def image_array(image: Any, what: str = "image") -> NDArray[Any]:
     else:
         hint = "images are numbers"
     raise ValueError(f"{what}: samples of type {a.dtype} are not supported (uint8, uint16, float16, float32 or float64); {hint}")
+
+
+@functools.lru_cache(maxsize=256)
+def _pipeline(
+    decode: str,
+    matrix: tuple[tuple[float, ...], ...],
+    encode: str,
+    gamut: str | None,
+    luminance: tuple[float, ...] | None,
+    highlights: str = "clip",
+) -> Any:
+    """A compiled native transform (decode → 3×3 → gamut → encode), built once per parameters
+    and shared by the colour-space, adaptation and image functions."""
+    return _core.Pipeline(decode, [list(r) for r in matrix], encode, gamut, list(luminance or (0.2126, 0.7152, 0.0722)), highlights)

@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._util import as_float64
+from ._util import _pipeline, as_float64
 from .colorimetry import XYZ_to_upvp, upvp_to_xy, white_point, xyY_to_XYZ
 
 __all__ = [
@@ -106,8 +106,6 @@ def chromatic_adaptation(
         if not 0 <= d <= 1:
             raise ValueError(f"the degree of adaptation must be in [0, 1], got {d}")
         return np.asarray(_core.bradford_non_linear(a, src, dst, d))
-    from .rgb import _pipeline
-
     m = _core.matrix_chromatic_adaptation(src, dst, _transform(transform), _degrees(degree))
     return np.asarray(_pipeline("linear", tuple(map(tuple, m)), "linear", None, None).apply(a))
 

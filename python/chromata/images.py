@@ -24,7 +24,8 @@ from . import _core
 from ._util import ChromataWarning, as_float64, image_array
 from .adaptation import matrix_chromatic_adaptation
 from .colorimetry import ILLUMINANTS, XYZ_to_xy, _inside_spectral_locus, white_point, xy_to_XYZ
-from .rgb import COLOR_SPACES, ColorSpace, _pipeline, color_space
+from ._util import _pipeline
+from .rgb import COLOR_SPACES, ColorSpace, color_space
 from .temperature import CCT_to_xy, temperature_tint_to_xy, xy_to_CCT, xy_to_temperature_tint
 
 __all__ = ["read_image", "write_image", "METADATA_KEYS", "HIGHLIGHT_MODES", "white_balance", "estimate_illuminant", "light_xy", "ESTIMATION_METHODS"]

@@ -21,7 +21,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._util import as_float64
+from .adaptation import _is_linear, chromatic_adaptation, matrix_chromatic_adaptation
+from ._util import _pipeline, as_float64
 
 __all__ = [
     "COLOR_SPACES",
@@ -205,18 +206,6 @@ def _as_float(a: ArrayLike) -> NDArray[Any]:
     return as_float64(arr, "RGB")
 
 
-@functools.lru_cache(maxsize=256)
-def _pipeline(
-    decode: str,
-    matrix: tuple[tuple[float, ...], ...],
-    encode: str,
-    gamut: str | None,
-    luminance: tuple[float, ...] | None,
-    highlights: str = "clip",
-) -> Any:
-    return _core.Pipeline(decode, [list(r) for r in matrix], encode, gamut, list(luminance or (0.2126, 0.7152, 0.0722)), highlights)
-
-
 def _cat_key(cat: Any) -> Any:
     if cat is None or isinstance(cat, str):
         return cat
@@ -247,7 +236,6 @@ class Transform:
         gamut: str | None = None,
         degree: float = 1.0,
     ) -> None:
-        from .adaptation import matrix_chromatic_adaptation, _is_linear
 
         self.source = color_space(source)
         self.target = color_space(target)
@@ -285,7 +273,6 @@ class Transform:
         a = _as_float(RGB)
         if not self._nonlinear:
             return np.asarray(self._pipe.apply(a))
-        from .adaptation import chromatic_adaptation
 
         XYZ = RGB_to_XYZ(a.astype(np.float64), self.source, decode=self.decode)
         XYZ = chromatic_adaptation(XYZ, self.source.white_XYZ, self.target.white_XYZ, self.cat, self.degree)

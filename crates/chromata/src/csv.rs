@@ -157,7 +157,7 @@ fn read_line_limited<R: std::io::BufRead>(reader: &mut R, buf: &mut String) -> s
 
 /// Reads and parses a spectral CSV file (at most `MAX_FILE_BYTES`).
 pub fn read(path: &Path) -> Result<SpectralTable> {
-    let file = crate::image::open_regular_file(path)?;
+    let file = crate::files::open_regular_file(path)?;
     let len = file.metadata().map_err(|e| Error::io(path, &e))?.len();
     if len > MAX_FILE_BYTES {
         return Err(Error::file(
@@ -192,10 +192,11 @@ pub fn format(table: &SpectralTable) -> String {
     out
 }
 
+#[cfg(feature = "fs")]
 /// Writes `bytes` to `path` atomically (see `atomic`), refusing to replace an existing file
 /// unless `overwrite`.
 pub fn write_atomic(path: &Path, bytes: &[u8], overwrite: bool) -> Result<()> {
-    crate::atomic::write_bytes(path, bytes, overwrite, "pass overwrite=True")
+    crate::files::write_bytes(path, bytes, overwrite, "pass overwrite=True")
 }
 
 #[cfg(test)]

@@ -1,27 +1,62 @@
 //! The one error type of the core. Every fallible operation says what was wrong and what is
 //! allowed, so that the Python layer can raise it as a `ValueError` unchanged.
 
-use thiserror::Error;
-
-#[derive(Debug, Error, Clone, PartialEq)]
+/// What went wrong, in words a user can act on.
+#[derive(Debug, Clone, PartialEq)]
 pub enum Error {
     /// An argument that cannot be used as given (wrong length, not increasing, out of range...).
-    #[error("{0}")]
     Invalid(String),
     /// A name that is not one of the known ones; `known` lists what is allowed.
-    #[error("unknown {kind} {name:?}; known: {}", known.join(", "))]
-    UnknownName { kind: &'static str, name: String, known: Vec<String> },
+    UnknownName {
+        /// What kind of name ("observer", "illuminant", ...).
+        kind: &'static str,
+        /// The name as given.
+        name: String,
+        /// The names that are known.
+        known: Vec<String>,
+    },
     /// A malformed data file: which file, which line (1-based), what is wrong.
-    #[error("{path}: line {line}: {problem}")]
-    Parse { path: String, line: usize, problem: String },
+    Parse {
+        /// The file.
+        path: String,
+        /// The line, counting from 1.
+        line: usize,
+        /// What is wrong with it.
+        problem: String,
+    },
     /// A malformed binary file (image, table): which file and what is wrong.
-    #[error("{path}: {problem}")]
-    File { path: String, problem: String },
+    File {
+        /// The file.
+        path: String,
+        /// What is wrong with it.
+        problem: String,
+    },
     /// The operating system refused a read or write; `kind` says why (not found, exists,
     /// permission denied...), so that callers can tell them apart without parsing text.
-    #[error("{path}: {problem}")]
-    Io { path: String, problem: String, kind: std::io::ErrorKind },
+    Io {
+        /// The file.
+        path: String,
+        /// The system's reason.
+        problem: String,
+        /// The reason as an `std::io::ErrorKind`.
+        kind: std::io::ErrorKind,
+    },
 }
+
+impl std::fmt::Display for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Error::Invalid(message) => f.write_str(message),
+            Error::UnknownName { kind, name, known } => {
+                write!(f, "unknown {kind} {name:?}; known: {}", known.join(", "))
+            }
+            Error::Parse { path, line, problem } => write!(f, "{path}: line {line}: {problem}"),
+            Error::File { path, problem } | Error::Io { path, problem, .. } => write!(f, "{path}: {problem}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
 
 impl Error {
     /// An operating-system error on `path`. The message is the system's, without the

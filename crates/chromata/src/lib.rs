@@ -5,15 +5,17 @@
 //! colour differences. Plain functions over plain data; no Python in here.
 
 pub mod adaptation;
-pub mod atomic;
 pub mod chromaticity;
 pub mod colorimetry;
 pub mod csv;
 pub mod data;
 pub mod error;
+pub mod files;
 pub mod gamut;
+#[cfg(feature = "image")]
 pub mod icc;
 pub mod illuminant;
+#[cfg(feature = "image")]
 pub mod image;
 pub mod interpolation;
 pub mod lab;

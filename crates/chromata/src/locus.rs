@@ -13,7 +13,6 @@ use crate::interpolation::{Extrapolation, Interpolation};
 use crate::invalid;
 use crate::observer::Observer;
 use crate::planck::{C1, C2};
-use rayon::prelude::*;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -173,23 +172,11 @@ impl LocusTable {
     pub fn new(locus: &PlanckianLocus) -> Self {
         let (s0, s1) = (TABLE_RANGE.0.ln(), TABLE_RANGE.1.ln());
         let h = (s1 - s0) / (TABLE_NODES - 1) as f64;
-        let samples: Vec<[f64; 6]> = crate::parallel::install(|| {
-            (0..TABLE_NODES)
-                .into_par_iter()
-                .map(|i| {
-                    let t = (s0 + h * i as f64).exp();
-                    let p = locus.point(t).expect("table temperatures are valid");
-                    // d/ds = T d/dT; d²/ds² = T² d²/dT² + T d/dT.
-                    [
-                        p.uv[0],
-                        p.uv[1],
-                        t * p.d1[0],
-                        t * p.d1[1],
-                        t * t * p.d2[0] + t * p.d1[0],
-                        t * t * p.d2[1] + t * p.d1[1],
-                    ]
-                })
-                .collect()
+        let samples: Vec<[f64; 6]> = crate::parallel::map_owned((0..TABLE_NODES).collect(), |i| {
+            let t = (s0 + h * i as f64).exp();
+            let p = locus.point(t).expect("table temperatures are valid");
+            // d/ds = T d/dT; d²/ds² = T² d²/dT² + T d/dT.
+            [p.uv[0], p.uv[1], t * p.d1[0], t * p.d1[1], t * t * p.d2[0] + t * p.d1[0], t * t * p.d2[1] + t * p.d1[1]]
         });
         let segments = samples
             .windows(2)

@@ -7,22 +7,32 @@
 //! the process id that built it and a child builds a fresh one on its first parallel call (the
 //! parent's is leaked in the child, as its threads and locks do not exist there).
 
+//!
+//! Without the `parallel` feature everything runs on the calling thread, with the same results.
+
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
+#[cfg(feature = "parallel")]
 use std::sync::atomic::{AtomicUsize, Ordering};
+#[cfg(feature = "parallel")]
 use std::sync::{Arc, Mutex};
 
 /// Below this many input elements a kernel runs on the calling thread.
 pub const PARALLEL_THRESHOLD: usize = 1 << 15;
 
+#[cfg(feature = "parallel")]
 /// Threads asked for by `set_num_threads` (0: one per core).
 static REQUESTED: AtomicUsize = AtomicUsize::new(0);
+#[cfg(feature = "parallel")]
 /// The pool and the process that built it.
 static POOL: Mutex<Option<(u32, Arc<rayon::ThreadPool>)>> = Mutex::new(None);
 
+#[cfg(feature = "parallel")]
 fn build(threads: usize) -> std::result::Result<rayon::ThreadPool, rayon::ThreadPoolBuildError> {
     rayon::ThreadPoolBuilder::new().num_threads(threads).thread_name(|i| format!("chromata-{i}")).build()
 }
 
+#[cfg(feature = "parallel")]
 /// chromata's thread pool for this process, built on first use (and again in a forked child).
 pub fn pool() -> Arc<rayon::ThreadPool> {
     let pid = std::process::id();
@@ -45,6 +55,7 @@ pub fn pool() -> Arc<rayon::ThreadPool> {
     pool
 }
 
+#[cfg(feature = "parallel")]
 /// Sets how many threads chromata's kernels use (0: one per core). The new pool replaces the
 /// old one at once; calls already running finish on the old one.
 pub fn set_num_threads(threads: usize) -> crate::Result<()> {
@@ -54,14 +65,42 @@ pub fn set_num_threads(threads: usize) -> crate::Result<()> {
     Ok(())
 }
 
+#[cfg(feature = "parallel")]
 /// How many threads chromata's kernels use.
 pub fn num_threads() -> usize {
     pool().current_num_threads()
 }
 
+#[cfg(feature = "parallel")]
 /// Runs `f` (which uses rayon's parallel iterators) on chromata's pool.
 pub fn install<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     pool().install(f)
+}
+
+/// Sets how many threads chromata's kernels use: built without the `parallel` feature, only 1
+/// (or 0, "one per core") is possible.
+#[cfg(not(feature = "parallel"))]
+pub fn set_num_threads(threads: usize) -> crate::Result<()> {
+    if threads > 1 {
+        return Err(crate::invalid!("chromata was built without its \"parallel\" feature: one thread only"));
+    }
+    Ok(())
+}
+
+/// How many threads chromata's kernels use: 1 without the `parallel` feature.
+#[cfg(not(feature = "parallel"))]
+pub fn num_threads() -> usize {
+    1
+}
+
+/// Calls `f` on every item and collects the results in order: on chromata's pool with the
+/// `parallel` feature (one task per item), else on this thread.
+pub fn map_owned<T: Send, R: Send, F: Fn(T) -> R + Sync + Send>(items: Vec<T>, f: F) -> Vec<R> {
+    #[cfg(feature = "parallel")]
+    if items.len() > 1 && num_threads() > 1 {
+        return install(|| items.into_par_iter().map(f).collect());
+    }
+    items.into_iter().map(f).collect()
 }
 
 /// Rows per parallel task: large enough that scheduling is negligible.
@@ -102,12 +141,8 @@ where
         return;
     }
     let per = rows_per_task(rows);
-    install(|| {
-        input
-            .par_chunks(in_len.max(1) * per)
-            .zip(out.par_chunks_mut(out_len.max(1) * per))
-            .for_each(|(src, dst)| f(src, dst))
-    });
+    let parts: Vec<_> = input.chunks(in_len.max(1) * per).zip(out.chunks_mut(out_len.max(1) * per)).collect();
+    map_owned(parts, |(src, dst)| f(src, dst));
 }
 
 /// Applies a fixed-size pointwise function to every row: `N` inputs to `M` outputs.

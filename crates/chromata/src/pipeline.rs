@@ -11,7 +11,6 @@
 use crate::gamut::Gamut;
 use crate::math::Mat3;
 use crate::transfer::Transfer;
-use rayon::prelude::*;
 use std::sync::OnceLock;
 
 const LUT_LOW_EXP: i32 = -14;
@@ -297,11 +296,8 @@ impl Pipeline {
         if src.len() < 3 * PIXELS_PER_TASK {
             run(src, dst);
         } else {
-            crate::parallel::install(|| {
-                src.par_chunks(3 * PIXELS_PER_TASK)
-                    .zip(dst.par_chunks_mut(3 * PIXELS_PER_TASK))
-                    .for_each(|(s, d)| run(s, d))
-            });
+            let parts: Vec<_> = src.chunks(3 * PIXELS_PER_TASK).zip(dst.chunks_mut(3 * PIXELS_PER_TASK)).collect();
+            crate::parallel::map_owned(parts, |(s, d)| run(s, d));
         }
     }
 
@@ -357,11 +353,8 @@ impl Pipeline {
         if src.len() < 3 * PIXELS_PER_TASK {
             run(src, dst);
         } else {
-            crate::parallel::install(|| {
-                src.par_chunks(3 * PIXELS_PER_TASK)
-                    .zip(dst.par_chunks_mut(3 * PIXELS_PER_TASK))
-                    .for_each(|(s, d)| run(s, d))
-            });
+            let parts: Vec<_> = src.chunks(3 * PIXELS_PER_TASK).zip(dst.chunks_mut(3 * PIXELS_PER_TASK)).collect();
+            crate::parallel::map_owned(parts, |(s, d)| run(s, d));
         }
     }
 }
@@ -465,13 +458,8 @@ impl Pipeline {
         if src.len() < per {
             run(0, src, dst)
         } else {
-            crate::parallel::install(|| {
-                src.par_chunks(per)
-                    .zip(dst.par_chunks_mut(per))
-                    .enumerate()
-                    .map(|(k, (s, d))| run(k * PIXELS_PER_TASK, s, d))
-                    .sum()
-            })
+            let parts: Vec<_> = src.chunks(per).zip(dst.chunks_mut(per)).enumerate().collect();
+            crate::parallel::map_owned(parts, |(k, (s, d))| run(k * PIXELS_PER_TASK, s, d)).into_iter().sum()
         }
     }
 

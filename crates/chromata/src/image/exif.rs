@@ -192,7 +192,7 @@ pub fn parse(block: &[u8]) -> Option<(Vec<Entry>, Vec<(u16, Vec<Entry>)>)> {
         _ => return None,
     };
     let mut r = std::io::Cursor::new(block);
-    let first_at = u32_at(&block[4..8], big) as u64;
+    let first_at = u32_at(block.get(4..8)?, big) as u64;
     let first = read_ifd_stream(&mut r, first_at, big, |_| true)?;
     let mut subs = Vec::new();
     for tag in [EXIF_IFD, GPS_IFD] {
@@ -233,5 +233,7 @@ mod tests {
         let (_, subs) = parse(&be).unwrap();
         assert_eq!(subs[0].1[0].data, 400u16.to_le_bytes());
         assert!(parse(b"garbage").is_none());
+        // Found by the fuzzer: a header cut before its IFD offset.
+        assert!(parse(b"MM\0*\0M").is_none());
     }
 }

@@ -128,7 +128,7 @@ pub(super) fn encode<W: std::io::Write + std::io::Seek>(image: &View<'_>, out: W
         ::exr::meta::attribute::Chromaticities { red: v(c[0]), green: v(c[1]), blue: v(c[2]), white: v(c[3]) }
     });
     img.write().to_buffered(out).map_err(|e| match e {
-        ::exr::error::Error::Io(e) => crate::atomic::encode_error(path, "OpenEXR", e),
+        ::exr::error::Error::Io(e) => crate::files::encode_error(path, "OpenEXR", e),
         e => CError::file(path, format!("cannot encode OpenEXR ({e})")),
     })
 }

@@ -90,7 +90,7 @@ pub(super) fn encode<W: std::io::Write>(image: &super::View<'_>, mut out: W, pat
     if let Some(xmp) = &meta.xmp {
         app1(XMP_SIGNATURE, xmp, "XMP")?;
     }
-    let io = |e| crate::atomic::encode_error(path, "JPEG", e);
+    let io = |e| crate::files::encode_error(path, "JPEG", e);
     out.write_all(&encoded[..at]).map_err(io)?;
     out.write_all(&segments).map_err(io)?;
     out.write_all(&encoded[at..]).map_err(io)

@@ -152,20 +152,7 @@ pub struct Image {
     pub meta: Metadata,
 }
 
-/// Opens `path` for reading if it is a regular file (a FIFO or device would block or never
-/// end; a folder is not an image). Errors keep the system's reason (loop of links, permission).
-pub fn open_regular_file(path: &Path) -> Result<std::fs::File> {
-    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, &e))?;
-    if !meta.is_file() {
-        let what = if meta.is_dir() { "a folder" } else { "not a regular file (a pipe, socket or device)" };
-        return Err(Error::Io {
-            path: path.display().to_string(),
-            problem: format!("{what}; give an image file"),
-            kind: if meta.is_dir() { std::io::ErrorKind::IsADirectory } else { std::io::ErrorKind::InvalidInput },
-        });
-    }
-    std::fs::File::open(path).map_err(|e| Error::io(path, &e))
-}
+pub use crate::files::open_regular_file;
 
 /// Reads an image file: format by extension, else by its first bytes.
 pub fn read_image(path: &Path) -> Result<Image> {
@@ -252,7 +239,7 @@ pub fn write_samples(
     }
     let image = View { width, height, channels, samples, meta };
     check_encodable(&image, &format)?;
-    crate::atomic::write_with(path, overwrite, "pass overwrite=True", |w| match format {
+    crate::files::write_with(path, overwrite, "pass overwrite=True", |w| match format {
         Format::Exr => exr::encode(&image, w, path),
         Format::Tiff => tiff::encode(&image, w, path),
         Format::Png => png::encode(&image, w, path),

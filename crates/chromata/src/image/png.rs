@@ -78,7 +78,7 @@ fn metadata(info: &::png::Info<'_>) -> Metadata {
 pub(super) fn encode<W: std::io::Write>(image: &super::View<'_>, out: W, path: &Path) -> Result<()> {
     use ::png::{BitDepth, ColorType, ScaledFloat, SourceChromaticities, SrgbRenderingIntent};
     let err = |e: ::png::EncodingError| match e {
-        ::png::EncodingError::IoError(e) => crate::atomic::encode_error(path, "PNG", e),
+        ::png::EncodingError::IoError(e) => crate::files::encode_error(path, "PNG", e),
         e => Error::file(path, format!("cannot encode PNG ({e})")),
     };
     let meta = image.meta;

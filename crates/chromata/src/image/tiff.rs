@@ -168,7 +168,7 @@ pub(super) fn encode<W: std::io::Write + std::io::Seek>(image: &View<'_>, out: W
     use ::tiff::encoder::{colortype, TiffEncoder};
     use ::tiff::tags::ExtraSamples;
     let err = |e: ::tiff::TiffError| match e {
-        ::tiff::TiffError::IoError(e) => crate::atomic::encode_error(path, "TIFF", e),
+        ::tiff::TiffError::IoError(e) => crate::files::encode_error(path, "TIFF", e),
         e => Error::file(path, format!("cannot encode TIFF ({e})")),
     };
     let (w, h, c) = (image.width as u32, image.height as u32, image.channels);

@@ -118,7 +118,15 @@ pub fn mallett_published(wavelengths: &[f64]) -> Result<[Vec<f64>; 3]> {
     Ok([r.row(0).to_vec(), r.row(1).to_vec(), r.row(2).to_vec()])
 }
 
+/// Regenerates the Mallett basis for `model` by linear programming; an error when infeasible,
+/// or when the crate is built without its `lp` feature.
+#[cfg(not(feature = "lp"))]
+pub fn mallett_basis(_model: &ForwardModel) -> Result<[Vec<f64>; 3]> {
+    Err(crate::invalid!("the Mallett 2019 basis needs chromata's \"lp\" feature (its linear programme)"))
+}
+
 /// Regenerates the Mallett basis for `model` by linear programming; an error when infeasible.
+#[cfg(feature = "lp")]
 pub fn mallett_basis(model: &ForwardModel) -> Result<[Vec<f64>; 3]> {
     use microlp::{ComparisonOp, OptimizationDirection, Problem};
     let n = model.wavelengths.len();

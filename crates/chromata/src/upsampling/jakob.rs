@@ -13,7 +13,6 @@ use crate::error::{Error, Result};
 use crate::invalid;
 use crate::math::Mat3;
 use crate::rgb::ColorSpace;
-use rayon::prelude::*;
 
 #[cfg(target_arch = "x86_64")]
 #[path = "jakob_avx2.rs"]
@@ -305,36 +304,31 @@ impl JakobTable {
         // One chain per (l, j, i): continuation along k from start_k up, then down.
         let chains: Vec<(usize, usize, usize)> =
             (0..3).flat_map(|l| (0..res).flat_map(move |j| (0..res).map(move |i| (l, j, i)))).collect();
-        let solved: Vec<Vec<[f64; 3]>> = crate::parallel::install(|| {
-            chains
-                .par_iter()
-                .map(|&(l, j, i)| {
-                    let x = axis(i as f64 / (res - 1) as f64);
-                    let y = axis(j as f64 / (res - 1) as f64);
-                    let mut out = vec![[0.0; 3]; res];
-                    let target = |k: usize| {
-                        let z = scale[k];
-                        let mut rgb = [0.0; 3];
-                        rgb[l] = z;
-                        rgb[(l + 1) % 3] = x * z;
-                        rgb[(l + 2) % 3] = y * z;
-                        rgb
-                    };
-                    let mut c = [0.0; 3];
-                    for k in start_k..res {
-                        c = fitter.fit_to(target(k), c, 40, 1e-7).0;
-                        out[k] = c;
-                    }
-                    c = out[start_k];
-                    for k in (1..start_k).rev() {
-                        c = fitter.fit_to(target(k), c, 40, 1e-7).0;
-                        out[k] = c;
-                    }
-                    // Brightness 0 is black: no sigmoid reaches it; reuse the darkest fit.
-                    out[0] = out[1];
-                    out
-                })
-                .collect()
+        let solved: Vec<Vec<[f64; 3]>> = crate::parallel::map_owned(chains.clone(), |(l, j, i)| {
+            let x = axis(i as f64 / (res - 1) as f64);
+            let y = axis(j as f64 / (res - 1) as f64);
+            let mut out = vec![[0.0; 3]; res];
+            let target = |k: usize| {
+                let z = scale[k];
+                let mut rgb = [0.0; 3];
+                rgb[l] = z;
+                rgb[(l + 1) % 3] = x * z;
+                rgb[(l + 2) % 3] = y * z;
+                rgb
+            };
+            let mut c = [0.0; 3];
+            for k in start_k..res {
+                c = fitter.fit_to(target(k), c, 40, 1e-7).0;
+                out[k] = c;
+            }
+            c = out[start_k];
+            for k in (1..start_k).rev() {
+                c = fitter.fit_to(target(k), c, 40, 1e-7).0;
+                out[k] = c;
+            }
+            // Brightness 0 is black: no sigmoid reaches it; reuse the darkest fit.
+            out[0] = out[1];
+            out
         });
         let mut data = vec![0.0f32; 3 * res * res * res * 3];
         for (&(l, j, i), chain) in chains.iter().zip(&solved) {
@@ -484,7 +478,7 @@ impl JakobTable {
     /// Reads a table file written by `save`, checking its size before reading it.
     pub fn read(path: &std::path::Path) -> Result<Self> {
         use std::io::Read;
-        let file = crate::image::open_regular_file(path)?;
+        let file = crate::files::open_regular_file(path)?;
         let len = file.metadata().map_err(|e| Error::io(path, &e))?.len();
         if len > Self::MAX_FILE_BYTES {
             return Err(Error::file(path, format!("{len} bytes is larger than any Jakob 2019 table")));
@@ -495,9 +489,10 @@ impl JakobTable {
         Self::from_bytes(&bytes, &path.display().to_string())
     }
 
+    #[cfg(feature = "fs")]
     /// Writes the table to `path` atomically (never over an existing file unless `overwrite`).
     pub fn save(&self, path: &std::path::Path, overwrite: bool) -> Result<()> {
-        crate::atomic::write_bytes(path, &self.to_bytes(), overwrite, "pass overwrite=True")
+        crate::files::write_bytes(path, &self.to_bytes(), overwrite, "pass overwrite=True")
     }
 
     pub fn from_bytes(bytes: &[u8], origin: &str) -> Result<Self> {

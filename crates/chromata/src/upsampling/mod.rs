@@ -25,7 +25,6 @@ use crate::math::Mat3;
 use crate::observer::Observer;
 use crate::rgb::ColorSpace;
 use crate::spectrum::Spectrum;
-use rayon::prelude::*;
 
 /// The default output grid of the upsampling methods: 360–830 nm in 5 nm steps (95 samples).
 pub fn default_wavelengths() -> Vec<f64> {
@@ -467,12 +466,12 @@ impl Context<'_> {
         if rows * n < crate::parallel::PARALLEL_THRESHOLD {
             chunk(rgb, &mut values, &mut error, &mut out_of_range);
         } else {
-            crate::parallel::install(|| {
-                rgb.par_chunks(3 * per)
-                    .zip(values.par_chunks_mut(n * per))
-                    .zip(error.par_chunks_mut(per).zip(out_of_range.par_chunks_mut(per)))
-                    .for_each(|((src, v), (e, o))| chunk(src, v, e, o))
-            });
+            let parts: Vec<_> = rgb
+                .chunks(3 * per)
+                .zip(values.chunks_mut(n * per))
+                .zip(error.chunks_mut(per).zip(out_of_range.chunks_mut(per)))
+                .collect();
+            crate::parallel::map_owned(parts, |((src, v), (e, o))| chunk(src, v, e, o));
         }
         Ok(Upsampled { values, error, out_of_range })
     }

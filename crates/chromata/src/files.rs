@@ -1,4 +1,8 @@
-//! Atomic file writes: every write goes to a unique temporary file in the target's folder
+//! Files: reading only regular files, and atomic writes.
+//!
+//! `open_regular_file` refuses FIFOs, sockets, devices and folders before opening them (a FIFO
+//! blocks an open forever). Atomic writes (feature `fs`): every write goes to a unique temporary
+//! file in the target's folder
 //! (created exclusively by the `tempfile` crate, so two writers never share one), is flushed and
 //! fsynced, and is then renamed into place. A reader never sees a partial file, and of several
 //! writers of one path exactly one file survives whole.
@@ -12,14 +16,30 @@
 //! process is gone (Linux, where `/proc` tells).
 
 use crate::error::{Error, Result};
-use std::io::Write;
 use std::path::Path;
 
+/// Opens `path` for reading if it is a regular file (a FIFO or device would block or never
+/// end; a folder is not a data file). Errors keep the system's reason (loop of links, permission).
+pub fn open_regular_file(path: &Path) -> Result<std::fs::File> {
+    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, &e))?;
+    if !meta.is_file() {
+        let what = if meta.is_dir() { "a folder" } else { "not a regular file (a pipe, socket or device)" };
+        return Err(Error::Io {
+            path: path.display().to_string(),
+            problem: format!("{what}; give a file"),
+            kind: if meta.is_dir() { std::io::ErrorKind::IsADirectory } else { std::io::ErrorKind::InvalidInput },
+        });
+    }
+    std::fs::File::open(path).map_err(|e| Error::io(path, &e))
+}
+
+#[cfg(feature = "fs")]
 /// The part of a temporary file's name before the writer's process id.
 fn temp_prefix(name: &str) -> String {
     format!(".{name}.chromata-")
 }
 
+#[cfg(feature = "fs")]
 /// Writes what `write` produces to `path`, atomically. `how_to_allow` completes the message when
 /// the file exists and `overwrite` is false (e.g. "pass overwrite=True").
 pub fn write_with<F>(path: &Path, overwrite: bool, how_to_allow: &str, write: F) -> Result<()>
@@ -38,6 +58,7 @@ where
         .tempfile_in(dir)
         .map_err(|e| Error::io(path, &e))?;
     {
+        use std::io::Write;
         let mut w = std::io::BufWriter::with_capacity(1 << 20, tmp.as_file_mut());
         write(&mut w)?;
         w.flush().map_err(|e| Error::io(path, &e))?;
@@ -59,11 +80,14 @@ where
     Ok(())
 }
 
+#[cfg(feature = "fs")]
 /// `write_with` for bytes already in memory.
 pub fn write_bytes(path: &Path, bytes: &[u8], overwrite: bool, how_to_allow: &str) -> Result<()> {
+    use std::io::Write;
     write_with(path, overwrite, how_to_allow, |w| w.write_all(bytes).map_err(|e| Error::io(path, &e)))
 }
 
+#[cfg(feature = "fs")]
 /// Turns an I/O error raised while encoding into the file's error, keeping its kind (a full
 /// disk stays an OS error naming the path).
 pub fn encode_error(path: &Path, what: &str, e: std::io::Error) -> Error {
@@ -74,6 +98,7 @@ pub fn encode_error(path: &Path, what: &str, e: std::io::Error) -> Error {
     err
 }
 
+#[cfg(feature = "fs")]
 /// Removes temporaries of `name` in `dir` left by processes that no longer exist. Each folder
 /// is scanned once per process, so a large batch does not rescan it per file.
 fn remove_stale_temporaries(dir: &Path, name: &str) {
@@ -109,7 +134,7 @@ fn remove_stale_temporaries(dir: &Path, name: &str) {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "fs"))]
 mod tests {
     use super::*;
 
