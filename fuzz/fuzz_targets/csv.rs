@@ -3,7 +3,7 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    if let Ok(t) = chromata::csv::parse_reader(data, "fuzz.csv") {
+    if let Ok(t) = chromata::spectral::csv::parse_reader(data, "fuzz.csv") {
         assert_eq!(t.values.len(), t.names.len() * t.wavelengths.len());
     }
 });

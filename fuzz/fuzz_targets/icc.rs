@@ -3,5 +3,5 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    let _ = chromata::icc::identify(data);
+    let _ = chromata::image::icc::identify(data);
 });

@@ -6,17 +6,19 @@ mod arrays;
 
 use arrays::{input, output, to_py_err, FloatArray};
 use chromata::adaptation::{self, Cat};
+use chromata::colorimetry::lab::DeltaE;
+use chromata::colorimetry::{chromaticity as chroma, lab};
 use chromata::colorimetry::{Scale, SpectralShape, TristimulusWeights};
-use chromata::gamut::Gamut;
-use chromata::interpolation::{Extrapolation, Interpolation, Resampler};
-use chromata::lab::DeltaE;
 use chromata::math::Mat3;
 use chromata::parallel::{map_row_pairs, map_rows};
-use chromata::pipeline::Pipeline;
 use chromata::rgb;
+use chromata::rgb::gamut::Gamut;
+use chromata::rgb::pipeline::Pipeline;
+use chromata::rgb::transfer::Transfer;
+use chromata::spectral::illuminant as ill;
+use chromata::spectral::interpolation::{Extrapolation, Interpolation, Resampler};
 use chromata::temperature::{self as temp, CctMethod, CctOptions, OhnoOptions, RobertsonTable};
-use chromata::transfer::Transfer;
-use chromata::{chromaticity as chroma, illuminant as ill, lab, Observer, Spectrum};
+use chromata::{Observer, Spectrum};
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
 
@@ -144,7 +146,7 @@ fn validate_wavelengths(wavelengths: PyReadonlyArrayDyn<'_, f64>) -> PyResult<()
             w.shape()
         )));
     }
-    chromata::interpolation::validate_wavelengths(w.data()).map_err(to_py_err)
+    chromata::spectral::interpolation::validate_wavelengths(w.data()).map_err(to_py_err)
 }
 
 /// The interpolation CIE 167 recommends for a grid ("Sprague", "Cubic" or "Linear").
@@ -171,7 +173,7 @@ fn resample<'py>(
     let method = Interpolation::from_name(method).map_err(to_py_err)?;
     let extrapolation = Extrapolation::from_name(extrapolation).map_err(to_py_err)?;
     let v = input(&values, Some(wavelengths.len()), "values")?;
-    chromata::interpolation::validate_wavelengths(&target).map_err(to_py_err)?;
+    chromata::spectral::interpolation::validate_wavelengths(&target).map_err(to_py_err)?;
     let r = Resampler::new(&wavelengths, &target, method, extrapolation).map_err(to_py_err)?;
     let out = detach(py, || r.apply(v.data()));
     output(py, out, v.lead(), Some(target.len()))
@@ -230,13 +232,13 @@ fn daylight<'py>(
 /// Planck radiance (W·sr⁻¹·m⁻²·nm⁻¹) for each temperature: `(..., n)`.
 #[pyfunction]
 fn blackbody<'py>(py: Python<'py>, t: PyReadonlyArrayDyn<'py, f64>, wavelengths: Vec<f64>) -> Out<'py> {
-    chromata::interpolation::validate_wavelengths(&wavelengths).map_err(to_py_err)?;
+    chromata::spectral::interpolation::validate_wavelengths(&wavelengths).map_err(to_py_err)?;
     let temps = input(&t, None, "T")?;
     let out = detach(py, || {
         temps
             .data()
             .iter()
-            .flat_map(|&tt| wavelengths.iter().map(move |&w| chromata::planck::spectral_radiance(w, tt)))
+            .flat_map(|&tt| wavelengths.iter().map(move |&w| chromata::spectral::planck::spectral_radiance(w, tt)))
             .collect::<Vec<f64>>()
     });
     output(py, out, temps.shape(), Some(wavelengths.len()))
@@ -289,7 +291,7 @@ fn read_spectral_csv<'py>(
     py: Python<'py>,
     path: std::path::PathBuf,
 ) -> PyResult<(Vec<String>, Vec<f64>, Bound<'py, PyArrayDyn<f64>>)> {
-    let t = detach(py, || chromata::csv::read(&path)).map_err(to_py_err)?;
+    let t = detach(py, || chromata::spectral::csv::read(&path)).map_err(to_py_err)?;
     let (k, n) = (t.names.len(), t.wavelengths.len());
     Ok((t.names, t.wavelengths, output(py, t.values, &[k], Some(n))?))
 }
@@ -304,9 +306,11 @@ fn write_spectral_csv(
     overwrite: bool,
 ) -> PyResult<()> {
     let v = input(&values, Some(wavelengths.len()), "values")?;
-    let table = chromata::csv::SpectralTable { names, wavelengths, values: v.data().to_vec() };
-    detach(py, || chromata::csv::write_atomic(&path, chromata::csv::format(&table).as_bytes(), overwrite))
-        .map_err(to_py_err)
+    let table = chromata::spectral::csv::SpectralTable { names, wavelengths, values: v.data().to_vec() };
+    detach(py, || {
+        chromata::spectral::csv::write_atomic(&path, chromata::spectral::csv::format(&table).as_bytes(), overwrite)
+    })
+    .map_err(to_py_err)
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -407,7 +411,7 @@ fn planckian_locus<'py>(
     let observer = Observer::from_name(observer).map_err(to_py_err)?;
     let shape = SpectralShape { start: shape.0, end: shape.1, step: shape.2 };
     let temps = input(&t, None, "T")?;
-    let locus = chromata::locus::PlanckianLocus::new(observer, shape).map_err(to_py_err)?;
+    let locus = chromata::temperature::locus::PlanckianLocus::new(observer, shape).map_err(to_py_err)?;
     let out = detach(py, || {
         map_rows::<1, 4, _>(temps.data(), |[tt]| match locus.point(tt) {
             Some(p) => [p.uv[0], p.uv[1], p.normal[0], p.normal[1]],
@@ -784,7 +788,7 @@ fn out_of_gamut<'py>(
 ) -> PyResult<Bound<'py, PyArrayDyn<bool>>> {
     let a = input(&rgb, Some(3), "RGB")?;
     let out: Vec<bool> = detach(py, || {
-        a.data().chunks_exact(3).map(|c| chromata::gamut::out_of_gamut([c[0], c[1], c[2]], tolerance)).collect()
+        a.data().chunks_exact(3).map(|c| chromata::rgb::gamut::out_of_gamut([c[0], c[1], c[2]], tolerance)).collect()
     });
     output(py, out, a.lead(), None)
 }
@@ -994,13 +998,13 @@ fn mallett_basis<'py>(py: Python<'py>, space: SpaceArg, wavelengths: Vec<f64>) -
 /// The standard ICC profile of a built-in space, or None.
 #[pyfunction]
 fn icc_profile_for<'py>(py: Python<'py>, space: &str) -> PyResult<Option<Bound<'py, pyo3::types::PyBytes>>> {
-    Ok(chromata::icc::profile_for(space).map_err(to_py_err)?.map(|b| pyo3::types::PyBytes::new(py, &b)))
+    Ok(chromata::image::icc::profile_for(space).map_err(to_py_err)?.map(|b| pyo3::types::PyBytes::new(py, &b)))
 }
 
 /// The built-in space an ICC profile describes, or None.
 #[pyfunction]
 fn icc_identify(icc: &[u8]) -> PyResult<Option<&'static str>> {
-    chromata::icc::identify(icc).map_err(to_py_err)
+    chromata::image::icc::identify(icc).map_err(to_py_err)
 }
 
 #[pymodule]

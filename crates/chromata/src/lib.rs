@@ -1,41 +1,40 @@
 //! chromata: colour science around light sources, exact to the CIE standards.
 //!
-//! The pure-Rust core of the chromata library: spectra and their resampling, the CIE observers
-//! and illuminants, integration to tristimulus values, chromaticity coordinates, CIELAB and
-//! colour differences. Plain functions over plain data; no Python in here.
+//! The pure-Rust core of the chromata library, one folder per domain:
+//!
+//! - `spectral` — spectra, resampling, CSV files, the CIE observers and illuminants, Planck's law;
+//! - `colorimetry` — tristimulus integration, chromaticity coordinates, CIELAB and ΔE;
+//! - `temperature` — the Planckian locus, CCT and Duv both ways, DNG temperature/tint;
+//! - `rgb` — RGB spaces from primaries and white, transfer functions, compiled transforms,
+//!   gamut mapping;
+//! - `adaptation` — von Kries-type chromatic adaptation transforms, CAT16, non-linear Bradford;
+//! - `upsampling` — spectra from RGB colours (Jakob & Hanika 2019 and the classic methods);
+//! - `image` — image files with their metadata, ICC profiles (feature `image`);
+//!
+//! and small shared parts beside them: `math` (3×3 matrices), `linalg`, `parallel` (the
+//! fork-safe thread pool, feature `parallel`), `names` (name matching), `files` (regular-file
+//! checks, atomic writes with feature `fs`), `error`. Plain functions over plain data; no Python
+//! in here. Features: `parallel`, `fs`, `image`, `lp` (the Mallett 2019 basis), all on by
+//! default; with none the crate depends on no other crate.
 
 pub mod adaptation;
-pub mod chromaticity;
 pub mod colorimetry;
-pub mod csv;
-pub mod data;
 pub mod error;
 pub mod files;
-pub mod gamut;
-#[cfg(feature = "image")]
-pub mod icc;
-pub mod illuminant;
 #[cfg(feature = "image")]
 pub mod image;
-pub mod interpolation;
-pub mod lab;
 pub mod linalg;
-pub mod locus;
 pub mod math;
 pub mod names;
-pub mod observer;
 pub mod parallel;
-pub mod pipeline;
-pub mod planck;
 pub mod rgb;
-pub mod spectrum;
+pub mod spectral;
 pub mod temperature;
-pub mod transfer;
 pub mod upsampling;
 
 pub use colorimetry::{sd_to_xyz, Scale, SpectralShape, TristimulusWeights};
 pub use error::{Error, Result};
-pub use interpolation::{Extrapolation, Interpolation};
 pub use math::{Mat3, Vec3};
-pub use observer::Observer;
-pub use spectrum::Spectrum;
+pub use spectral::interpolation::{Extrapolation, Interpolation};
+pub use spectral::observer::Observer;
+pub use spectral::spectrum::Spectrum;

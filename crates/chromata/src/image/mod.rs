@@ -12,6 +12,7 @@ use std::path::Path;
 pub mod exif;
 mod exr;
 pub(crate) mod guard;
+pub mod icc;
 mod jpeg;
 pub mod limits;
 mod png;

@@ -19,13 +19,13 @@
 //!   active-set quadratic programme.
 
 use super::ForwardModel;
-use crate::csv::parse;
 use crate::error::Result;
-use crate::interpolation::{Extrapolation, Interpolation};
 use crate::invalid;
 use crate::linalg::solve;
 use crate::math::Mat3;
-use crate::spectrum::Spectrum;
+use crate::spectral::csv::parse;
+use crate::spectral::interpolation::{Extrapolation, Interpolation};
+use crate::spectral::spectrum::Spectrum;
 
 /// Glassner: the basis coefficients and the spectrum on the model's grid, with each basis
 /// function given on that grid.

@@ -530,7 +530,7 @@ impl JakobTable {
         }
         let tlen = u32_at(take(4)?) as usize;
         let tname = String::from_utf8(take(tlen)?.to_vec()).map_err(|_| bad("transfer name is not UTF-8"))?;
-        let transfer = crate::transfer::Transfer::from_name(&tname).map_err(|e| bad(&e.to_string()))?;
+        let transfer = crate::rgb::transfer::Transfer::from_name(&tname).map_err(|e| bad(&e.to_string()))?;
         let space = ColorSpace::new(&name, [[f[0], f[1]], [f[2], f[3]], [f[4], f[5]]], [f[6], f[7]], transfer)?;
         let count = res + 3 * res * res * res * 3;
         let rest = take(count * 4)?;

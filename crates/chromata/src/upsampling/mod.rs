@@ -15,16 +15,16 @@ pub mod jakob;
 pub mod reach;
 
 use crate::adaptation::{matrix_chromatic_adaptation, Cat, BRADFORD};
+use crate::colorimetry::lab::xyz_to_lab;
 use crate::colorimetry::{Scale, SpectralShape, TristimulusWeights};
 use crate::error::Result;
-use crate::illuminant::{daylight, illuminant_on};
-use crate::interpolation::{grid, Extrapolation, Interpolation};
 use crate::invalid;
-use crate::lab::xyz_to_lab;
 use crate::math::Mat3;
-use crate::observer::Observer;
 use crate::rgb::ColorSpace;
-use crate::spectrum::Spectrum;
+use crate::spectral::illuminant::{daylight, illuminant_on};
+use crate::spectral::interpolation::{grid, Extrapolation, Interpolation};
+use crate::spectral::observer::Observer;
+use crate::spectral::spectrum::Spectrum;
 
 /// The default output grid of the upsampling methods: 360–830 nm in 5 nm steps (95 samples).
 pub fn default_wavelengths() -> Vec<f64> {
@@ -83,7 +83,7 @@ pub struct ForwardModel {
 
 impl ForwardModel {
     pub fn new(space: &ColorSpace, wavelengths: &[f64], interpolation: Option<Interpolation>) -> Result<Self> {
-        crate::interpolation::validate_wavelengths(wavelengths)?;
+        crate::spectral::interpolation::validate_wavelengths(wavelengths)?;
         let ill = space_illuminant(space, wavelengths)?;
         let method = interpolation.unwrap_or_else(|| Interpolation::for_grid(wavelengths));
         let ill_values = ill.values().to_vec();
@@ -135,7 +135,7 @@ impl ForwardModel {
 
     /// ΔE2000 between two linear RGB colours.
     pub fn delta_e(&self, a: [f64; 3], b: [f64; 3]) -> f64 {
-        crate::lab::delta_e_2000(self.lab(a), self.lab(b))
+        crate::colorimetry::lab::delta_e_2000(self.lab(a), self.lab(b))
     }
 
     /// Resamples a spectrum onto the model's grid (constant ends), for `sd_to_RGB`.
@@ -266,14 +266,14 @@ fn emission_shape(model: &ForwardModel, rgb: [f64; 3]) -> Option<Vec<f64>> {
     if !(xyz_t[1] > 0.0) {
         return None;
     }
-    let target = crate::chromaticity::xyz_to_upvp(xyz_t);
+    let target = crate::colorimetry::chromaticity::xyz_to_upvp(xyz_t);
     let u: Vec<f64> =
         model.wavelengths.iter().map(|l| (l - jakob::LAMBDA_MIN) / (jakob::LAMBDA_MAX - jakob::LAMBDA_MIN)).collect();
     let shape = |c: [f64; 2]| -> Vec<f64> { u.iter().map(|&x| (c[0] * x * x + c[1] * x).exp()).collect() };
     let resid = |c: [f64; 2]| -> ([f64; 2], f64) {
         let g = shape(c);
         let xyz = model.rgb_to_xyz.mul_vec(model.rgb(&g));
-        let uv = crate::chromaticity::xyz_to_upvp(xyz);
+        let uv = crate::colorimetry::chromaticity::xyz_to_upvp(xyz);
         let r = [uv[0] - target[0], uv[1] - target[1]];
         (r, if r[0].is_finite() && r[1].is_finite() { r[0].hypot(r[1]) } else { f64::INFINITY })
     };

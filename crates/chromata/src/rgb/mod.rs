@@ -1,3 +1,10 @@
+//! # RGB colour spaces
+//!
+//! Spaces from primaries and a white point (here), their transfer functions (`transfer`: IEC
+//! 61966-2-1, ITU-R BT.709/2020/2100/1886, SMPTE ST 2084, ISO 22028-2, the camera logs), compiled
+//! decode → matrix → gamut → encode transforms (`pipeline`) and gamut mapping of out-of-range
+//! colours (`gamut`). Standards: SMPTE RP 177-1993 (the normalized primary matrix).
+//!
 //! RGB colour spaces from primaries and a white point.
 //!
 //! The normalized primary matrix (SMPTE RP 177-1993): K holds the primaries' xyz as columns,
@@ -5,10 +12,14 @@
 //! RGB = (1, 1, 1) at the white (Y = 1). The published rounded matrices are kept beside the
 //! derived ones as named constants; the colour spaces use the derived ones.
 
+pub mod gamut;
+pub mod pipeline;
+pub mod transfer;
+
 use crate::error::Result;
 use crate::invalid;
 use crate::math::Mat3;
-use crate::transfer::Transfer;
+use crate::rgb::transfer::Transfer;
 
 /// The 3×3 RGB → XYZ matrix of primaries (rows: red, green, blue xy) and a white given as XYZ.
 /// Singular or non-finite primaries are an error.
@@ -33,7 +44,7 @@ pub fn normalized_primary_matrix(primaries: [[f64; 2]; 3], white_xyz: [f64; 3]) 
 
 /// White point xy → XYZ with Y = 1.
 pub fn xy_white(xy: [f64; 2]) -> [f64; 3] {
-    crate::chromaticity::xy_to_xyz(xy)
+    crate::colorimetry::chromaticity::xy_to_xyz(xy)
 }
 
 /// An RGB colour space: primaries, white point, transfer function, and its derived matrices.

@@ -4,8 +4,8 @@
 //! the CIE D series linearly), used whenever it is resampled for integration.
 
 use crate::error::Result;
-use crate::interpolation::{validate_wavelengths, Extrapolation, Interpolation, Resampler};
 use crate::invalid;
+use crate::spectral::interpolation::{validate_wavelengths, Extrapolation, Interpolation, Resampler};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Spectrum {

@@ -1,7 +1,7 @@
 //! The CIE tables compiled into the library (from `data/cie/`, see `data/PROVENANCE.md`),
 //! parsed once on first use.
 
-use crate::csv::{parse, SpectralTable};
+use crate::spectral::csv::{parse, SpectralTable};
 use std::sync::OnceLock;
 
 macro_rules! table {

@@ -7,12 +7,12 @@
 //! saturated colours by up to 0.02 ΔE2000; every other illuminant (smooth or measured data) by
 //! Sprague (CIE 167:2005).
 
-use crate::csv::SpectralTable;
-use crate::data;
 use crate::error::Result;
-use crate::interpolation::{Extrapolation, Interpolation};
-use crate::observer::Observer;
-use crate::spectrum::Spectrum;
+use crate::spectral::csv::SpectralTable;
+use crate::spectral::data;
+use crate::spectral::interpolation::{Extrapolation, Interpolation};
+use crate::spectral::observer::Observer;
+use crate::spectral::spectrum::Spectrum;
 
 type TableFn = fn() -> &'static SpectralTable;
 
@@ -111,7 +111,7 @@ pub fn illuminant(name: &str) -> Result<Spectrum> {
 pub fn illuminant_on(name: &str, wavelengths: &[f64]) -> Result<Spectrum> {
     let name = canonical_name(name)?;
     if name == "A" {
-        crate::interpolation::validate_wavelengths(wavelengths)?;
+        crate::spectral::interpolation::validate_wavelengths(wavelengths)?;
         return Spectrum::single(wavelengths.to_vec(), wavelengths.iter().map(|&w| illuminant_a(w)).collect());
     }
     illuminant(name)?.interpolate(wavelengths, None, Extrapolation::Constant)

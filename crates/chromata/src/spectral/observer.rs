@@ -2,10 +2,10 @@
 //! CIE 1931 2° and CIE 1964 10° (CIE 015:2018), and the CIE 2015 2° and 10° cone-fundamental-
 //! based observers (CIE 170-2:2015).
 
-use crate::csv::SpectralTable;
-use crate::data;
 use crate::error::Result;
-use crate::spectrum::Spectrum;
+use crate::spectral::csv::SpectralTable;
+use crate::spectral::data;
+use crate::spectral::spectrum::Spectrum;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Observer {

@@ -1,3 +1,5 @@
+//! # Chromatic adaptation
+//!
 //! Chromatic adaptation: von Kries-type transforms M = M_cat⁻¹ · diag(ρD/ρS, γD/γS, βD/βS) · M_cat
 //! between a source and a destination white, with incomplete adaptation by a degree D, the
 //! two-step CAT16 of Zhai & Luo (2018), and the non-linear Bradford transform (Lam 1985, as

@@ -8,9 +8,9 @@
 //! error ≲ 1e-8 on the smooth parts, below float32's own resolution; values outside that range,
 //! negatives and non-finite values take the exact function.
 
-use crate::gamut::Gamut;
 use crate::math::Mat3;
-use crate::transfer::Transfer;
+use crate::rgb::gamut::Gamut;
+use crate::rgb::transfer::Transfer;
 use std::sync::OnceLock;
 
 const LUT_LOW_EXP: i32 = -14;
@@ -489,7 +489,7 @@ mod tests {
     fn preserved_highlights_keep_white_and_create_no_clipping() {
         // sRGB linear, CAT16 from 3200 K Planckian to D65: the blue channel is amplified ~1.7×.
         let cs = crate::rgb::color_space("sRGB").unwrap();
-        let source = crate::chromaticity::xy_to_xyz([0.4234, 0.3990]);
+        let source = crate::colorimetry::chromaticity::xy_to_xyz([0.4234, 0.3990]);
         let cat = crate::adaptation::Cat::from_name("CAT16").unwrap();
         let cat = crate::adaptation::matrix_chromatic_adaptation(source, cs.white_xyz(), cat, (1.0, 1.0)).unwrap();
         let m = cs.xyz_to_rgb * cat * cs.rgb_to_xyz;

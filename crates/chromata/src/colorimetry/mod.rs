@@ -1,3 +1,9 @@
+//! # Colorimetry
+//!
+//! From spectra to numbers: tristimulus integration (here), chromaticity coordinates
+//! (`chromaticity`: xy, xyY, CIE 1960 uv, CIE 1976 u′v′) and CIELAB with colour differences
+//! (`lab`: ΔE*ab 1976, CIE 1994, CIEDE2000 per CIE 142-2001). Standards: CIE 015:2018.
+//!
 //! Tristimulus values from spectra by summation (CIE 015:2018 §7): X = k Σ φ(λ) x̄(λ) Δλ.
 //!
 //! The default summation grid is CIE 015:2018's recommendation, 1 nm over 360–830 nm. Data on
@@ -6,12 +12,15 @@
 //! integration is three fixed weight vectors on the *input* grid: they are built once per call
 //! and every spectrum of a batch then costs three dot products.
 
+pub mod chromaticity;
+pub mod lab;
+
 use crate::error::Result;
-use crate::interpolation::{grid, Extrapolation, Interpolation, Resampler};
 use crate::invalid;
-use crate::observer::Observer;
 use crate::parallel::for_each_row;
-use crate::spectrum::Spectrum;
+use crate::spectral::interpolation::{grid, Extrapolation, Interpolation, Resampler};
+use crate::spectral::observer::Observer;
+use crate::spectral::spectrum::Spectrum;
 
 /// Maximum luminous efficacy for photopic vision, lm/W (CIE 015:2018 §7.1, rounded as there).
 pub const K_M: f64 = 683.0;
@@ -154,13 +163,13 @@ pub fn sd_to_xyz(
 /// The chromaticity (x, y) of a light.
 pub fn sd_white_point(sd: &Spectrum, observer: Observer, shape: SpectralShape) -> Result<Vec<[f64; 2]>> {
     let xyz = sd_to_xyz(sd, observer, None, shape, Scale::Relative)?;
-    Ok(xyz.chunks(3).map(|c| crate::chromaticity::xyz_to_xy([c[0], c[1], c[2]])).collect())
+    Ok(xyz.chunks(3).map(|c| crate::colorimetry::chromaticity::xyz_to_xy([c[0], c[1], c[2]])).collect())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::illuminant::{illuminant, tabulated_white_point};
+    use crate::spectral::illuminant::{illuminant, tabulated_white_point};
 
     #[test]
     fn cie_white_points_at_5nm() {

@@ -1,3 +1,9 @@
+//! # Colour temperature
+//!
+//! The Planckian locus from Planck's law (`locus`), CCT and Duv both ways (here), the classic
+//! methods and the DNG temperature/tint convention. Standards: CIE 015:2018 §9.5, ANSI C78.377
+//! (sign of Duv), Adobe DNG 1.6 (temperature/tint).
+//!
 //! Correlated colour temperature (CCT) and Duv, both directions.
 //!
 //! The CCT of a chromaticity is the temperature of the black body whose chromaticity is nearest
@@ -20,14 +26,16 @@
 //! For the closed forms, Duv is the signed distance to the exact locus point at their CCT, and
 //! a Duv given to the CCT → chromaticity forms offsets along the exact locus normal there.
 
-use crate::chromaticity::{uv_to_xy, xy_to_uv};
+pub mod locus;
+
+use crate::colorimetry::chromaticity::{uv_to_xy, xy_to_uv};
 use crate::colorimetry::SpectralShape;
 use crate::error::Result;
-use crate::illuminant::daylight_xy;
 use crate::invalid;
-use crate::locus::{LocusTable, PlanckianLocus};
-use crate::observer::Observer;
 use crate::parallel::map_rows;
+use crate::spectral::illuminant::daylight_xy;
+use crate::spectral::observer::Observer;
+use crate::temperature::locus::{LocusTable, PlanckianLocus};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 

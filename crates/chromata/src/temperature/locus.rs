@@ -9,10 +9,10 @@
 
 use crate::colorimetry::SpectralShape;
 use crate::error::Result;
-use crate::interpolation::{Extrapolation, Interpolation};
 use crate::invalid;
-use crate::observer::Observer;
-use crate::planck::{C1, C2};
+use crate::spectral::interpolation::{Extrapolation, Interpolation};
+use crate::spectral::observer::Observer;
+use crate::spectral::planck::{C1, C2};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
