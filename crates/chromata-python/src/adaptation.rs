@@ -1,0 +1,82 @@
+//! Chromatic adaptation transforms (`chromata::adaptation`).
+//! Conversion only: arrays in, the GIL released, the core called, arrays out.
+
+use crate::arrays::{input, output, to_py_err};
+use crate::{detach, Out};
+use chromata::adaptation::{self, Cat};
+use chromata::math::Mat3;
+use chromata::parallel::{map_row_pairs, map_rows};
+use numpy::PyReadonlyArrayDyn;
+use pyo3::prelude::*;
+
+fn cat_from(transform: &Bound<'_, PyAny>) -> PyResult<Cat> {
+    if let Ok(name) = transform.extract::<String>() {
+        return Cat::from_name(&name).map_err(to_py_err);
+    }
+    let m: [[f64; 3]; 3] = transform
+        .extract()
+        .map_err(|_| pyo3::exceptions::PyValueError::new_err("transform must be a transform name or a 3×3 matrix"))?;
+    Ok(Cat::Matrix(Mat3(m)))
+}
+
+#[pyfunction]
+fn cat_names() -> Vec<&'static str> {
+    Cat::NAMES.to_vec()
+}
+
+/// The adaptation matrix between two XYZ whites.
+#[pyfunction]
+fn matrix_chromatic_adaptation(
+    source: [f64; 3],
+    target: [f64; 3],
+    transform: &Bound<'_, PyAny>,
+    degree: (f64, f64),
+) -> PyResult<[[f64; 3]; 3]> {
+    let cat = cat_from(transform)?;
+    Ok(adaptation::matrix_chromatic_adaptation(source, target, cat, degree).map_err(to_py_err)?.0)
+}
+
+/// Whether a transform is linear (a matrix); the non-linear Bradford is not.
+#[pyfunction]
+fn cat_is_linear(transform: &Bound<'_, PyAny>) -> PyResult<bool> {
+    Ok(!matches!(cat_from(transform)?, Cat::BradfordNonLinear))
+}
+
+#[pyfunction]
+fn bradford_non_linear<'py>(
+    py: Python<'py>,
+    xyz: PyReadonlyArrayDyn<'py, f64>,
+    source: [f64; 3],
+    target: [f64; 3],
+    degree: f64,
+) -> Out<'py> {
+    let a = input(&xyz, Some(3), "XYZ")?;
+    let out =
+        detach(py, || map_rows::<3, 3, _>(a.data(), |v| adaptation::bradford_non_linear(v, source, target, degree)));
+    output(py, out, a.lead(), Some(3))
+}
+
+#[pyfunction]
+fn degree_of_adaptation<'py>(
+    py: Python<'py>,
+    f: PyReadonlyArrayDyn<'py, f64>,
+    l_a: PyReadonlyArrayDyn<'py, f64>,
+) -> Out<'py> {
+    let f = input(&f, None, "F")?;
+    let l = input(&l_a, None, "L_A")?;
+    if f.shape() != l.shape() {
+        return Err(pyo3::exceptions::PyValueError::new_err("F and L_A must have the same shape"));
+    }
+    let out = map_row_pairs::<1, 1, _>(f.data(), l.data(), |[a], [b]| [adaptation::degree_of_adaptation(a, b)]);
+    output(py, out, f.shape(), None)
+}
+
+/// Adds this domain's functions and classes to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(cat_names, m)?)?;
+    m.add_function(wrap_pyfunction!(matrix_chromatic_adaptation, m)?)?;
+    m.add_function(wrap_pyfunction!(cat_is_linear, m)?)?;
+    m.add_function(wrap_pyfunction!(bradford_non_linear, m)?)?;
+    m.add_function(wrap_pyfunction!(degree_of_adaptation, m)?)?;
+    Ok(())
+}

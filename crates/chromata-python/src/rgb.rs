@@ -1,0 +1,230 @@
+//! RGB colour spaces, transfer functions, compiled transforms and gamut checks (`chromata::rgb`).
+//! Conversion only: arrays in, the GIL released, the core called, arrays out.
+
+use crate::arrays::{input, output, to_py_err, FloatArray};
+use crate::detach;
+use chromata::math::Mat3;
+use chromata::rgb;
+use chromata::rgb::gamut::Gamut;
+use chromata::rgb::pipeline::Pipeline;
+use chromata::rgb::transfer::Transfer;
+use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
+use pyo3::prelude::*;
+
+#[pyfunction]
+fn color_space_names() -> Vec<&'static str> {
+    rgb::names()
+}
+
+type SpaceTuple = (String, [[f64; 2]; 3], [f64; 2], String, [[f64; 3]; 3], [[f64; 3]; 3]);
+
+fn space_tuple(cs: rgb::ColorSpace) -> SpaceTuple {
+    (cs.name, cs.primaries, cs.white, cs.transfer.name(), cs.rgb_to_xyz.0, cs.xyz_to_rgb.0)
+}
+
+/// (name, primaries, white xy, transfer name, RGB→XYZ, XYZ→RGB) of a built-in space.
+#[pyfunction]
+fn color_space(name: &str) -> PyResult<SpaceTuple> {
+    Ok(space_tuple(rgb::color_space(name).map_err(to_py_err)?))
+}
+
+/// The same for a user's primaries, white (xy) and transfer function.
+#[pyfunction]
+fn make_color_space(name: &str, primaries: [[f64; 2]; 3], white: [f64; 2], transfer: &str) -> PyResult<SpaceTuple> {
+    let t = Transfer::from_name(transfer).map_err(to_py_err)?;
+    Ok(space_tuple(rgb::ColorSpace::new(name, primaries, white, t).map_err(to_py_err)?))
+}
+
+#[pyfunction]
+fn normalized_primary_matrix(primaries: [[f64; 2]; 3], white_xyz: [f64; 3]) -> PyResult<[[f64; 3]; 3]> {
+    Ok(rgb::normalized_primary_matrix(primaries, white_xyz).map_err(to_py_err)?.0)
+}
+
+/// Canonical transfer function name, or ValueError listing them.
+#[pyfunction]
+fn transfer_name(name: &str) -> PyResult<String> {
+    Ok(Transfer::from_name(name).map_err(to_py_err)?.name())
+}
+
+#[pyfunction]
+fn transfer_names() -> Vec<&'static str> {
+    Transfer::NAMES.to_vec()
+}
+
+/// The published rounded matrices kept beside the derived ones.
+#[pyfunction]
+fn published_matrices() -> Vec<(&'static str, [[f64; 3]; 3])> {
+    vec![
+        ("sRGB RGB_to_XYZ IEC 61966-2-1", rgb::SRGB_RGB_TO_XYZ_IEC.0),
+        ("sRGB XYZ_to_RGB IEC 61966-2-1", rgb::SRGB_XYZ_TO_RGB_IEC.0),
+        ("AP0 RGB_to_XYZ SMPTE ST 2065-1", rgb::AP0_TO_XYZ_ST2065.0),
+        ("AP0 XYZ_to_RGB SMPTE ST 2065-1", rgb::XYZ_TO_AP0_ST2065.0),
+        ("AP1 RGB_to_XYZ Academy S-2014-004", rgb::AP1_TO_XYZ_S2014.0),
+    ]
+}
+
+/// A compiled transform: decode → matrix → gamut → encode.
+#[pyclass(name = "Pipeline", module = "chromata._core", frozen)]
+struct PyPipeline {
+    inner: Pipeline,
+}
+
+#[pymethods]
+impl PyPipeline {
+    #[new]
+    #[pyo3(signature = (decode, matrix, encode, gamut=None, luminance=[0.2126, 0.7152, 0.0722], highlights="clip"))]
+    fn new(
+        decode: &str,
+        matrix: [[f64; 3]; 3],
+        encode: &str,
+        gamut: Option<&str>,
+        luminance: [f64; 3],
+        highlights: &str,
+    ) -> PyResult<Self> {
+        let decode = Transfer::from_name(decode).map_err(to_py_err)?;
+        let encode = Transfer::from_name(encode).map_err(to_py_err)?;
+        let gamut = match gamut {
+            Some(g) => Gamut::from_name(g, luminance).map_err(to_py_err)?,
+            None => Gamut::Keep,
+        };
+        if !matrix.iter().flatten().all(|v| v.is_finite()) {
+            return Err(pyo3::exceptions::PyValueError::new_err("the transform matrix must be finite"));
+        }
+        let inner = Pipeline::new(decode, Mat3(matrix), gamut, encode);
+        let inner = match highlights {
+            "clip" => inner,
+            "preserve" => inner.preserving_highlights(),
+            other => {
+                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "unknown highlight mode {other:?}; known: clip, preserve"
+                )))
+            }
+        };
+        Ok(PyPipeline { inner })
+    }
+
+    /// Applies the transform to `(..., 3)` float32 (→ float32) or float64 (→ float64) data.
+    fn apply<'py>(&self, py: Python<'py>, rgb: FloatArray<'py>) -> PyResult<Bound<'py, PyAny>> {
+        match rgb {
+            FloatArray::F32(a) => {
+                let a = input(&a, Some(3), "RGB")?;
+                let out = unsafe { PyArrayDyn::<f32>::new(py, a.shape(), false) };
+                {
+                    let dst = unsafe { out.as_slice_mut() }
+                        .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
+                    detach(py, || self.inner.apply_f32(a.data(), dst));
+                }
+                Ok(out.into_any())
+            }
+            FloatArray::F64(a) => {
+                let a = input(&a, Some(3), "RGB")?;
+                let out = unsafe { PyArrayDyn::<f64>::new(py, a.shape(), false) };
+                {
+                    let dst = unsafe { out.as_slice_mut() }
+                        .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
+                    detach(py, || self.inner.apply_f64(a.data(), dst));
+                }
+                Ok(out.into_any())
+            }
+        }
+    }
+
+    #[getter]
+    fn matrix(&self) -> [[f64; 3]; 3] {
+        self.inner.matrix.0
+    }
+
+    /// An image `(H, W, C)`, C ≥ 3 (extra channels such as alpha are copied): uint8 / uint16 in
+    /// one fused integer pass (dithered when `dither_seed` is given), float32 as float32. With
+    /// `count=True`, returns `(image, clipped)`: how many pixels of an integer image had a channel
+    /// outside [0, 1] before quantisation (None for float32, which is not clipped).
+    #[pyo3(signature = (image, dither_seed=None, count=false))]
+    fn apply_image<'py>(
+        &self,
+        py: Python<'py>,
+        image: ImageArray<'py>,
+        dither_seed: Option<u64>,
+        count: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        fn channels(shape: &[usize]) -> PyResult<usize> {
+            match shape.last() {
+                Some(&c) if c >= 3 => Ok(c),
+                _ => Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "an image must have shape (..., C) with C ≥ 3 colour(+alpha) channels, got {shape:?}"
+                ))),
+            }
+        }
+        macro_rules! run {
+            ($a:expr, $t:ty, $body:expr) => {{
+                let a = input(&$a, None, "image")?;
+                let c = channels(a.shape())?;
+                let out = unsafe { PyArrayDyn::<$t>::new(py, a.shape(), false) };
+                let clipped = {
+                    let dst = unsafe { out.as_slice_mut() }
+                        .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
+                    let f = $body;
+                    detach(py, || f(a.data(), dst, c))
+                };
+                if count {
+                    Ok((out, clipped).into_pyobject(py)?.into_any())
+                } else {
+                    Ok(out.into_any())
+                }
+            }};
+        }
+        match image {
+            ImageArray::U8(a) => {
+                run!(a, u8, |s: &[u8], d: &mut [u8], c| Some(self.inner.apply_int(s, d, c, dither_seed)))
+            }
+            ImageArray::U16(a) => {
+                run!(a, u16, |s: &[u16], d: &mut [u16], c| Some(self.inner.apply_int(s, d, c, dither_seed)))
+            }
+            ImageArray::F32(a) => run!(a, f32, |s: &[f32], d: &mut [f32], c| {
+                self.inner.apply_f32_channels(s, d, c);
+                None::<usize>
+            }),
+        }
+    }
+}
+
+#[derive(FromPyObject)]
+pub(crate) enum ImageArray<'py> {
+    U8(PyReadonlyArrayDyn<'py, u8>),
+    U16(PyReadonlyArrayDyn<'py, u16>),
+    F32(PyReadonlyArrayDyn<'py, f32>),
+}
+
+/// Boolean mask `(...)`: any channel outside [−tolerance, 1 + tolerance].
+#[pyfunction]
+fn out_of_gamut<'py>(
+    py: Python<'py>,
+    rgb: PyReadonlyArrayDyn<'py, f64>,
+    tolerance: f64,
+) -> PyResult<Bound<'py, PyArrayDyn<bool>>> {
+    let a = input(&rgb, Some(3), "RGB")?;
+    let out: Vec<bool> = detach(py, || {
+        a.data().chunks_exact(3).map(|c| chromata::rgb::gamut::out_of_gamut([c[0], c[1], c[2]], tolerance)).collect()
+    });
+    output(py, out, a.lead(), None)
+}
+
+pub(crate) fn space_from(t: (String, [[f64; 2]; 3], [f64; 2], String)) -> PyResult<rgb::ColorSpace> {
+    let transfer = Transfer::from_name(&t.3).map_err(to_py_err)?;
+    rgb::ColorSpace::new(&t.0, t.1, t.2, transfer).map_err(to_py_err)
+}
+
+pub(crate) type SpaceArg = (String, [[f64; 2]; 3], [f64; 2], String);
+
+/// Adds this domain's functions and classes to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(color_space_names, m)?)?;
+    m.add_function(wrap_pyfunction!(color_space, m)?)?;
+    m.add_function(wrap_pyfunction!(make_color_space, m)?)?;
+    m.add_function(wrap_pyfunction!(normalized_primary_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(transfer_name, m)?)?;
+    m.add_function(wrap_pyfunction!(transfer_names, m)?)?;
+    m.add_function(wrap_pyfunction!(published_matrices, m)?)?;
+    m.add_function(wrap_pyfunction!(out_of_gamut, m)?)?;
+    m.add_class::<PyPipeline>()?;
+    Ok(())
+}

@@ -1,0 +1,162 @@
+//! Spectral data: wavelength grids and resampling, observers, illuminants, Planck, spectral CSV files (`chromata::spectral`).
+//! Conversion only: arrays in, the GIL released, the core called, arrays out.
+
+use crate::arrays::{input, output, to_py_err};
+use crate::{detach, Out};
+use chromata::spectral::illuminant as ill;
+use chromata::spectral::interpolation::{Extrapolation, Interpolation, Resampler};
+use chromata::Observer;
+use numpy::{PyArrayDyn, PyReadonlyArrayDyn};
+use pyo3::prelude::*;
+
+#[pyfunction]
+fn validate_wavelengths(wavelengths: PyReadonlyArrayDyn<'_, f64>) -> PyResult<()> {
+    let w = input(&wavelengths, None, "wavelengths")?;
+    if w.shape().len() != 1 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "wavelengths must be 1-D, got shape {:?}",
+            w.shape()
+        )));
+    }
+    chromata::spectral::interpolation::validate_wavelengths(w.data()).map_err(to_py_err)
+}
+
+/// The interpolation CIE 167 recommends for a grid ("Sprague", "Cubic" or "Linear").
+#[pyfunction]
+fn interpolation_for_grid(wavelengths: Vec<f64>) -> &'static str {
+    Interpolation::for_grid(&wavelengths).name()
+}
+
+/// Canonical method name, or ValueError listing the methods.
+#[pyfunction]
+fn interpolation_name(method: &str) -> PyResult<&'static str> {
+    Ok(Interpolation::from_name(method).map_err(to_py_err)?.name())
+}
+
+#[pyfunction]
+fn resample<'py>(
+    py: Python<'py>,
+    wavelengths: Vec<f64>,
+    values: PyReadonlyArrayDyn<'py, f64>,
+    target: Vec<f64>,
+    method: &str,
+    extrapolation: &str,
+) -> Out<'py> {
+    let method = Interpolation::from_name(method).map_err(to_py_err)?;
+    let extrapolation = Extrapolation::from_name(extrapolation).map_err(to_py_err)?;
+    let v = input(&values, Some(wavelengths.len()), "values")?;
+    chromata::spectral::interpolation::validate_wavelengths(&target).map_err(to_py_err)?;
+    let r = Resampler::new(&wavelengths, &target, method, extrapolation).map_err(to_py_err)?;
+    let out = detach(py, || r.apply(v.data()));
+    output(py, out, v.lead(), Some(target.len()))
+}
+
+#[pyfunction]
+fn observer_names() -> Vec<&'static str> {
+    Observer::NAMES.to_vec()
+}
+
+/// (canonical name, wavelengths, values (3, n)).
+#[pyfunction]
+fn observer<'py>(py: Python<'py>, name: &str) -> PyResult<(&'static str, Vec<f64>, Bound<'py, PyArrayDyn<f64>>)> {
+    let o = Observer::from_name(name).map_err(to_py_err)?;
+    let t = o.table();
+    Ok((o.name(), t.wavelengths.clone(), output(py, t.values.clone(), &[3], Some(t.wavelengths.len()))?))
+}
+
+#[pyfunction]
+fn illuminant_names() -> Vec<&'static str> {
+    ill::names()
+}
+
+/// (canonical name, wavelengths, values (n,), interpolation name).
+#[pyfunction]
+#[pyo3(signature = (name, wavelengths=None))]
+fn illuminant<'py>(
+    py: Python<'py>,
+    name: &str,
+    wavelengths: Option<Vec<f64>>,
+) -> PyResult<(&'static str, Vec<f64>, Bound<'py, PyArrayDyn<f64>>, &'static str)> {
+    let canonical = ill::canonical_name(name).map_err(to_py_err)?;
+    let s = match wavelengths {
+        Some(w) => ill::illuminant_on(canonical, &w),
+        None => ill::illuminant(canonical),
+    }
+    .map_err(to_py_err)?;
+    let n = s.wavelengths().len();
+    Ok((canonical, s.wavelengths().to_vec(), output(py, s.values().to_vec(), &[], Some(n))?, s.interpolation().name()))
+}
+
+/// (wavelengths, values (..., n)) of CIE daylight at each CCT; NaN rows outside 4000–25000 K.
+#[pyfunction]
+#[pyo3(signature = (cct, wavelengths=None))]
+fn daylight<'py>(
+    py: Python<'py>,
+    cct: PyReadonlyArrayDyn<'py, f64>,
+    wavelengths: Option<Vec<f64>>,
+) -> PyResult<(Vec<f64>, Bound<'py, PyArrayDyn<f64>>)> {
+    let c = input(&cct, None, "cct")?;
+    let s = detach(py, || ill::daylight(c.data(), wavelengths.as_deref())).map_err(to_py_err)?;
+    let n = s.wavelengths().len();
+    Ok((s.wavelengths().to_vec(), output(py, s.values().to_vec(), c.shape(), Some(n))?))
+}
+
+/// Planck radiance (W·sr⁻¹·m⁻²·nm⁻¹) for each temperature: `(..., n)`.
+#[pyfunction]
+fn blackbody<'py>(py: Python<'py>, t: PyReadonlyArrayDyn<'py, f64>, wavelengths: Vec<f64>) -> Out<'py> {
+    chromata::spectral::interpolation::validate_wavelengths(&wavelengths).map_err(to_py_err)?;
+    let temps = input(&t, None, "T")?;
+    let out = detach(py, || {
+        temps
+            .data()
+            .iter()
+            .flat_map(|&tt| wavelengths.iter().map(move |&w| chromata::spectral::planck::spectral_radiance(w, tt)))
+            .collect::<Vec<f64>>()
+    });
+    output(py, out, temps.shape(), Some(wavelengths.len()))
+}
+
+/// (names, wavelengths, values (k, n)) from a spectral CSV file.
+#[pyfunction]
+fn read_spectral_csv<'py>(
+    py: Python<'py>,
+    path: std::path::PathBuf,
+) -> PyResult<(Vec<String>, Vec<f64>, Bound<'py, PyArrayDyn<f64>>)> {
+    let t = detach(py, || chromata::spectral::csv::read(&path)).map_err(to_py_err)?;
+    let (k, n) = (t.names.len(), t.wavelengths.len());
+    Ok((t.names, t.wavelengths, output(py, t.values, &[k], Some(n))?))
+}
+
+#[pyfunction]
+fn write_spectral_csv(
+    py: Python<'_>,
+    path: std::path::PathBuf,
+    names: Vec<String>,
+    wavelengths: Vec<f64>,
+    values: PyReadonlyArrayDyn<'_, f64>,
+    overwrite: bool,
+) -> PyResult<()> {
+    let v = input(&values, Some(wavelengths.len()), "values")?;
+    let table = chromata::spectral::csv::SpectralTable { names, wavelengths, values: v.data().to_vec() };
+    detach(py, || {
+        chromata::spectral::csv::write_atomic(&path, chromata::spectral::csv::format(&table).as_bytes(), overwrite)
+    })
+    .map_err(to_py_err)
+}
+
+/// Adds this domain's functions and classes to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(validate_wavelengths, m)?)?;
+    m.add_function(wrap_pyfunction!(interpolation_for_grid, m)?)?;
+    m.add_function(wrap_pyfunction!(interpolation_name, m)?)?;
+    m.add_function(wrap_pyfunction!(resample, m)?)?;
+    m.add_function(wrap_pyfunction!(observer_names, m)?)?;
+    m.add_function(wrap_pyfunction!(observer, m)?)?;
+    m.add_function(wrap_pyfunction!(illuminant_names, m)?)?;
+    m.add_function(wrap_pyfunction!(illuminant, m)?)?;
+    m.add_function(wrap_pyfunction!(daylight, m)?)?;
+    m.add_function(wrap_pyfunction!(blackbody, m)?)?;
+    m.add_function(wrap_pyfunction!(read_spectral_csv, m)?)?;
+    m.add_function(wrap_pyfunction!(write_spectral_csv, m)?)?;
+    Ok(())
+}
