@@ -12,7 +12,7 @@ PACKAGE = os.path.join(ROOT, "python", "chromata")
 
 
 # Imports made inside a function that the layout allows: Spectrum's notebook repr draws itself.
-LAZY_ALLOWED = {("spectrum", "plotting")}
+LAZY_ALLOWED = {("spectral", "plotting")}
 
 
 def module_imports(lazy=False):

@@ -165,8 +165,8 @@ def test_highlights_preserve_keeps_white_and_matches_clip_below_the_knee():
     np.testing.assert_array_equal(preserve[below], clip[below])
     # The near-white keeps a smooth, unclipped colour and the blend adds no clipped pixel.
     assert preserve[8:16].min() > 200
-    _, d_clip = c.images._white_balance(img, "3200K", None, "CAT16", "sRGB", 1.0, None, None, True, True, "clip", None)
-    _, d_keep = c.images._white_balance(img, "3200K", None, "CAT16", "sRGB", 1.0, None, None, True, True, "preserve", None)
+    _, d_clip = c.image._white_balance(img, "3200K", None, "CAT16", "sRGB", 1.0, None, None, True, True, "clip", None)
+    _, d_keep = c.image._white_balance(img, "3200K", None, "CAT16", "sRGB", 1.0, None, None, True, True, "preserve", None)
     assert d_keep["clipped_pixels"] < d_clip["clipped_pixels"]
     # "compress" maps out-of-range colours smoothly into the gamut.
     comp = c.white_balance(img.astype(np.uint16) * 257, "3200K", highlights="compress")

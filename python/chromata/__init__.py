@@ -41,7 +41,7 @@ from .colorimetry import (
     xy_to_XYZ,
     xyY_to_XYZ,
 )
-from .images import ESTIMATION_METHODS, HIGHLIGHT_MODES, estimate_illuminant, light_xy, read_image, white_balance, write_image
+from .image import ESTIMATION_METHODS, HIGHLIGHT_MODES, estimate_illuminant, light_xy, read_image, white_balance, write_image
 from .rgb import (
     COLOR_SPACES,
     GAMUT_METHODS,
@@ -57,7 +57,7 @@ from .rgb import (
     normalized_primary_matrix,
     out_of_gamut,
 )
-from .spectrum import Spectrum
+from .spectral import Spectrum
 from .upsampling import (
     UPSAMPLING_METHODS,
     Jakob2019Table,

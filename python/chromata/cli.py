@@ -39,7 +39,7 @@ from . import colorimetry as cm
 from . import temperature as tm
 from ._util import ChromataWarning
 from .rgb import color_space
-from .spectrum import Spectrum
+from .spectral import Spectrum
 
 __all__ = ["main"]
 
@@ -336,7 +336,8 @@ def _print_demo(r: dict[str, Any]) -> None:
 def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
     import concurrent.futures
 
-    from . import adaptation, images
+    from . import adaptation
+    from . import image as images
 
     # Every option is checked once, before any file is touched (exit 2).
     if sum(x is not None for x in (args.source, args.auto, args.patch)) != 1:
@@ -487,7 +488,7 @@ def _plot(args: argparse.Namespace) -> dict[str, Any]:
         if args.white:
             plotting.plot_white_points(args.white, args.diagram, ax)
         if args.image:
-            from .images import read_image
+            from .image import read_image
 
             image, _ = read_image(args.image)
             plotting.plot_image_chromaticities(image, args.space, True, args.diagram, ax)

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from ._util import ChromataWarning, as_float64
-from .spectrum import Spectrum
+from .spectral import Spectrum
 
 __all__ = [
     "OBSERVERS",

@@ -41,7 +41,7 @@ def apply_transform(arr: Any, transform: Transform) -> Any:
 
 
 def _wb_block(block: Any, kwargs: dict[str, Any]) -> Any:
-    from .images import white_balance as wb
+    from .image import white_balance as wb
 
     return wb(block, **kwargs)
 
@@ -61,7 +61,7 @@ def white_balance(arr: Any, source: Any, target: Any = None, **kwargs: Any) -> A
 
 def _wb_file(path: str, output_dir: str, options: dict[str, Any], threads: int | None) -> dict[str, Any]:
     from . import _core
-    from .images import read_image, white_balance as wb, write_image
+    from .image import read_image, white_balance as wb, write_image
 
     if threads:
         _core.set_num_threads(threads)

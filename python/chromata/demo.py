@@ -14,9 +14,9 @@ import numpy as np
 
 from .adaptation import CHROMATIC_ADAPTATION_TRANSFORMS, chromatic_adaptation
 from .colorimetry import XYZ_to_Lab, delta_E, sd_to_XYZ
-from .images import write_image
+from .image import write_image
 from .rgb import XYZ_to_RGB, color_space
-from .spectrum import Spectrum
+from .spectral import Spectrum
 
 __all__ = ["run_demo"]
 

@@ -13,7 +13,7 @@ import numpy as np
 
 from .colorimetry import XYZ_to_xy, observer as _observer, sd_to_XYZ, white_point, xy_to_upvp, xy_to_uv
 from .rgb import XYZ_to_RGB, color_space
-from .spectrum import Spectrum
+from .spectral import Spectrum
 from .temperature import CCT_to_xy
 
 __all__ = [

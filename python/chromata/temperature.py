@@ -43,7 +43,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _core
 from ._util import ChromataWarning, as_float64
 from .colorimetry import XYZ_to_uv, _shape, sd_to_XYZ, uv_to_xy, xy_to_uv
-from .spectrum import Spectrum
+from .spectral import Spectrum
 
 __all__ = [
     "CCT_METHODS",

@@ -49,7 +49,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _core
 from ._util import ChromataWarning, as_float64
 from .rgb import ColorSpace, color_space
-from .spectrum import Spectrum
+from .spectral import Spectrum
 
 __all__ = [
     "UPSAMPLING_METHODS",
