@@ -16,6 +16,16 @@
 //! - CMCCAT2000: Li, Luo, Rigg & Hunt (2002). CAT02: CIE 159:2004 (CIECAM02). CAT02 Brill 2008:
 //!   Brill & Süsstrunk (2008), the CAT02 matrix with its third row replaced by (0, 0, 1).
 //! - CAT16: Li et al. (2017), CAM16. Bianco 2010 and Bianco PC 2010: Bianco & Schettini (2010).
+//!
+//! ```
+//! use chromata::adaptation::{matrix_chromatic_adaptation, Cat};
+//! use chromata::colorimetry::chromaticity::xy_to_xyz;
+//! // Bradford from A to D65 maps A's white onto D65's.
+//! let (a, d65) = (xy_to_xyz([0.44758, 0.40745]), xy_to_xyz([0.31272, 0.32903]));
+//! let m = matrix_chromatic_adaptation(a, d65, Cat::from_name("Bradford").unwrap(), (1.0, 1.0)).unwrap();
+//! let out = m.mul_vec(a);
+//! assert!((0..3).all(|k| (out[k] - d65[k]).abs() < 1e-12));
+//! ```
 
 use crate::error::Result;
 use crate::invalid;

@@ -11,6 +11,17 @@
 //! with constant extension at the ends). Resampling is linear in the data, so the whole
 //! integration is three fixed weight vectors on the *input* grid: they are built once per call
 //! and every spectrum of a batch then costs three dot products.
+//!
+//! ```
+//! use chromata::colorimetry::{chromaticity::xyz_to_xy, sd_to_xyz, Scale, SpectralShape};
+//! use chromata::spectral::illuminant::illuminant;
+//! use chromata::Observer;
+//! // The white point of D65 from its spectrum (CIE 015:2018 Table T.3: 0.31272, 0.32903).
+//! let d65 = illuminant("D65").unwrap();
+//! let xyz = sd_to_xyz(&d65, Observer::Cie1931_2, None, SpectralShape::default(), Scale::Relative).unwrap();
+//! let [x, y] = xyz_to_xy([xyz[0], xyz[1], xyz[2]]);
+//! assert!((x - 0.31272).abs() < 1e-5 && (y - 0.32903).abs() < 1e-5);
+//! ```
 
 pub mod chromaticity;
 pub mod lab;

@@ -4,6 +4,12 @@
 //! chunks as far as the codec reports them, EXR chromaticities), and written atomically
 //! (temporary file in the same folder, then rename), never over an existing file unless asked.
 //! Codecs: the `image` crate (PNG, TIFF, JPEG) and the `exr` crate.
+//!
+//! ```
+//! use chromata::image::{decode_bytes, Format};
+//! // Hostile input is an error, never a panic or a huge allocation.
+//! assert!(decode_bytes(b"\x89PNG\r\n\x1a\n not really", Format::Png).is_err());
+//! ```
 
 use crate::error::{Error, Result};
 use crate::invalid;

@@ -11,6 +11,15 @@
 //! W = (x_w/y_w, 1, z_w/y_w), V = K⁻¹W, G = diag(V), and M = K·G maps linear RGB to XYZ with
 //! RGB = (1, 1, 1) at the white (Y = 1). The published rounded matrices are kept beside the
 //! derived ones as named constants; the colour spaces use the derived ones.
+//!
+//! ```
+//! use chromata::rgb::color_space;
+//! // sRGB's white (1, 1, 1) maps to its white point's XYZ (Y = 1).
+//! let srgb = color_space("sRGB").unwrap();
+//! let white = srgb.rgb_to_xyz.mul_vec([1.0, 1.0, 1.0]);
+//! let expected = srgb.white_xyz();
+//! assert!((0..3).all(|k| (white[k] - expected[k]).abs() < 1e-12));
+//! ```
 
 pub mod gamut;
 pub mod pipeline;

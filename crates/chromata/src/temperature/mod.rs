@@ -25,6 +25,15 @@
 //!
 //! For the closed forms, Duv is the signed distance to the exact locus point at their CCT, and
 //! a Duv given to the CCT → chromaticity forms offsets along the exact locus normal there.
+//!
+//! ```
+//! use chromata::temperature::{cct_to_uv, uv_to_cct, CctMethod, CctOptions};
+//! // CIE illuminant A is a black body at 2856 K: its CCT comes back, with Duv 0.
+//! let options = CctOptions::default();
+//! let uv = cct_to_uv(&[2856.0, 0.0], CctMethod::Exact, &options).unwrap();
+//! let cct = uv_to_cct(&uv, CctMethod::Exact, &options).unwrap();
+//! assert!((cct[0] - 2856.0).abs() < 1e-6 && cct[1].abs() < 1e-9);
+//! ```
 
 pub mod locus;
 

@@ -9,6 +9,15 @@
 //! adaptation makes a flat reflectance of 1 give RGB (1, 1, 1) exactly (to ~1e-15), where a plain
 //! matrix would miss by ~1e-4 (the illuminant's tabulated white is not the space's rounded one).
 //! An emission E(λ) maps like the reflectance E/S.
+//!
+//! ```
+//! use chromata::upsampling::jakob::sigmoid_polynomial;
+//! // Jakob & Hanika's sigmoid of a quadratic is a valid reflectance everywhere: inside (0, 1).
+//! for wavelength in [380.0, 550.0, 780.0] {
+//!     let r = sigmoid_polynomial([-1e-4, 0.1, -20.0], wavelength);
+//!     assert!(r > 0.0 && r < 1.0);
+//! }
+//! ```
 
 pub mod classic;
 pub mod jakob;
