@@ -213,21 +213,27 @@ impl HighlightBlend {
     pub const KNEE: f32 = 0.8;
 
     /// The weight w of the input colour, for brightest input channel `m`, input `rgb` and
-    /// adapted colour `o`.
+    /// adapted colour `o`. Written without data-dependent branches (selects only): highlight
+    /// pixels come in no predictable order.
     #[inline]
     pub fn weight(&self, m: f32, rgb: [f32; 3], o: [f32; 3]) -> f32 {
-        if m >= 1.0 {
-            return 1.0;
-        }
         let t = ((m - self.knee) / (1.0 - self.knee)).clamp(0.0, 1.0);
         let smooth = t * t * (3.0 - 2.0 * t);
-        let mut least = 0.0f32;
-        for k in 0..3 {
+        let least = |k: usize| {
+            let q = (o[k] - 1.0) / (o[k] - rgb[k]);
             if o[k] > 1.0 {
-                least = least.max((o[k] - 1.0) / (o[k] - rgb[k]));
+                q
+            } else {
+                0.0
             }
+        };
+        let least = least(0).max(least(1)).max(least(2));
+        let w = smooth.max((4.0 * t).min(1.0) * least).clamp(0.0, 1.0);
+        if m >= 1.0 {
+            1.0
+        } else {
+            w
         }
-        smooth.max((4.0 * t).min(1.0) * least).clamp(0.0, 1.0)
     }
 
     /// Blends the adapted colour `o` towards the input `rgb` (linear light).
