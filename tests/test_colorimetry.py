@@ -105,7 +105,7 @@ def test_illuminant_a_formula_on_any_grid():
 
 
 def test_unknown_names_list_what_is_allowed():
-    with pytest.raises(ValueError, match=r'unknown illuminant "D66"; known: A, B, C, D50'):
+    with pytest.raises(ValueError, match=r'unknown illuminant "D66"; did you mean "D65"\?; known: A, B, C, D50'):
         c.illuminant("D66")
     with pytest.raises(ValueError, match="CIE 1931 2, CIE 1964 10, CIE 2015 2, CIE 2015 10"):
         c.observer("CIE 1931 3")

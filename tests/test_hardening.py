@@ -497,3 +497,19 @@ def test_peak_memory_reading_a_valid_file_is_bounded(tmp_path, name, dtype):
     result, rss = peak_rss_mb_of_read(tmp_path / name)
     assert result == "ok", result
     assert rss - baseline_rss_mb() <= 2 * img.nbytes / 2**20 + 64
+
+
+@pytest.mark.parametrize("call, typo, right", [
+    (lambda n: c.chromatic_adaptation([0.5, 0.5, 0.5], "A", "D65", n), "Bradfrod", "Bradford"),
+    (c.color_space, "sRBG", "sRGB"),
+    (c.white_point, "D56", "D65"),
+])
+def test_misspelled_names_get_a_suggestion(call, typo, right):
+    with pytest.raises(ValueError, match=f'did you mean .*"{right}"'):
+        call(typo)
+
+
+def test_cli_misspelled_names_get_a_suggestion(tmp_path):
+    for args, right in [(["--cat", "Bradfrod"], "Bradford"), (["--space", "sRBG"], "sRGB"), (["--to", "D56"], "D65")]:
+        r = run("white-balance", "in.png", "-o", "o.png", "--from", "A", *args, cwd=tmp_path)
+        assert one_line_error(r) and f'"{right}"' in r.stderr, r.stderr

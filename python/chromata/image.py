@@ -218,9 +218,10 @@ def light_xy(spec: Any) -> NDArray[np.float64]:
             return _check_xy(np.array([float(m[1]), float(m[2])]), spec)
         try:
             return white_point(spec)
-        except ValueError:
+        except ValueError as e:
+            hint = re.search(r"did you mean ([^?]*)\?", str(e))
             raise ValueError(
-                f"unknown light {spec!r}: give an illuminant name ({', '.join(ILLUMINANTS[:8])}, …), "
+                f"unknown light {spec!r}{f'; did you mean {hint[1]}?' if hint else ''}: give an illuminant name ({', '.join(ILLUMINANTS[:8])}, …), "
                 'a CCT ("3200K"), CCT with Duv ("3200K,-0.003"), temperature/tint ("5500K/+10") or "x,y"'
             ) from None
     a = as_float64(spec, "light")

@@ -14,6 +14,8 @@ pub enum Error {
         name: String,
         /// The names that are known.
         known: Vec<String>,
+        /// The known names closest to the one given (a typo's likely intent), best first.
+        suggestions: Vec<String>,
     },
     /// A malformed data file: which file, which line (1-based), what is wrong.
     Parse {
@@ -47,8 +49,13 @@ impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Error::Invalid(message) => f.write_str(message),
-            Error::UnknownName { kind, name, known } => {
-                write!(f, "unknown {kind} {name:?}; known: {}", known.join(", "))
+            Error::UnknownName { kind, name, known, suggestions } => {
+                write!(f, "unknown {kind} {name:?}")?;
+                if !suggestions.is_empty() {
+                    let quoted: Vec<String> = suggestions.iter().map(|s| format!("{s:?}")).collect();
+                    write!(f, "; did you mean {}?", quoted.join(" or "))?;
+                }
+                write!(f, "; known: {}", known.join(", "))
             }
             Error::Parse { path, line, problem } => write!(f, "{path}: line {line}: {problem}"),
             Error::File { path, problem } | Error::Io { path, problem, .. } => write!(f, "{path}: {problem}"),

@@ -9,14 +9,43 @@ pub fn canonical(name: &str) -> String {
 }
 
 /// Finds `name` among `(canonical_alias, value)` entries, or an `UnknownName` error listing
-/// `display` (the names a user should see).
+/// `display` (the names a user should see) and the closest of them.
 pub fn lookup<T: Copy>(kind: &'static str, name: &str, entries: &[(&str, T)], display: &[&str]) -> Result<T> {
     let key = canonical(name);
-    entries.iter().find(|(alias, _)| canonical(alias) == key).map(|(_, v)| *v).ok_or_else(|| Error::UnknownName {
+    entries
+        .iter()
+        .find(|(alias, _)| canonical(alias) == key)
+        .map(|(_, v)| *v)
+        .ok_or_else(|| unknown(kind, name, display))
+}
+
+/// The `UnknownName` error for `name`, suggesting the closest of `known`.
+pub fn unknown(kind: &'static str, name: &str, known: &[&str]) -> Error {
+    Error::UnknownName {
         kind,
         name: name.to_string(),
-        known: display.iter().map(|s| s.to_string()).collect(),
-    })
+        known: known.iter().map(|s| s.to_string()).collect(),
+        suggestions: suggest(name, known),
+    }
+}
+
+/// The known names within a small edit distance of `name` (Damerau–Levenshtein on the canonical
+/// forms, so a swapped pair of letters counts once: "Bradfrod" → "Bradford", "sRBG" → "sRGB",
+/// "D56" → "D50", "D55" or "D65"), closest first, at most three.
+pub fn suggest(name: &str, known: &[&str]) -> Vec<String> {
+    let key = canonical(name);
+    if key.is_empty() {
+        return Vec::new();
+    }
+    let limit = (key.chars().count() / 3).clamp(1, 3);
+    let mut scored: Vec<(usize, &str)> = known
+        .iter()
+        .map(|k| (strsim::damerau_levenshtein(&key, &canonical(k)), *k))
+        .filter(|(d, _)| *d <= limit)
+        .collect();
+    scored.sort_by_key(|(d, _)| *d);
+    let best = scored.first().map(|(d, _)| *d);
+    scored.into_iter().filter(|(d, _)| Some(*d) == best).take(3).map(|(_, k)| k.to_string()).collect()
 }
 
 #[cfg(test)]
@@ -37,5 +66,16 @@ mod tests {
         let err = lookup("method", "spline", &entries, &["Linear", "Sprague"]).unwrap_err();
         let msg = err.to_string();
         assert!(msg.contains("spline") && msg.contains("Linear, Sprague"), "{msg}");
+    }
+
+    #[test]
+    fn typos_get_suggestions() {
+        assert_eq!(suggest("Bradfrod", &["Bradford", "CAT02", "CAT16"]), vec!["Bradford"]);
+        assert_eq!(suggest("sRBG", &["sRGB", "Rec.2020", "Display P3"]), vec!["sRGB"]);
+        // D56 is one edit from D50, D55 and D65 (a swap counts once): all three are offered.
+        assert_eq!(suggest("D56", &["D50", "D55", "D65", "A"]), vec!["D50", "D55", "D65"]);
+        assert!(suggest("completely different", &["sRGB"]).is_empty());
+        let msg = lookup("method", "Sprauge", &[("Sprague", 1)], &["Sprague"]).unwrap_err().to_string();
+        assert!(msg.contains("did you mean \"Sprague\"?"), "{msg}");
     }
 }
