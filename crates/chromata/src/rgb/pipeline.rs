@@ -334,18 +334,27 @@ impl Pipeline {
                     Some(l) => l.eval_slice(sb, lin),
                     None => lin.copy_from_slice(sb),
                 }
-                for p in lin.chunks_exact_mut(3) {
-                    // An identity matrix is skipped, so one channel's NaN or ∞ stays its own.
-                    if !identity {
-                        let (r, g, b) = (p[0], p[1], p[2]);
-                        p[0] = m[0][0] * r + m[0][1] * g + m[0][2] * b;
-                        p[1] = m[1][0] * r + m[1][1] * g + m[1][2] * b;
-                        p[2] = m[2][0] * r + m[2][1] * g + m[2][2] * b;
-                        if let Some(h) = highlights {
-                            p.copy_from_slice(&h.apply([r, g, b], [p[0], p[1], p[2]]));
-                        }
-                    }
-                    if gamut != Gamut::Keep {
+                // Separate loops per case keep the plain matrix loop branch-free (vectorisable).
+                // An identity matrix is skipped, so one channel's NaN or ∞ stays its own.
+                let mix = |p: &mut [f32]| {
+                    let (r, g, b) = (p[0], p[1], p[2]);
+                    p[0] = m[0][0] * r + m[0][1] * g + m[0][2] * b;
+                    p[1] = m[1][0] * r + m[1][1] * g + m[1][2] * b;
+                    p[2] = m[2][0] * r + m[2][1] * g + m[2][2] * b;
+                    [r, g, b]
+                };
+                match (identity, highlights) {
+                    (true, _) => {}
+                    (false, None) => lin.chunks_exact_mut(3).for_each(|p| {
+                        mix(p);
+                    }),
+                    (false, Some(h)) => lin.chunks_exact_mut(3).for_each(|p| {
+                        let rgb = mix(p);
+                        p.copy_from_slice(&h.apply(rgb, [p[0], p[1], p[2]]));
+                    }),
+                }
+                if gamut != Gamut::Keep {
+                    for p in lin.chunks_exact_mut(3) {
                         let o = gamut.apply([p[0] as f64, p[1] as f64, p[2] as f64]);
                         p.copy_from_slice(&o.map(|v| v as f32));
                     }
