@@ -15,7 +15,7 @@
 //! fork-safe thread pool, feature `parallel`), `names` (name matching), `files` (regular-file
 //! checks, atomic writes with feature `fs`), `error`. Plain functions over plain data; no Python
 //! in here. Features: `parallel`, `fs`, `image`, `lp` (the Mallett 2019 basis), all on by
-//! default; with none the crate depends on no other crate.
+//! default; with none the crate depends on one small crate only (strsim, for name suggestions).
 
 pub mod adaptation;
 pub mod colorimetry;
