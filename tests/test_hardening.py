@@ -485,6 +485,7 @@ def test_cli_batch_survives_a_bad_file_and_reports_it(tmp_path):
     assert sorted(os.listdir(tmp_path / "out")) == ["good.png"]
     r = run("white-balance", "good.png", "-o", "out2.png", "--from", "A", "--json", "-", cwd=tmp_path)
     assert r.returncode == 0 and json.loads(r.stdout)["files"][0]["ok"]
+    assert (os.stat(tmp_path / "r.json").st_mode & 0o777) == (os.stat(tmp_path / "out" / "good.png").st_mode & 0o777)
 
 
 @pytest.mark.parametrize("name, dtype", [("a.png", np.uint16), ("a.tif", np.uint16), ("a.jpg", np.uint8), ("a.exr", np.float16), ("b.tif", np.float32)])
@@ -513,3 +514,11 @@ def test_cli_misspelled_names_get_a_suggestion(tmp_path):
     for args, right in [(["--cat", "Bradfrod"], "Bradford"), (["--space", "sRBG"], "sRGB"), (["--to", "D56"], "D65")]:
         r = run("white-balance", "in.png", "-o", "o.png", "--from", "A", *args, cwd=tmp_path)
         assert one_line_error(r) and f'"{right}"' in r.stderr, r.stderr
+
+
+def test_written_files_have_the_usual_permissions(tmp_path):
+    # tempfile's temporaries are private (0600); the final file must be like any new file.
+    plain = tmp_path / "plain"
+    plain.write_bytes(b"")
+    c.write_image(tmp_path / "a.png", np.zeros((2, 2, 3), np.uint8))
+    assert (os.stat(tmp_path / "a.png").st_mode & 0o777) == (os.stat(plain).st_mode & 0o777)

@@ -86,6 +86,11 @@ def _without_path(message: str, path: Any) -> str:
     return message[len(prefix):] if message.startswith(prefix) else message
 
 
+# The process's umask, read once at import (os.umask can only be read by setting it).
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+
+
 def _write_report(destination: str, report: Any, force: bool) -> None:
     """A JSON report to stdout ("-") or a file, written atomically (a unique temporary in the
     same folder, fsynced, renamed; never over an existing file without --force)."""
@@ -96,6 +101,7 @@ def _write_report(destination: str, report: Any, force: bool) -> None:
     folder = os.path.dirname(os.path.abspath(destination))
     fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(destination)}.", suffix=".tmp", dir=folder)
     try:
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp's files are private; a report is not
         with os.fdopen(fd, "w") as f:
             f.write(text)
             f.flush()

@@ -52,11 +52,17 @@ where
     let name = path.file_name().ok_or_else(|| Error::file(path, "not a file path"))?.to_string_lossy().into_owned();
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     remove_stale_temporaries(dir, &name);
-    let mut tmp = tempfile::Builder::new()
-        .prefix(&format!("{}{}-", temp_prefix(&name), std::process::id()))
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(|e| Error::io(path, &e))?;
+    let prefix = format!("{}{}-", temp_prefix(&name), std::process::id());
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(&prefix).suffix(".tmp");
+    // tempfile creates its files private (0600); an output file gets the usual 0666 less the
+    // process's umask, as any program's new file would.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let mut tmp = builder.tempfile_in(dir).map_err(|e| Error::io(path, &e))?;
     {
         use std::io::Write;
         let mut w = std::io::BufWriter::with_capacity(1 << 20, tmp.as_file_mut());
@@ -147,6 +153,16 @@ mod tests {
         assert!(matches!(err, Error::Io { kind: std::io::ErrorKind::AlreadyExists, .. }), "{err}");
         write_bytes(&path, b"two", true, "").unwrap();
         assert_eq!(std::fs::read(&path).unwrap(), b"two");
+        #[cfg(unix)]
+        {
+            // The same mode as any program's new file (0666 less the umask), not tempfile's 0600.
+            use std::os::unix::fs::PermissionsExt;
+            let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+            let plain = dir.path().join("plain");
+            std::fs::File::create(&plain).unwrap();
+            assert_eq!(mode(&path), mode(&plain));
+            std::fs::remove_file(&plain).unwrap();
+        }
         // A failing writer leaves nothing behind.
         let failed = write_with(&dir.path().join("b.bin"), false, "", |_| Err(crate::invalid!("no")));
         assert!(failed.is_err());
