@@ -284,8 +284,12 @@ def bench_images() -> None:
         t_cli, peak_cli = min(cli(out, "--highlights", "clip", "--to", "D65") for _ in range(3))
         # Highlight preservation (the default for 8/16-bit images) against the plain result,
         # interleaved, best of three each.
-        runs = [(cli(os.path.join(d, "keep.tif")), cli(os.path.join(d, "plain.tif"), "--highlights", "clip")) for _ in range(3)]
-        t_keep, t_plain = min(r[0][0] for r in runs), min(r[1][0] for r in runs)
+        keep, plain = [], []
+        for k in range(4):  # alternating which goes first, so neither always meets a cold cache
+            order = [(keep, ()), (plain, ("--highlights", "clip"))]
+            for times, options in order if k % 2 == 0 else order[::-1]:
+                times.append(cli(os.path.join(d, f"hl{len(times)}.tif"), *options)[0])
+        t_keep, t_plain = min(keep), min(plain)
 
         def peer() -> None:
             a = tifffile.imread(src)
@@ -310,7 +314,7 @@ def bench_images() -> None:
     t_k = best_of(lambda: ch.white_balance(img16, "A"))
     t_c = best_of(lambda: ch.white_balance(img16, "A", highlights="clip"))
     record("white_balance in memory, 24 MP uint16, highlights preserve", "the same, highlights clip", t_k, t_c,
-           "random codes: ~25 % of pixels above the knee, a worst case")
+           "random codes")
     MEMORY.append(("decoded 24 MP 16-bit image", img16.nbytes / 2**20))
     MEMORY.append(("chromata white-balance command: peak RSS of the process", peak_cli))
     MEMORY.append(("tifffile + colour-science: peak allocated", peak_peer))

@@ -158,10 +158,10 @@ def test_highlights_preserve_keeps_white_and_matches_clip_below_the_knee():
     clip = c.white_balance(img, "3200K", highlights="clip")
     assert np.abs(preserve[:8].astype(int) - 255).max() <= 1
     assert clip[:8, :, 0].max() < 200  # the plain adaptation turns white cyan
-    # Below the knee (brightest linear channel ≤ 0.8, i.e. sRGB code ≤ 231) the two agree exactly.
-    lin_max = c.color_space("sRGB").decode(img / 255.0).max(-1)
-    below = lin_max <= 0.8
-    assert below.sum() > 1000
+    # Below the knee (darkest linear channel ≤ 0.8, i.e. sRGB code ≤ 231) the two agree exactly.
+    lin_min = c.color_space("sRGB").decode(img / 255.0).min(-1)
+    below = lin_min <= 0.8
+    assert below.sum() > 3000
     np.testing.assert_array_equal(preserve[below], clip[below])
     # The near-white keeps a smooth, unclipped colour and the blend adds no clipped pixel.
     assert preserve[8:16].min() > 200
@@ -171,3 +171,15 @@ def test_highlights_preserve_keeps_white_and_matches_clip_below_the_knee():
     # "compress" maps out-of-range colours smoothly into the gamut.
     comp = c.white_balance(img.astype(np.uint16) * 257, "3200K", highlights="compress")
     assert comp.dtype == np.uint16
+
+
+def test_highlights_preserve_adapts_bright_neutrals_that_are_not_clipped():
+    # A white card (reflectance 0.9) under 3200 K: its red channel is near the clip level, but it
+    # is not clipped, so it is adapted to neutral like a mid grey; only true whites are preserved.
+    srgb = c.color_space("sRGB")
+    src = c.XYZ_to_RGB(c.xy_to_XYZ(c.CCT_to_xy([3200.0, 0.0])), srgb, encode=False)
+    card = srgb.encode(0.9 * src / src.max())
+    img = np.round(np.broadcast_to(card, (4, 4, 3)) * 255).astype(np.uint8)
+    out = c.white_balance(img, "3200K", dither=False)
+    assert np.ptp(out[0, 0].astype(int)) <= 2, out[0, 0]
+    np.testing.assert_array_equal(out, c.white_balance(img, "3200K", highlights="clip", dither=False))

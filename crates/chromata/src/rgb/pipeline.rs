@@ -189,19 +189,21 @@ impl Clone for Pipeline {
 
 /// Highlight preservation for display-referred images, whose clipped whites and near-clip
 /// highlights carry no colour the adaptation could correct (a white background under a warm
-/// light is recorded white, and adapting it turns it cyan). Above a knee in the brightest linear
-/// input channel `m`, the result is blended from the adapted colour `o = M·rgb` back to the
-/// input `rgb`:
+/// light is recorded white, and adapting it turns it cyan). Above a knee in the *darkest* linear
+/// input channel `m` — a colour is near white, and so near the clip level in every channel,
+/// only when its darkest channel is — the result is blended from the adapted colour `o = M·rgb`
+/// back to the input `rgb`:
 ///
 /// `out = o + w·(rgb − o)`, with `w = 0` for `m ≤ k`, `w = 1` for `m ≥ 1`, and in between
 /// `w = max(s(t), min(1, 4t)·c)`, `t = (m − k)/(1 − k)`, `s(t) = t²(3 − 2t)`,
 /// `c = max over channels with o > 1 of (o − 1)/(o − rgb)` (the least blend that brings `o` back
 /// into range), and the knee `k = 0.8` (linear; sRGB code 231 of 255).
 ///
-/// So: below the knee the result is the plain adaptation (colour-science's, clipping included);
-/// a white (or any input with a clipped channel) stays as it is; the blend is continuous; it
-/// never creates a clipped pixel (a mix of two in-range colours is in range), and above the ramp
-/// it removes the clipping the plain adaptation would cause.
+/// So: below the knee the result is the plain adaptation (colour-science's, clipping included),
+/// which keeps bright but unclipped neutrals such as a white card under a warm light (whose
+/// brightest channel is near the clip level) adapted; a white stays white; the blend is
+/// continuous; it never creates a clipped pixel (a mix of two in-range colours is in range), and
+/// above the ramp it removes the clipping the plain adaptation would cause.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HighlightBlend {
     /// The knee k, in linear light.
@@ -212,7 +214,7 @@ impl HighlightBlend {
     /// The knee of `HighlightBlend`: 0.8 in linear light.
     pub const KNEE: f32 = 0.8;
 
-    /// The weight w of the input colour, for brightest input channel `m`, input `rgb` and
+    /// The weight w of the input colour, for darkest input channel `m`, input `rgb` and
     /// adapted colour `o`. Written without data-dependent branches (selects only): highlight
     /// pixels come in no predictable order.
     #[inline]
@@ -239,7 +241,7 @@ impl HighlightBlend {
     /// Blends the adapted colour `o` towards the input `rgb` (linear light).
     #[inline]
     pub fn apply(&self, rgb: [f32; 3], o: [f32; 3]) -> [f32; 3] {
-        let m = rgb[0].max(rgb[1]).max(rgb[2]);
+        let m = rgb[0].min(rgb[1]).min(rgb[2]);
         if !(m > self.knee) {
             return o;
         }
@@ -282,7 +284,7 @@ impl Pipeline {
         let lin = rgb.map(|v| self.decode.decode(v));
         let mut mixed = if self.identity { lin } else { self.matrix.mul_vec(lin) };
         if let Some(h) = self.highlights {
-            let m = lin[0].max(lin[1]).max(lin[2]);
+            let m = lin[0].min(lin[1]).min(lin[2]);
             if m > h.knee as f64 {
                 let w = h.weight(m as f32, lin.map(|v| v as f32), mixed.map(|v| v as f32)) as f64;
                 mixed = [0, 1, 2].map(|k| mixed[k] + w * (lin[k] - mixed[k]));
@@ -527,9 +529,9 @@ mod tests {
                 for k in 0..=n {
                     let lin = [i, j, k].map(|v| v as f32 / n as f32);
                     let o = [0, 1, 2].map(|r| (0..3).map(|c| m.0[r][c] as f32 * lin[c]).sum::<f32>());
-                    let mx = lin[0].max(lin[1]).max(lin[2]);
+                    let darkest = lin[0].min(lin[1]).min(lin[2]);
                     let plain_in_range = o.iter().all(|&v| v <= 1.0);
-                    if plain_in_range || mx >= h.knee + 0.25 * (1.0 - h.knee) {
+                    if plain_in_range || darkest >= h.knee + 0.25 * (1.0 - h.knee) {
                         worst = worst.max(h.apply(lin, o).iter().fold(0.0f32, |a, &v| a.max(v)) as f64);
                     }
                 }
