@@ -156,14 +156,12 @@ def tiff(entries, data, path):
     extra = b""
     body_at = header + ifd_size
     out_entries = []
-    data_at = body_at  # extra values first, then data
-    # first pass: size of out-of-line values
+    # Out-of-line values come first after the IFD, then the data.
     extra_len = sum(len(v) * (2 if t == 3 else 4) for _, t, v in entries if v is not None and len(v) * (2 if t == 3 else 4) > 4)
     data_at = body_at + extra_len
     for tag, typ, values in sorted(entries, key=lambda e: e[0]):
         if values is None:
             values = [data_at]
-        size = 2 if typ == 3 else 4
         packed = b"".join(struct.pack("<H" if typ == 3 else "<I", v) for v in values)
         if len(packed) <= 4:
             field = packed.ljust(4, b"\0")

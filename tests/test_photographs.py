@@ -132,14 +132,12 @@ def test_exr_keeps_its_chromaticities(tmp_path):
 
 def test_unknown_profile_is_a_visible_warning_or_with_strict_an_error(tmp_path):
     icc = bytearray(c._core.icc_profile_for("sRGB"))
-    # Move the red colorant (rXYZ) so the profile matches no built-in space.
-    at = icc.index(b"XYZ ", icc.index(b"rXYZ") + 12 if b"rXYZ" in icc[128:] else 0)
+    # Move the red colorant (the rXYZ tag's X, ICC.1 §9.2.44) so the profile matches no built-in space.
     tags = struct.unpack(">I", icc[128:132])[0]
     for k in range(tags):
         sig, off, size = struct.unpack(">4sII", icc[132 + 12 * k : 144 + 12 * k])
         if sig == b"rXYZ":
             icc[off + 8 : off + 12] = struct.pack(">i", struct.unpack(">i", icc[off + 8 : off + 12])[0] + 3000)
-    del at
     c.write_image(tmp_path / "odd.png", np.full((4, 4, 3), 128, np.uint8), icc_profile=bytes(icc))
     r = run("white-balance", "odd.png", "-o", "o.png", "--from", "A", cwd=tmp_path)
     assert r.returncode == 0 and "warning" in r.stderr and "processed as sRGB" in r.stderr, r.stderr

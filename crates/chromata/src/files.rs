@@ -51,7 +51,7 @@ where
     }
     let name = path.file_name().ok_or_else(|| Error::file(path, "not a file path"))?.to_string_lossy().into_owned();
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    remove_stale_temporaries(dir, &name);
+    remove_stale_temporaries(dir);
     let prefix = format!("{}{}-", temp_prefix(&name), std::process::id());
     let mut builder = tempfile::Builder::new();
     builder.prefix(&prefix).suffix(".tmp");
@@ -105,16 +105,17 @@ pub fn encode_error(path: &Path, what: &str, e: std::io::Error) -> Error {
 }
 
 #[cfg(feature = "fs")]
-/// Removes temporaries of `name` in `dir` left by processes that no longer exist. Each folder
-/// is scanned once per process, so a large batch does not rescan it per file.
-fn remove_stale_temporaries(dir: &Path, name: &str) {
+/// Removes the temporaries in `dir` that chromata wrote (`.NAME.chromata-PID-RANDOM.tmp`) for
+/// processes that no longer exist. Each folder is scanned once per process, so a batch writing
+/// many files into one folder does not rescan it per file.
+fn remove_stale_temporaries(dir: &Path) {
     use std::sync::Mutex;
     static SCANNED: Mutex<Vec<(u32, std::path::PathBuf)>> = Mutex::new(Vec::new());
     if !cfg!(target_os = "linux") {
         return;
     }
     let pid = std::process::id();
-    let key = (pid, dir.join(name));
+    let key = (pid, dir.to_path_buf());
     {
         let mut seen = SCANNED.lock().unwrap_or_else(|e| e.into_inner());
         if seen.contains(&key) {
@@ -125,14 +126,11 @@ fn remove_stale_temporaries(dir: &Path, name: &str) {
         }
         seen.push(key);
     }
-    let prefix = temp_prefix(name);
     let Ok(entries) = std::fs::read_dir(dir) else { return };
     for entry in entries.flatten() {
         let file_name = entry.file_name();
-        let Some(rest) = file_name.to_str().and_then(|f| f.strip_prefix(&prefix)) else { continue };
-        if !rest.ends_with(".tmp") {
-            continue;
-        }
+        let Some(name) = file_name.to_str().filter(|f| f.starts_with('.') && f.ends_with(".tmp")) else { continue };
+        let Some((_, rest)) = name.rsplit_once(".chromata-") else { continue };
         let Some(owner) = rest.split('-').next().and_then(|p| p.parse::<u32>().ok()) else { continue };
         if owner != pid && !Path::new(&format!("/proc/{owner}")).exists() {
             let _ = std::fs::remove_file(entry.path());

@@ -23,10 +23,11 @@ pub const GPS_IFD: u16 = 0x8825;
 /// IFD0 tags that describe the picture rather than the file's layout: kept with the EXIF data.
 pub const DESCRIPTIVE: [u16; 8] = [270, 271, 272, 274, 305, 306, 315, 33432];
 
-/// At most this many entries per IFD, and this many value bytes per entry (larger ones are a
-/// corrupt or hostile file, skipped).
+/// At most this many entries per IFD, this many value bytes per entry and per IFD (more is a
+/// corrupt or hostile file: the IFD is not read).
 const MAX_ENTRIES: u16 = 1024;
 const MAX_VALUE: usize = 1 << 20;
+const MAX_IFD_BYTES: usize = 4 << 20;
 
 /// Bytes per element of a TIFF field type; None for unknown types.
 fn element(typ: u16) -> Option<(usize, usize)> {
@@ -84,6 +85,7 @@ fn read_ifd_stream<R: Read + Seek>(
     let mut raw = vec![0u8; n as usize * 12];
     r.read_exact(&mut raw).ok()?;
     let mut out = Vec::new();
+    let mut total = 0usize;
     for e in raw.chunks_exact(12) {
         let (tag, typ, count) = (u16_at(&e[0..], big), u16_at(&e[2..], big), u32_at(&e[4..], big));
         let Some((size, unit)) = element(typ) else { continue };
@@ -91,6 +93,10 @@ fn read_ifd_stream<R: Read + Seek>(
             continue;
         }
         let len = size.checked_mul(count as usize).filter(|&l| l <= MAX_VALUE)?;
+        total += len;
+        if total > MAX_IFD_BYTES {
+            return None;
+        }
         let mut data = vec![0u8; len];
         if len <= 4 {
             data.copy_from_slice(&e[8..8 + len]);

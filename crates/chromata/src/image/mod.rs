@@ -1,9 +1,11 @@
-//! Image files: PNG (8/16-bit), TIFF (8/16-bit, 32-bit float), OpenEXR (half/float, keeping its
-//! `chromaticities` and `adoptedNeutral` attributes) and JPEG (8-bit), read to interleaved
-//! H × W × C samples with what the file says about its colour (ICC profile, PNG sRGB/gAMA
-//! chunks as far as the codec reports them, EXR chromaticities), and written atomically
-//! (temporary file in the same folder, then rename), never over an existing file unless asked.
-//! Codecs: the `image` crate (PNG, TIFF, JPEG) and the `exr` crate.
+//! # Images
+//!
+//! Image files — PNG (ISO/IEC 15948), TIFF 6.0, JPEG (ITU-T T.81), OpenEXR — read to interleaved
+//! H × W × C samples with what the file says besides them (`Metadata`: ICC profile, EXIF, XMP,
+//! resolution, PNG cHRM/gAMA/sRGB, EXR chromaticities), and written atomically (`files`), never
+//! over an existing file unless asked. One module per codec (the png, tiff, zune-jpeg and exr
+//! crates; JPEG encoding by the image crate), `limits` for what a header may make them allocate,
+//! `guard` for codec panics, `exif` for EXIF blocks, `icc` for ICC profiles (moxcms).
 //!
 //! ```
 //! use chromata::image::{decode_bytes, Format};

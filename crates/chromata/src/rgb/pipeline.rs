@@ -238,14 +238,24 @@ impl HighlightBlend {
         }
     }
 
+    /// The weight of the input colour for input `rgb` and adapted colour `o`: 0 below the knee.
+    #[inline]
+    pub fn weight_for(&self, rgb: [f32; 3], o: [f32; 3]) -> f32 {
+        let m = rgb[0].min(rgb[1]).min(rgb[2]);
+        if m > self.knee {
+            self.weight(m, rgb, o)
+        } else {
+            0.0
+        }
+    }
+
     /// Blends the adapted colour `o` towards the input `rgb` (linear light).
     #[inline]
     pub fn apply(&self, rgb: [f32; 3], o: [f32; 3]) -> [f32; 3] {
-        let m = rgb[0].min(rgb[1]).min(rgb[2]);
-        if !(m > self.knee) {
+        let w = self.weight_for(rgb, o);
+        if w == 0.0 {
             return o;
         }
-        let w = self.weight(m, rgb, o);
         [o[0] + w * (rgb[0] - o[0]), o[1] + w * (rgb[1] - o[1]), o[2] + w * (rgb[2] - o[2])]
     }
 }
@@ -284,9 +294,9 @@ impl Pipeline {
         let lin = rgb.map(|v| self.decode.decode(v));
         let mut mixed = if self.identity { lin } else { self.matrix.mul_vec(lin) };
         if let Some(h) = self.highlights {
-            let m = lin[0].min(lin[1]).min(lin[2]);
-            if m > h.knee as f64 {
-                let w = h.weight(m as f32, lin.map(|v| v as f32), mixed.map(|v| v as f32)) as f64;
+            // The weight in float32 (it only shapes a blend); the blend itself in float64.
+            let w = h.weight_for(lin.map(|v| v as f32), mixed.map(|v| v as f32)) as f64;
+            if w != 0.0 {
                 mixed = [0, 1, 2].map(|k| mixed[k] + w * (lin[k] - mixed[k]));
             }
         }
