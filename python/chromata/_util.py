@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import functools
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -75,3 +75,21 @@ def _pipeline(
     """A compiled native transform (decode → 3×3 → gamut → encode), built once per parameters
     and shared by the colour-space, adaptation and image functions."""
     return _core.Pipeline(decode, [list(r) for r in matrix], encode, gamut, list(luminance or (0.2126, 0.7152, 0.0722)), highlights)
+
+
+def resolve_name(name: Any, known: Sequence[str], kind: str) -> str:
+    """The entry of `known` that `name` spells, ignoring case, spaces and punctuation (the rule
+    the core's name lookup follows); otherwise a ValueError naming the closest entry."""
+    def canon(s: str) -> str:
+        return "".join(ch for ch in s.lower() if ch.isalnum())
+
+    if isinstance(name, str):
+        for entry in known:
+            if canon(entry) == canon(name):
+                return entry
+    import difflib
+
+    by_canon = {canon(k): k for k in known}
+    close = difflib.get_close_matches(canon(str(name)), list(by_canon), n=1, cutoff=0.6)
+    hint = f"; did you mean {by_canon[close[0]]!r}?" if close else ""
+    raise ValueError(f"unknown {kind} {name!r}{hint} (known: {', '.join(known)})")

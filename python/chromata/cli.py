@@ -589,27 +589,28 @@ def _plot(args: argparse.Namespace) -> dict[str, Any]:
     if os.path.exists(args.output) and not args.force:
         raise CliError(f"{args.output}: exists; pass --force to replace it")
     if args.plot_command == "chromaticity":
-        fig, ax = plotting.figure()
-        plotting.plot_chromaticity_diagram(args.diagram, args.observer, ax)
+        fig, axes = plotting.plot_chromaticity_diagram(args.diagram, args.observer)
         if args.planckian:
-            plotting.plot_planckian_locus(args.diagram, ax)
+            plotting.plot_planckian_locus(args.diagram, axes)
         if args.gamut:
-            plotting.plot_gamuts(args.gamut, args.diagram, ax)
+            plotting.plot_gamuts(args.gamut, args.diagram, axes)
         if args.white:
-            plotting.plot_white_points(args.white, args.diagram, ax)
+            plotting.plot_white_points(args.white, args.diagram, axes)
         if args.image:
             from .image import read_image
 
             image, _ = read_image(args.image)
-            plotting.plot_image_chromaticities(image, args.space, True, args.diagram, ax)
+            plotting.plot_image_chromaticities(image, args.space, True, args.diagram, axes)
     else:
         args.blackbody = args.daylight = None
         label, sd = _light(args)
-        fig, ax = plotting.figure((7.0, 4.0))
-        plotting.plot_spectrum(sd, ax)
-        ax.set_title(label)
+        fig, axes = plotting.plot_spectrum(sd)
+        axes.set_title(label)
     fig.tight_layout()
-    plotting.save(fig, args.output, overwrite=args.force)
+    try:
+        plotting.save(fig, args.output, overwrite=args.force)
+    finally:
+        plotting.close(fig)
     return {"output": args.output}
 
 
@@ -670,6 +671,8 @@ def _quality(args: argparse.Namespace) -> dict[str, Any]:
             plotting.save(fig, args.plot, overwrite=args.force)
         except FileExistsError:
             raise CliError(f"--plot {args.plot}: exists; pass --force to replace it") from None
+        finally:
+            plotting.close(fig)
         result["plot"] = args.plot
     return result
 

@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import _core
-from ._util import ChromataWarning
+from ._util import ChromataWarning, resolve_name
 from .spectral import Spectrum
 
 __all__ = [
@@ -205,15 +205,7 @@ def colour_fidelity_index(
             "colour_fidelity_index(sd, method, additional_data): the second argument is the method; "
             "colour-science's order is (sd, additional_data, method), so pass additional_data= by keyword"
         )
-    methods = {m.lower().replace(" ", ""): m for m in COLOUR_FIDELITY_INDEX_METHODS}
-    key = method.lower().replace(" ", "") if isinstance(method, str) else None
-    if key not in methods:
-        import difflib
-
-        close = difflib.get_close_matches(str(method), COLOUR_FIDELITY_INDEX_METHODS, n=1)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
-        raise ValueError(f"unknown colour fidelity method {method!r}{hint} (known: {', '.join(COLOUR_FIDELITY_INDEX_METHODS)})")
-    method = methods[key]
+    method = resolve_name(method, COLOUR_FIDELITY_INDEX_METHODS, "colour fidelity method")
     w = sd.wavelengths
     if w[0] > 380 or w[-1] < 780:
         warnings.warn(
