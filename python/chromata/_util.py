@@ -93,3 +93,23 @@ def resolve_name(name: Any, known: Sequence[str], kind: str) -> str:
     close = difflib.get_close_matches(canon(str(name)), list(by_canon), n=1, cutoff=0.6)
     hint = f"; did you mean {by_canon[close[0]]!r}?" if close else ""
     raise ValueError(f"unknown {kind} {name!r}{hint} (known: {', '.join(known)})")
+
+
+def warn_if_percent_scale(XYZ: NDArray[Any], white_Y: float, func: str) -> None:
+    """Warns when XYZ looks like colour-science's 0–100 scale where chromata's 0–1 is expected:
+    the median Y of (a strided sample of at most 4096) colours above 1.5 × the white's Y, which
+    photographs and colour charts (median near 0.2) never reach. The result is still computed."""
+    import warnings
+
+    flat = XYZ.reshape(-1, XYZ.shape[-1]) if XYZ.ndim and XYZ.shape[-1] == 3 else None
+    if flat is None or len(flat) == 0:
+        return
+    sample = flat[:: max(1, len(flat) // 4096), 1]
+    sample = sample[np.isfinite(sample)]
+    if len(sample) and float(np.median(sample)) > 1.5 * white_Y:
+        warnings.warn(
+            f"{func}: XYZ looks 0–100-scaled (median Y = {float(np.median(sample)):.4g}, white Y = {white_Y:g}); "
+            "chromata's XYZ is on a 0–1 scale (the white has Y = 1): divide colour-science's XYZ by 100",
+            ChromataWarning,
+            stacklevel=3,
+        )

@@ -88,15 +88,46 @@ def matrix_chromatic_adaptation(
     )
 
 
+COLOUR_ADAPTATION_METHODS = ("Von Kries", "CIE 1994", "CMCCAT2000", "Fairchild 1990", "Fairchild 2020", "vK20", "Li 2025", "Zhai 2018")
+
+
 def chromatic_adaptation(
     XYZ: ArrayLike,
     source_white: ArrayLike | str,
     target_white: ArrayLike | str,
-    transform: Any = "Bradford",
+    transform: Any = None,
     degree: Any = 1.0,
+    *,
+    method: str | None = None,
 ) -> NDArray[np.float64]:
     """XYZ `(..., 3)` seen under `source_white`, adapted to `target_white` (see
-    `matrix_chromatic_adaptation`; "Bradford non-linear" is applied colour by colour)."""
+    `matrix_chromatic_adaptation`; "Bradford non-linear" is applied colour by colour).
+    `transform` defaults to Bradford.
+
+    colour-science's keywords work too: ``method="Von Kries"`` with ``transform=`` (default
+    then CAT02, as in colour). colour's other methods (CIE 1994, CMCCAT2000 with viewing
+    conditions, Fairchild 1990/2020, Li 2025, Zhai 2018) are not implemented and are refused
+    by name.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import chromata
+    >>> XYZ = [0.20654008, 0.12197225, 0.05136952]  # colour-science's own test colour
+    >>> np.round(chromata.chromatic_adaptation(XYZ, [0.95045593, 1.0, 1.08905775], [0.96429568, 1.0, 0.82510460], method="Von Kries"), 8)
+    array([0.21638819, 0.12570000, 0.03847494])
+    """
+    if method is not None:
+        from ._util import resolve_name
+
+        method = resolve_name(method, COLOUR_ADAPTATION_METHODS, "chromatic adaptation method")
+        if method != "Von Kries":
+            raise ValueError(
+                f"chromatic adaptation method {method!r} is not implemented; "
+                "use method='Von Kries' with a transform= (e.g. 'CAT02', 'CAT16', 'Bradford', 'CMCCAT2000')"
+            )
+        transform = "CAT02" if transform is None else transform
+    transform = "Bradford" if transform is None else transform
     a = as_float64(XYZ, "XYZ")
     if a.shape[-1:] != (3,):
         raise ValueError(f"XYZ must have shape (..., 3), got {a.shape}")

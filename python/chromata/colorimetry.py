@@ -15,8 +15,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._util import ChromataWarning, as_float64
-from .spectral import Spectrum
+from ._util import ChromataWarning, as_float64, warn_if_percent_scale
+from .spectral import Spectrum, as_spectrum
 
 __all__ = [
     "OBSERVERS",
@@ -157,8 +157,7 @@ def _shape(shape: Sequence[float] | None) -> tuple[float, float, float]:
 def _as_illuminant(ill: Spectrum | str) -> Spectrum:
     if isinstance(ill, str):
         return illuminant(ill)
-    if not isinstance(ill, Spectrum):
-        raise TypeError(f"illuminant must be a Spectrum or an illuminant name, got {type(ill).__name__}")
+    ill = as_spectrum(ill, "illuminant")
     if ill.shape != ():
         raise ValueError(f"illuminant must be a single spectrum, got batch shape {ill.shape}")
     return ill
@@ -185,8 +184,7 @@ def sd_to_XYZ(
     `Spectrum.interpolation`), extended by its end values; the observer by Sprague, zero outside
     its table. NaN in a spectrum gives NaN for that spectrum.
     """
-    if not isinstance(sd, Spectrum):
-        raise TypeError(f"sd must be a Spectrum, got {type(sd).__name__}")
+    sd = as_spectrum(sd)
     ill = None
     if illuminant is not None:
         i = _as_illuminant(illuminant)
@@ -297,9 +295,12 @@ def XYZ_to_Lab(XYZ: ArrayLike, white: ArrayLike | str | None = None) -> NDArray[
     """CIE XYZ → CIE 1976 L*a*b* (CIE 015:2018 §8.2.1) relative to `white`.
 
     `white`: an illuminant name, xy `(2,)` (taken with Y = 1) or XYZ `(3,)` on the same scale as
-    `XYZ`; default the CIE D65 2° white point (0.31272, 0.32903), Y = 1.
+    `XYZ`; default the CIE D65 2° white point (0.31272, 0.32903), Y = 1. XYZ that looks
+    0–100-scaled against a Y = 1 white (colour-science's scale) is warned about.
     """
-    return _core.xyz_to_lab(as_float64(XYZ, "XYZ"), _white_XYZ(white))
+    a, w = as_float64(XYZ, "XYZ"), _white_XYZ(white)
+    warn_if_percent_scale(a, w[1], "XYZ_to_Lab")
+    return _core.xyz_to_lab(a, w)
 
 
 def Lab_to_XYZ(Lab: ArrayLike, white: ArrayLike | str | None = None) -> NDArray[np.float64]:

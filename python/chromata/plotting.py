@@ -20,7 +20,7 @@ import numpy as np
 
 from .colorimetry import XYZ_to_xy, observer as _observer, sd_to_XYZ, white_point, xy_to_upvp, xy_to_uv
 from .rgb import XYZ_to_RGB, color_space
-from .spectral import Spectrum
+from .spectral import Spectrum, as_spectrum
 from .temperature import CCT_to_xy
 
 __all__ = [
@@ -499,6 +499,7 @@ def plot_spectrum(
     >>> axes.get_xlabel()
     'wavelength λ (nm)'
     """
+    sd = as_spectrum(sd)
     fig, axes = _target(axes, (7.0, 4.0))
     values = np.asarray(sd.values, dtype=float).reshape(-1, len(sd))
     wl = np.asarray(sd.wavelengths, dtype=float)
@@ -588,7 +589,8 @@ def _bin_colours(saturation: float = 0.75, value: float = 0.85) -> Any:
 def _tm30(sd: Any) -> Any:
     from .quality import colour_fidelity_index
 
-    if not isinstance(sd, Spectrum) or sd.shape != ():
+    sd = as_spectrum(sd)
+    if sd.shape != ():
         raise ValueError("plot_tm30 needs one spectrum (a Spectrum of shape ())")
     return colour_fidelity_index(sd, "ANSI/IES TM-30-20", additional_data=True)
 
@@ -644,6 +646,7 @@ def plot_tm30_report(sd: Spectrum, name: str | None = None) -> tuple[Any, Any]:
     (figure, axes array)."""
     from .quality import colour_rendering_index, reference_illuminant
 
+    sd = as_spectrum(sd)
     spec = _tm30(sd)
     cri = colour_rendering_index(sd, additional_data=True)
     _mpl()

@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 
 from . import _core
 from ._util import ChromataWarning, resolve_name
-from .spectral import Spectrum
+from .spectral import Spectrum, as_spectrum
 
 __all__ = [
     "COLOUR_FIDELITY_INDEX_METHODS",
@@ -109,9 +109,7 @@ class ColourFidelitySpecification:
 
 
 def _check_sd(sd: Any) -> Spectrum:
-    if not isinstance(sd, Spectrum):
-        raise TypeError(f"sd must be a chromata Spectrum, got {type(sd).__name__}")
-    return sd
+    return as_spectrum(sd)
 
 
 def _shape(shape: Sequence[float] | None) -> tuple[float, float, float] | None:

@@ -22,7 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from .adaptation import _is_linear, chromatic_adaptation, matrix_chromatic_adaptation
-from ._util import _pipeline, as_float64
+from ._util import _pipeline, as_float64, warn_if_percent_scale
 
 __all__ = [
     "COLOR_SPACES",
@@ -324,10 +324,13 @@ def RGB_to_XYZ(RGB: ArrayLike, space: str | ColorSpace, decode: bool = False) ->
 
 
 def XYZ_to_RGB(XYZ: ArrayLike, space: str | ColorSpace, encode: bool = False) -> NDArray[Any]:
-    """CIE XYZ (relative to the space's white) → RGB `(..., 3)`, encoded when `encode`."""
+    """CIE XYZ (relative to the space's white, Y = 1) → RGB `(..., 3)`, encoded when `encode`.
+    XYZ that looks 0–100-scaled (colour-science's scale) is warned about."""
     cs = color_space(space)
     pipe = _pipeline("linear", tuple(map(tuple, cs.matrix_XYZ_to_RGB.tolist())), cs.transfer if encode else "linear", None, None)
-    return np.asarray(pipe.apply(_as_float(XYZ)))
+    a = _as_float(XYZ)
+    warn_if_percent_scale(a, 1.0, "XYZ_to_RGB")
+    return np.asarray(pipe.apply(a))
 
 
 def gamut_map(RGB: ArrayLike, method: str = "clip", space: str | ColorSpace = "sRGB") -> NDArray[Any]:

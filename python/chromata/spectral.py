@@ -24,6 +24,40 @@ from ._util import as_float64
 __all__ = ["Spectrum"]
 
 
+class _BatchShape(tuple):  # type: ignore[type-arg]
+    """A plain tuple that explains itself to colour-science code expecting a SpectralShape."""
+
+    __slots__ = ()
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("__"):
+            raise AttributeError(name)
+        raise AttributeError(
+            f"Spectrum.shape is chromata's batch shape {tuple(self)}, not a colour SpectralShape (no {name!r}); "
+            "to pass a chromata Spectrum to colour-science, convert it with .to_colour()"
+        )
+
+
+def _colour_kind(obj: Any) -> str | None:
+    """"single" or "multi" for colour-science spectral objects (by class, without importing
+    colour), else None."""
+    names = {f"{c.__module__}.{c.__name__}" for c in type(obj).__mro__}
+    if "colour.colorimetry.spectrum.MultiSpectralDistributions" in names:
+        return "multi"
+    if "colour.colorimetry.spectrum.SpectralDistribution" in names:
+        return "single"
+    return None
+
+
+def as_spectrum(sd: Any, what: str = "sd") -> "Spectrum":
+    """`sd` as a Spectrum: itself, or a colour-science spectral object converted."""
+    if isinstance(sd, Spectrum):
+        return sd
+    if _colour_kind(sd) is not None:
+        return Spectrum.from_colour(sd)
+    raise TypeError(f"{what} must be a chromata Spectrum or a colour-science spectral distribution, got {type(sd).__name__}")
+
+
 def _readonly(a: NDArray[np.float64]) -> NDArray[np.float64]:
     a.flags.writeable = False
     return a
@@ -93,7 +127,7 @@ class Spectrum:
     @property
     def shape(self) -> tuple[int, ...]:
         """The batch shape (`values.shape[:-1]`); `()` for a single spectrum."""
-        return tuple(self._values.shape[:-1])
+        return _BatchShape(self._values.shape[:-1])
 
     @property
     def interpolation(self) -> str:
@@ -235,6 +269,84 @@ class Spectrum:
 
     def __truediv__(self, other: Any) -> "Spectrum":
         return self._combine(other, np.divide)
+
+    # -- colour-science interop -----------------------------------------------------------------
+    @classmethod
+    def from_colour(cls, sd: Any) -> "Spectrum":
+        """A Spectrum holding a colour-science ``SpectralDistribution`` (shape ``()``) or
+        ``MultiSpectralDistributions`` (shape ``(m,)``, labelled by its ``labels``), with the
+        same wavelengths and values exactly. colour-science stays optional: it is only needed
+        to make the object passed in.
+
+        Interpolation is colour's as its resampling would apply it: its ``LinearInterpolator``
+        (which colour gives e.g. ``SDS_ILLUMINANTS``) becomes "linear"; its Sprague and cubic
+        spline interpolators mean the CIE 167:2005 rule both libraries follow (Sprague for
+        uniform data, else cubic spline). Another interpolator class is refused.
+
+        Examples
+        --------
+        >>> import colour, numpy as np
+        >>> from chromata import Spectrum
+        >>> d65 = Spectrum.from_colour(colour.SDS_ILLUMINANTS["D65"])
+        >>> d65
+        Spectrum(300–780 nm, 97 points, shape=(), interpolation='Linear')
+        >>> bool(np.array_equal(d65.values, colour.SDS_ILLUMINANTS["D65"].values))
+        True
+        """
+        kind = _colour_kind(sd)
+        if kind is None:
+            raise TypeError(f"expected a colour-science SpectralDistribution or MultiSpectralDistributions, got {type(sd).__name__}")
+        wl = np.asarray(sd.wavelengths, dtype=np.float64)
+        values = np.asarray(sd.values, dtype=np.float64)
+        interpolator = getattr(getattr(sd, "interpolator", None), "__name__", None)
+        if interpolator in ("SpragueInterpolator", "CubicSplineInterpolator", None):
+            interpolation = None
+        elif interpolator == "LinearInterpolator":
+            interpolation = "linear"
+        else:
+            raise ValueError(f"colour's {interpolator} has no chromata equivalent (Sprague, cubic spline, linear); set sd.interpolator first")
+        if kind == "multi":
+            return cls(wl, values.T, interpolation, labels=list(sd.labels))
+        return cls(wl, values, interpolation)
+
+    def to_colour(self) -> Any:
+        """This data as a colour-science object (colour must be installed): a
+        ``SpectralDistribution`` for one spectrum, a ``MultiSpectralDistributions`` for a 1-D
+        batch (labels kept, else "0", "1", …). Its ``interpolator`` is the one this spectrum
+        names (Sprague, cubic spline or linear; colour resamples uniform data given a cubic
+        spline interpolator by Sprague, as CIE 167:2005 recommends).
+
+        Examples
+        --------
+        >>> import colour
+        >>> import chromata
+        >>> sd = chromata.illuminant("A").to_colour()
+        >>> type(sd).__name__, sd.shape
+        ('SpectralDistribution', SpectralShape(300.0, 830.0, 5.0))
+        >>> float(colour.sd_to_XYZ(sd)[1])
+        100.0
+        """
+        try:
+            import colour
+            from colour.algebra import CubicSplineInterpolator, LinearInterpolator, SpragueInterpolator
+        except ImportError:
+            raise ImportError("Spectrum.to_colour needs colour-science: pip install colour-science") from None
+        interpolator = {"sprague": SpragueInterpolator, "cubic": CubicSplineInterpolator, "linear": LinearInterpolator}[self._interpolation.lower()]
+        if self.shape == ():
+            return colour.SpectralDistribution(self._values.copy(), self._wavelengths.copy(), interpolator=interpolator)
+        if len(self.shape) != 1:
+            raise ValueError(f"colour-science holds one spectrum or a 1-D batch; this Spectrum has batch shape {self.shape}")
+        labels = list(self._labels) if self._labels is not None else [str(k) for k in range(self.shape[0])]
+        return colour.MultiSpectralDistributions(self._values.T.copy(), self._wavelengths.copy(), labels=labels, interpolator=interpolator)
+
+    def __getattr__(self, name: str) -> Any:
+        # Only reached for attributes a Spectrum lacks: colour-science code handed a chromata
+        # Spectrum asks for its own (shape as SpectralShape, domain, range, …).
+        if name.startswith("__") or name in ("_wavelengths", "_values", "_interpolation", "_labels"):
+            raise AttributeError(name)
+        raise AttributeError(
+            f"chromata.Spectrum has no attribute {name!r}; to pass it to colour-science, convert it with .to_colour()"
+        )
 
     # -- files --------------------------------------------------------------------------------
     @classmethod

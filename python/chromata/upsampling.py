@@ -49,7 +49,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _core
 from ._util import ChromataWarning, as_float64
 from .rgb import ColorSpace, color_space
-from .spectral import Spectrum
+from .spectral import Spectrum, as_spectrum
 
 __all__ = [
     "UPSAMPLING_METHODS",
@@ -313,8 +313,7 @@ def _core_method_name(method: str) -> str:
 def sd_to_RGB(sd: Spectrum, color_space: str | ColorSpace = "sRGB", kind: str = "reflectance") -> NDArray[np.float64]:
     """Linear RGB `(..., 3)` of spectra under `color_space`'s forward model (see the module
     documentation); `kind="emission"` treats `sd` as a light."""
-    if not isinstance(sd, Spectrum):
-        raise TypeError(f"sd must be a Spectrum, got {type(sd).__name__}")
+    sd = as_spectrum(sd)
     cs = _space(color_space)
     return np.asarray(_core.sd_to_rgb(_space_arg(cs), sd.wavelengths.tolist(), sd.values, sd.interpolation, kind))
 
