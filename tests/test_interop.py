@@ -100,5 +100,5 @@ def test_chromatic_adaptation_takes_colour_keywords():
     np.testing.assert_array_equal(c.chromatic_adaptation(XYZ, w, wr), c.chromatic_adaptation(XYZ, w, wr, "Bradford"))
     with pytest.raises(ValueError, match="'CIE 1994' is not implemented"):
         c.chromatic_adaptation(XYZ, w, wr, method="CIE 1994")
-    with pytest.raises(ValueError, match="did you mean 'Von Kries'"):
+    with pytest.raises(ValueError, match='did you mean "Von Kries"'):
         c.chromatic_adaptation(XYZ, w, wr, method="Von Kreis")

@@ -130,7 +130,7 @@ def test_plots_render_headless(tmp_path):
     assert (tmp_path / "s.svg").read_text().lstrip().startswith("<?xml")
     with pytest.raises(FileExistsError):
         plotting.save(fig, tmp_path / "s.svg")
-    with pytest.raises(ValueError, match="did you mean 'CIE 1960 UCS'"):
+    with pytest.raises(ValueError, match='did you mean "CIE 1960 UCS"'):
         plotting.plot_chromaticity_diagram("CIE 1960 UC")
     # Jupyter niceties: the PNG repr leaves no pyplot figure open (it would be shown twice).
     import matplotlib.pyplot as plt
@@ -192,8 +192,7 @@ def test_dask_distributed_file_batch(tmp_path):
         paths.append(str(p))
     (tmp_path / "broken.png").write_bytes(b"nope")
     paths.append(str(tmp_path / "broken.png"))
-    out = tmp_path / "out"
-    out.mkdir()
+    out = tmp_path / "new" / "out"  # created by white_balance_files
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None, processes=True) as cluster:
         with distributed.Client(cluster):
             reports = cd.white_balance_files(paths, out, "A", cat="Bradford").compute()
@@ -206,3 +205,16 @@ def test_dask_distributed_file_batch(tmp_path):
     # A second run does not replace the outputs.
     again = cd.white_balance_files(paths[:1], out, "A").compute(scheduler="sync")
     assert not again[0]["ok"] and "exists" in again[0]["error"]
+    # One record format with the CLI's JSON report: the same keys and values for the same file.
+    import json
+
+    from chromata.cli import main
+
+    assert main(["white-balance", paths[0], "-o", str(tmp_path / "cli.png"), "--from", "A", "--cat", "Bradford", "--json", str(tmp_path / "r.json"), "-q"]) == 0
+    cli = json.loads((tmp_path / "r.json").read_text())["files"][0]
+    dask_record = dict(by_name["img0.png"])
+    assert set(cli) == set(dask_record)
+    for key in set(cli) - {"output"}:
+        assert cli[key] == json.loads(json.dumps(dask_record[key])), key
+    with pytest.raises(ValueError, match='did you mean "Bradford"'):
+        cd.white_balance_files(paths, out, "A", cat="Bradfrod")

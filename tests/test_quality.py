@@ -123,7 +123,7 @@ def test_warnings_and_refusals():
         c.colour_fidelity_index(narrow)
     with pytest.raises(TypeError, match="additional_data= by keyword"):
         c.colour_fidelity_index(c.illuminant("FL2"), True)
-    with pytest.raises(ValueError, match="did you mean 'ANSI/IES TM-30-18'"):
+    with pytest.raises(ValueError, match='did you mean "ANSI/IES TM-30-18"'):
         c.colour_fidelity_index(c.illuminant("FL2"), "ANSI/IES TM30-18x")
     with pytest.raises(TypeError, match="Spectrum"):
         c.colour_rendering_index(np.ones(81))

@@ -91,7 +91,7 @@ def resolve_name(name: Any, known: Sequence[str], kind: str) -> str:
 
     by_canon = {canon(k): k for k in known}
     close = difflib.get_close_matches(canon(str(name)), list(by_canon), n=1, cutoff=0.6)
-    hint = f"; did you mean {by_canon[close[0]]!r}?" if close else ""
+    hint = f'; did you mean "{by_canon[close[0]]}"?' if close else ""
     raise ValueError(f"unknown {kind} {name!r}{hint} (known: {', '.join(known)})")
 
 

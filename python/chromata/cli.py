@@ -385,45 +385,11 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
 
     inputs = [pathlib.Path(p) for p in args.inputs]
     out, to_dir = _output_target(args.output, inputs)
-
-    def work(path: pathlib.Path, dest: pathlib.Path, record: dict[str, Any]) -> None:
-        image, info = images.read_image(path)
-        # Float data (EXR, float TIFF) is scene-linear unless told otherwise; integer data is
-        # encoded. The space is the one the file identifies unless --space says otherwise.
-        encoded = args.encoded if args.encoded is not None else info["sample"] != "float"
-        detected = info["color_space"]
-        space = args.space or detected or ("sRGB" if info["sample"] != "float" else "Rec.709")
-        record.update(detected_space=detected, space=color_space(space).name, encoded=encoded)
-        if detected is None and args.space is None and (info["icc_profile"] is not None or info["chromaticities"] is not None):
-            warnings.warn(f"the file's colour space is not a built-in one; processed as {space} (give --space to say which)", ChromataWarning)
-        if args.auto:
-            est = images.estimate_illuminant(image, args.auto, space, encoded)
-            src: Any = est["xy"]
-        elif patch is not None:
-            src = None
-        else:
-            src = args.source
-        balanced, details = images._white_balance(
-            image, src, target_xy, args.cat, space, 1.0, patch, None, encoded, True, args.highlights, args.to_space
-        )
-        if info["sample"] == "float" and details["clipped_pixels"] is None:
-            rgb = balanced[..., :3]
-            details["out_of_range_pixels"] = int(np.count_nonzero(((rgb < 0) | (rgb > 1)).any(-1)))
-        images.write_image(dest, balanced, overwrite=args.force, metadata=info, color_space=args.to_space)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            cct = tm.xy_to_CCT([details["source_xy"], details["target_xy"]])
-        record.update(
-            ok=True,
-            **details,
-            CCT=float(cct[0, 0]),
-            Duv=float(cct[0, 1]),
-            target_CCT=float(cct[1, 0]),
-            target_Duv=float(cct[1, 1]),
-            temperature_tint=[float(v) for v in tm.xy_to_temperature_tint(details["source_xy"])],
-            input_metadata=[k for k in images.METADATA_KEYS if info.get(k) is not None],
-        )
-
+    settings = {
+        "source": args.source, "auto": args.auto, "patch": patch, "target_xy": target_xy, "cat": args.cat, "space": args.space,
+        "encoded": args.encoded, "highlights": args.highlights, "to_space": args.to_space, "force": args.force,
+    }
+    work = _white_balance_work(settings)
     options = {"cat": args.cat, "target": args.target, "options": {"highlights": args.highlights, "space": args.space, "to_space": args.to_space, "encoded": args.encoded}}
     return _run_batch(args, inputs, lambda p: out / p.name if to_dir else out, work, options)
 
@@ -446,6 +412,77 @@ def _output_target(output: str, inputs: list[pathlib.Path]) -> tuple[pathlib.Pat
     return out, to_dir
 
 
+def _white_balance_work(settings: dict[str, Any]) -> Any:
+    """The white balance of one file, filling its report record: shared by `chromata
+    white-balance` and `chromata.dask.white_balance_files`, so both report alike. `settings`:
+    source, auto, patch, target_xy, cat, space, encoded, highlights, to_space, force."""
+    from . import image as images
+
+    def work(path: pathlib.Path, dest: pathlib.Path, record: dict[str, Any]) -> None:
+        image, info = images.read_image(path)
+        # Float data (EXR, float TIFF) is scene-linear unless told otherwise; integer data is
+        # encoded. The space is the one the file identifies unless --space says otherwise.
+        encoded = settings["encoded"] if settings["encoded"] is not None else info["sample"] != "float"
+        detected = info["color_space"]
+        space = settings["space"] or detected or ("sRGB" if info["sample"] != "float" else "Rec.709")
+        record.update(detected_space=detected, space=color_space(space).name, encoded=encoded)
+        if detected is None and settings["space"] is None and (info["icc_profile"] is not None or info["chromaticities"] is not None):
+            warnings.warn(f"the file's colour space is not a built-in one; processed as {space} (give --space to say which)", ChromataWarning)
+        if settings["auto"]:
+            est = images.estimate_illuminant(image, settings["auto"], space, encoded)
+            src: Any = est["xy"]
+        elif settings["patch"] is not None:
+            src = None
+        else:
+            src = settings["source"]
+        balanced, details = images._white_balance(
+            image, src, settings["target_xy"], settings["cat"], space, 1.0, settings["patch"], None, encoded, True, settings["highlights"], settings["to_space"]
+        )
+        if info["sample"] == "float" and details["clipped_pixels"] is None:
+            rgb = balanced[..., :3]
+            details["out_of_range_pixels"] = int(np.count_nonzero(((rgb < 0) | (rgb > 1)).any(-1)))
+        images.write_image(dest, balanced, overwrite=settings["force"], metadata=info, color_space=settings["to_space"])
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            cct = tm.xy_to_CCT([details["source_xy"], details["target_xy"]])
+        record.update(
+            ok=True,
+            **details,
+            CCT=float(cct[0, 0]),
+            Duv=float(cct[0, 1]),
+            target_CCT=float(cct[1, 0]),
+            target_Duv=float(cct[1, 1]),
+            temperature_tint=[float(v) for v in tm.xy_to_temperature_tint(details["source_xy"])],
+            input_metadata=[k for k in images.METADATA_KEYS if info.get(k) is not None],
+        )
+
+
+    return work
+
+
+def _batch_record(path: pathlib.Path, dest: pathlib.Path, work: Any, options: dict[str, Any], force: bool) -> dict[str, Any]:
+    """One file of a batch: its record (input, output, the options, what `work` adds, ok or
+    error, warnings), never over an existing output or the input without `force`; a failure,
+    a native panic included, is recorded, not raised."""
+    record: dict[str, Any] = {"input": str(path), "output": str(dest), **options}
+    _WARNINGS.records = []
+    try:
+        if dest.resolve() == path.resolve() and not force:
+            raise CliError(f"{dest}: would overwrite the input; pass --force to allow it")
+        if os.path.lexists(dest) and not force:
+            raise CliError(f"{dest}: exists; pass --force to replace it")
+        work(path, dest, record)
+        record["ok"] = True
+    except (KeyboardInterrupt, SystemExit):
+        raise
+    except BaseException as e:  # noqa: BLE001 — a native panic is a BaseException; one file fails, not the batch
+        message = str(e) or type(e).__name__
+        record.update(ok=False, error=_without_path(_without_path(message, path), dest))
+    record["warnings"] = _WARNINGS.records
+    _WARNINGS.records = None
+    return record
+
+
 def _run_batch(
     args: argparse.Namespace,
     inputs: list[pathlib.Path],
@@ -459,24 +496,7 @@ def _run_batch(
     import concurrent.futures
 
     def one(path: pathlib.Path) -> dict[str, Any]:
-        dest = dest_for(path)
-        record: dict[str, Any] = {"input": str(path), "output": str(dest), **options}
-        _WARNINGS.records = []
-        try:
-            if dest.resolve() == path.resolve() and not args.force:
-                raise CliError(f"{dest}: would overwrite the input; pass --force to allow it")
-            if os.path.lexists(dest) and not args.force:
-                raise CliError(f"{dest}: exists; pass --force to replace it")
-            work(path, dest, record)
-            record["ok"] = True
-        except (KeyboardInterrupt, SystemExit):
-            raise
-        except BaseException as e:  # noqa: BLE001 — a native panic is a BaseException; one file fails, not the batch
-            message = str(e) or type(e).__name__
-            record.update(ok=False, error=_without_path(_without_path(message, path), dest))
-        record["warnings"] = _WARNINGS.records
-        _WARNINGS.records = None
-        return record
+        return _batch_record(path, dest_for(path), work, options, args.force)
 
     results: list[dict[str, Any]] = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:

@@ -59,40 +59,90 @@ def white_balance(arr: Any, source: Any, target: Any = None, **kwargs: Any) -> A
     return arr.map_blocks(_wb_block, {"source": source, "target": target, **kwargs}, dtype=arr.dtype)
 
 
-def _wb_file(path: str, output_dir: str, options: dict[str, Any], threads: int | None) -> dict[str, Any]:
+def _wb_file(path: str, output_dir: str, settings: dict[str, Any], options: dict[str, Any], threads: int | None) -> dict[str, Any]:
+    import pathlib
+    import warnings
+
     from . import _core
-    from .image import read_image, white_balance as wb, write_image
+    from ._util import ChromataWarning
+    from .cli import _batch_record, _white_balance_work
 
     if threads:
         _core.set_num_threads(threads)
-    dest = os.path.join(output_dir, os.path.basename(path))
-    try:
-        image, info = read_image(path)
-        write_image(dest, wb(image, **options), metadata=info)
-        return {"input": path, "output": dest, "ok": True}
-    except (ValueError, OSError) as e:
-        return {"input": path, "output": dest, "ok": False, "error": str(e)}
+    os.makedirs(output_dir, exist_ok=True)  # on this worker's file system too
+    dest = pathlib.Path(output_dir) / os.path.basename(path)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", ChromataWarning)
+        record = _batch_record(pathlib.Path(path), dest, _white_balance_work(settings), options, settings["force"])
+    for w in caught:
+        if issubclass(w.category, ChromataWarning) and str(w.message) not in record["warnings"]:
+            record["warnings"].append(str(w.message))
+    return record
+
+
+def _jsonable(v: Any) -> Any:
+    return np.asarray(v).tolist() if v is not None and not isinstance(v, str) else v
 
 
 def white_balance_files(
     paths: Sequence[str | os.PathLike[str]],
     output_dir: str | os.PathLike[str],
-    source: Any,
+    source: Any = None,
     target: Any = None,
     *,
+    auto: str | None = None,
+    patch: Sequence[int] | None = None,
+    cat: str = "CAT16",
+    space: str | None = None,
+    encoded: bool | None = None,
+    highlights: str | None = None,
+    to_space: str | None = None,
+    overwrite: bool = False,
     threads: int | None = 1,
     npartitions: int | None = None,
-    **kwargs: Any,
 ) -> Any:
-    """A `dask.bag` that white-balances each file into `output_dir` (same names, never replacing
-    an existing file) and yields one report dict per file; `.compute()` runs it (on a
-    `dask.distributed` client if one is active). `threads` is chromata's thread count in each
-    worker."""
+    """A `dask.bag` that white-balances each file into `output_dir` (created if missing; same
+    names; an existing file is kept unless `overwrite=True`) and yields one record per file,
+    the same record `chromata white-balance --json` writes (input, output, options, the
+    source and target white, CCT/Duv, what was clipped, warnings, ok or error). `.compute()`
+    runs it (on a `dask.distributed` client if one is active). As the CLI: one of `source`,
+    `auto` or `patch`; the space is the file's own unless `space=`; `threads` is chromata's
+    thread count in each worker. Names are checked here, before any file is read.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> import numpy as np, chromata
+    >>> from chromata.dask import white_balance_files
+    >>> folder = tempfile.mkdtemp()
+    >>> chromata.write_image(os.path.join(folder, "a.png"), np.full((4, 4, 3), 128, np.uint8))
+    >>> [record] = white_balance_files([os.path.join(folder, "a.png")], os.path.join(folder, "out"), "A").compute(scheduler="sync")
+    >>> record["ok"], record["space"], os.path.exists(record["output"])
+    (True, 'sRGB', True)
+    """
     try:
         import dask.bag as db
     except ImportError:  # pragma: no cover
         raise ImportError('chromata.dask needs dask: pip install "chromata[dask]"') from None
+    from .adaptation import matrix_chromatic_adaptation
+    from .image import light_xy
+    from .rgb import color_space
+
+    if sum(x is not None for x in (source, auto, patch)) != 1:
+        raise ValueError("give exactly one of source, auto= or patch=")
+    matrix_chromatic_adaptation([0.3127, 0.329], [0.3127, 0.329], cat)
+    for name in (space, to_space):
+        if name is not None:
+            color_space(name)
+    if source is not None:
+        light_xy(source)
+    settings = {
+        "source": source, "auto": auto, "patch": None if patch is None else tuple(int(v) for v in patch),
+        "target_xy": None if target is None else light_xy(target), "cat": cat, "space": space, "encoded": encoded,
+        "highlights": highlights, "to_space": to_space, "force": overwrite,
+    }
+    options = {"cat": cat, "target": _jsonable(target), "options": {"highlights": highlights, "space": space, "to_space": to_space, "encoded": encoded}}
+    os.makedirs(output_dir, exist_ok=True)
     files = [os.fspath(p) for p in paths]
-    options = {"source": source, "target": target, **kwargs}
     bag = db.from_sequence(files, npartitions=npartitions or max(1, min(len(files), 64)))  # type: ignore[no-untyped-call]
-    return bag.map(_wb_file, os.fspath(output_dir), options, threads)
+    return bag.map(_wb_file, os.fspath(output_dir), settings, options, threads)
