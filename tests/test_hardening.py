@@ -323,9 +323,9 @@ def test_default_table_is_built_once_by_concurrent_threads(tmp_path, monkeypatch
     builds = []
     real = upsampling.Jakob2019Table.build
 
-    def counting(space, resolution=64):
+    def counting(space, resolution=64, progress=None):
         builds.append(resolution)
-        return real(space, resolution)
+        return real(space, resolution, progress)
 
     monkeypatch.setattr(upsampling.Jakob2019Table, "build", staticmethod(counting))
     cs = c.color_space("Rec.709")

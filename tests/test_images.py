@@ -180,6 +180,27 @@ def test_demo_command(tmp_path):
     assert run("demo", "--force", cwd=tmp_path).returncode == 0
 
 
+def test_demo_figure_says_which_transform_won(tmp_path):
+    import xml.etree.ElementTree as ET
+
+    from chromata.demo import run_demo
+
+    result = run_demo(tmp_path / "f.svg")
+    best = min(result["rows"], key=lambda r: r[1])
+    assert result["best"] == best[0]
+    texts = [t.text for t in ET.parse(tmp_path / "f.svg").getroot().iter("{http://www.w3.org/2000/svg}text")]
+    assert texts[0].startswith("ColorChecker (N. Ohta) under illuminant A") and "CIEDE2000" in texts[1]
+    assert f"★ {best[0]}" in texts
+    for name, mean, mx in result["rows"]:  # each chart's mean / max ΔE2000 is printed on it
+        assert f"ΔE00 {mean:.2f} / {mx:.2f}" in texts
+    # Without matplotlib: the default figure is SVG; a PNG is refused up front with the way out.
+    code = "import sys; sys.modules['matplotlib'] = None; from chromata.cli import main; sys.exit(main(sys.argv[1:]))"
+    r = subprocess.run([sys.executable, "-c", code, "demo"], cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 0 and (tmp_path / "chromata-demo.svg").exists() and not (tmp_path / "chromata-demo.png").exists()
+    r = subprocess.run([sys.executable, "-c", code, "demo", "-o", "x.png"], cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 2 and "-o chromata-demo.svg" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
 def test_demo_results_make_sense():
     from chromata.demo import run_demo
 

@@ -1,7 +1,7 @@
 # Hand-written stubs for the native module chromata._core (checked by tests/test_stubs.py with
 # mypy.stubtest). The public, documented API is in chromata/*.py.
 import os
-from typing import Any, Sequence, final
+from typing import Any, Callable, Sequence, final
 
 import numpy as np
 from numpy.typing import NDArray
@@ -115,7 +115,7 @@ _SpaceArg = tuple[str, list[list[float]], list[float], str]
 @final
 class JakobTable:
     @staticmethod
-    def build(space: _SpaceArg, resolution: int) -> JakobTable: ...
+    def build(space: _SpaceArg, resolution: int, progress: Callable[[int, int], Any] | None = None) -> JakobTable: ...
     @staticmethod
     def load(path: str | os.PathLike[str]) -> JakobTable: ...
     def save(self, path: str | os.PathLike[str], overwrite: bool) -> None: ...

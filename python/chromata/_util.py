@@ -113,3 +113,34 @@ def warn_if_percent_scale(XYZ: NDArray[Any], white_Y: float, func: str) -> None:
             ChromataWarning,
             stacklevel=3,
         )
+
+
+def write_atomic(path: str, write: Any, overwrite: bool) -> None:
+    """Writes a file atomically: `write(binary_file)` fills a unique temporary in the same
+    folder, which is fsynced, given the umask's permissions (mkstemp's are private), then
+    renamed over `path` (`overwrite=True`) or hard-linked to it, which fails if the file
+    exists — even when it appeared while writing (FileExistsError). No temporary is left."""
+    import os
+    import tempfile
+
+    if not overwrite and os.path.lexists(path):
+        raise FileExistsError(f"{path}: file exists; pass overwrite=True to replace it")
+    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=".tmp", dir=os.path.dirname(os.path.abspath(path)))
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+            f.flush()
+            os.fsync(f.fileno())
+        if overwrite:
+            os.replace(tmp, path)
+        else:
+            try:
+                os.link(tmp, path)
+            except FileExistsError:
+                raise FileExistsError(f"{path}: file exists; pass overwrite=True to replace it") from None
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)

@@ -31,7 +31,6 @@ import math
 import os
 import pathlib
 import sys
-import tempfile
 import threading
 import warnings
 from typing import Any, NoReturn, Sequence
@@ -40,7 +39,7 @@ import numpy as np
 
 from . import colorimetry as cm
 from . import temperature as tm
-from ._util import ChromataWarning
+from ._util import ChromataWarning, write_atomic
 from .rgb import color_space
 from .spectral import Spectrum
 
@@ -83,15 +82,47 @@ def _show_warning(message: Any, category: type[Warning], filename: str, lineno: 
         print(f"chromata: warning: {text}", file=sys.stderr)
 
 
+def _progress_bar(total: int, desc: str, unit: str) -> Any:
+    """A tqdm progress bar on stderr, redrawn on a terminal; None with --quiet, and drawing
+    nothing when stderr is not a terminal (tqdm's disable=None)."""
+    if _OPTIONS["quiet"]:
+        return None
+    from tqdm import tqdm  # type: ignore[import-untyped]  # tqdm ships no type information
+
+    return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, disable=None, leave=False, dynamic_ncols=True)
+
+
+class _ChainProgress:
+    """`progress(done, total)` for a table build (called from several threads) onto a bar."""
+
+    def __init__(self, desc: str) -> None:
+        self.desc, self.bar, self.lock = desc, None, threading.Lock()
+
+    def __call__(self, done: int, total: int) -> None:
+        with self.lock:
+            if self.bar is None:
+                self.bar = _progress_bar(total, self.desc, "chain")
+            if self.bar is not None and done > self.bar.n:
+                self.bar.update(done - self.bar.n)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _first_build_progress(space: str, resolution: int, path: Any) -> Any:
+    if _OPTIONS["quiet"]:
+        return None
+    print(f"chromata: building the {resolution}³ Jakob 2019 table for {space} (first use; cached in {path})", file=sys.stderr)
+    return _ChainProgress(f"Jakob 2019 table ({space})")
+
+
 def _without_path(message: str, path: Any) -> str:
     """The core's messages start with the path; the CLI shows it once."""
     prefix = f"{path}: "
     return message[len(prefix):] if message.startswith(prefix) else message
 
 
-# The process's umask, read once at import (os.umask can only be read by setting it).
-_UMASK = os.umask(0)
-os.umask(_UMASK)
 
 
 def _write_report(destination: str, report: Any, force: bool) -> None:
@@ -101,26 +132,10 @@ def _write_report(destination: str, report: Any, force: bool) -> None:
     if destination == "-":
         sys.stdout.write(text)
         return
-    folder = os.path.dirname(os.path.abspath(destination))
-    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(destination)}.", suffix=".tmp", dir=folder)
     try:
-        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp's files are private; a report is not
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        if force:
-            os.replace(tmp, destination)
-        else:
-            os.link(tmp, destination)  # fails if the report appeared meanwhile
-            os.unlink(tmp)
+        write_atomic(destination, lambda f: f.write(text.encode()), force)
     except FileExistsError:
-        os.unlink(tmp)
         raise CliError(f"{destination}: exists; pass --force to replace it") from None
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def _check_report_path(destination: str | None, force: bool) -> None:
@@ -318,7 +333,11 @@ def _table(args: argparse.Namespace) -> dict[str, Any]:
     import time
 
     t0 = time.perf_counter()
-    table = up.Jakob2019Table.build(args.space, args.resolution)
+    progress = _ChainProgress(f"Jakob 2019 table ({args.space})")
+    try:
+        table = up.Jakob2019Table.build(args.space, args.resolution, progress)
+    finally:
+        progress.close()
     seconds = time.perf_counter() - t0
     table.save(args.output, overwrite=args.force)
     return {"space": table.color_space.name, "resolution": table.resolution, "output": args.output, "seconds": seconds}
@@ -332,6 +351,15 @@ def _demo(args: argparse.Namespace) -> dict[str, Any]:
     from .demo import run_demo
 
     _check_report_path(args.json, args.force)
+    if args.output is None:
+        import importlib.util
+
+        args.output = "chromata-demo.png" if importlib.util.find_spec("matplotlib") else "chromata-demo.svg"
+    if not args.output.lower().endswith(".svg"):
+        import importlib.util
+
+        if importlib.util.find_spec("matplotlib") is None:
+            raise CliError(f'{args.output}: PNG and PDF figures need matplotlib (pip install "chromata[plot]"); or write SVG: -o chromata-demo.svg')
     if os.path.lexists(args.output) and not args.force:
         raise CliError(f"{args.output}: exists; pass --force to replace it")
     return run_demo(args.output, overwrite=args.force)
@@ -341,7 +369,7 @@ def _print_demo(r: dict[str, Any]) -> None:
     print("ColorChecker (N. Ohta) under illuminant A, adapted to D65, against the chart under D65:")
     print(f"  {'transform':<22} {'mean ΔE2000':>12} {'max ΔE2000':>11}")
     for name, mean, mx in r["rows"]:
-        print(f"  {name:<22} {mean:12.3f} {mx:11.3f}")
+        print(f"  {name:<22} {mean:12.3f} {mx:11.3f}{'   ← lowest mean' if name == r['best'] else ''}")
     print(f"figure written to {r['output']}")
 
 
@@ -499,15 +527,26 @@ def _run_batch(
         return _batch_record(path, dest_for(path), work, options, args.force)
 
     results: list[dict[str, Any]] = []
-    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for k, record in enumerate(pool.map(one, inputs), 1):
-            results.append(record)
-            if not _OPTIONS["quiet"]:
-                for text in record["warnings"]:
-                    print(f"chromata: warning: {record['input']}: {text}", file=sys.stderr)
-            if len(inputs) > 1 and not _OPTIONS["quiet"]:
-                status = "ok" if record["ok"] else f"FAILED: {record['error']}"
-                print(f"[{k}/{len(inputs)}] {record['input']}: {status}", file=sys.stderr)
+    bar = _progress_bar(len(inputs), "files", "file") if len(inputs) > 1 else None
+
+    def say(text: str) -> None:  # above the bar, which is redrawn below it
+        if bar is not None:
+            bar.write(text, file=sys.stderr)
+        else:
+            print(text, file=sys.stderr)
+
+    try:
+        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            for record in pool.map(one, inputs):
+                results.append(record)
+                if not _OPTIONS["quiet"]:
+                    for text in record["warnings"]:
+                        say(f"chromata: warning: {record['input']}: {text}")
+                if bar is not None:
+                    bar.update(1)
+    finally:
+        if bar is not None:
+            bar.close()
     from . import __version__
 
     report = {"chromata_version": __version__, "files": results, "failed": sum(not r["ok"] for r in results)}
@@ -911,8 +950,12 @@ def build_parser() -> argparse.ArgumentParser:
     ri.add_argument("input", help="a DNG file")
     ri.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
 
-    de = sub.add_parser("demo", help="ColorChecker under A adapted to D65 by every CAT; writes a PNG figure")
-    de.add_argument("-o", "--output", default="chromata-demo.png", help="the figure to write (default chromata-demo.png)")
+    de = sub.add_parser("demo", help="ColorChecker under A adapted to D65 by every CAT; writes a figure")
+    de.add_argument(
+        "-o",
+        "--output",
+        help="the figure to write: PNG or PDF (needs matplotlib, the plot extra) or SVG (default chromata-demo.png, or chromata-demo.svg without matplotlib)",
+    )
     de.add_argument("--force", action="store_true", help="replace an existing figure")
     de.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
 
@@ -982,6 +1025,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         "plot": (_plot, _print_plot),
     }
     compute, show = commands[args.command]
+    from . import upsampling
+
+    upsampling.FIRST_BUILD_PROGRESS = _first_build_progress
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("always", ChromataWarning)
@@ -1018,6 +1064,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(f"chromata: error: internal error ({type(e).__name__}: {e}); please report it", file=sys.stderr)
         return 1
+    finally:
+        upsampling.FIRST_BUILD_PROGRESS = None
     return 0
 
 

@@ -1,8 +1,10 @@
 """`chromata demo`: the 24 ColorChecker patches (N. Ohta's reflectances) rendered under
 illuminant A, adapted to D65 with every chromatic adaptation transform, and compared with the
-chart rendered directly under D65 (CIEDE2000, D65 white). Writes a PNG figure: the chart under A
-as a camera without white balance would show it, one chart per transform, and the D65 reference.
-Needs nothing but the package (labels use a built-in 3×5 pixel font)."""
+chart rendered directly under D65 (CIEDE2000, D65 white). Writes a figure: the chart under A as
+a camera without white balance would show it, one chart per transform with its mean and maximum
+ΔE2000 (the best transform marked), and the D65 reference, under a title. PNG or PDF figures are
+drawn with matplotlib (the `plot` extra); an SVG figure needs nothing but the package (its text
+is real text, set by the viewer's fonts)."""
 
 from __future__ import annotations
 
@@ -14,38 +16,12 @@ import numpy as np
 
 from .adaptation import CHROMATIC_ADAPTATION_TRANSFORMS, chromatic_adaptation
 from .colorimetry import XYZ_to_Lab, delta_E, sd_to_XYZ
-from .image import write_image
 from .rgb import XYZ_to_RGB, color_space
 from .spectral import Spectrum
 
 __all__ = ["run_demo"]
 
 DATA = pathlib.Path(__file__).parent / "data" / "colorchecker" / "colorchecker_n_ohta.csv"
-
-# A 3×5 pixel font: each glyph is five rows of three bits.
-_FONT = {
-    "A": "010101111101101", "B": "110101110101110", "C": "011100100100011", "D": "110101101101110",
-    "E": "111100110100111", "F": "111100110100100", "G": "011100101101011", "H": "101101111101101",
-    "I": "111010010010111", "J": "001001001101010", "K": "101101110101101", "L": "100100100100111",
-    "M": "101111111101101", "N": "110101101101101", "O": "010101101101010", "P": "110101110100100",
-    "Q": "010101101110011", "R": "110101110101101", "S": "011100010001110", "T": "111010010010010",
-    "U": "101101101101111", "V": "101101101101010", "W": "101101111111101", "X": "101101010101101",
-    "Y": "101101010010010", "Z": "111001010100111", "0": "111101101101111", "1": "010110010010111",
-    "2": "110001010100111", "3": "110001010001110", "4": "101101111001001", "5": "111100110001110",
-    "6": "011100111101111", "7": "111001010010010", "8": "111101111101111", "9": "111101111001110",
-    " ": "000000000000000", ".": "000000000000010", "-": "000000111000000", ":": "000010000010000",
-}
-
-
-def _text(canvas: Any, x: int, y: int, text: str, scale: int = 2) -> None:
-    for k, ch in enumerate(text.upper()):
-        glyph = _FONT.get(ch, _FONT[" "])
-        for r in range(5):
-            for c in range(3):
-                if glyph[r * 3 + c] == "1":
-                    x0, y0 = x + (k * 4 + c) * scale, y + r * scale
-                    canvas[y0 : y0 + scale, x0 : x0 + scale] = 0.92
-
 
 def _chart(srgb: Any, patch: int = 28, gap: int = 4) -> Any:
     """A 4 × 6 chart image from 24 encoded sRGB colours."""
@@ -59,8 +35,7 @@ def _chart(srgb: Any, patch: int = 28, gap: int = 4) -> Any:
     return img
 
 
-def run_demo(output: str | os.PathLike[str] = "chromata-demo.png", overwrite: bool = True) -> dict[str, Any]:
-    """Runs the demo; returns {"rows": [(transform, mean ΔE2000, max ΔE2000)], "output": path}."""
+def _results() -> tuple[list[tuple[str, float, float]], list[tuple[str, Any]]]:
     patches = Spectrum.read_csv(DATA)
     flat = Spectrum(patches.wavelengths, np.ones(len(patches)))
     XYZ_A = sd_to_XYZ(patches, illuminant="A")
@@ -73,28 +48,118 @@ def run_demo(output: str | os.PathLike[str] = "chromata-demo.png", overwrite: bo
     def show(XYZ: Any) -> Any:
         # XYZ relative to the D65 white → sRGB, adapted (Bradford) to sRGB's nominal white.
         adapted = chromatic_adaptation(XYZ, W_D65, srgb.white_XYZ, "Bradford")
-        return XYZ_to_RGB(adapted, srgb, encode=True)
+        return np.clip(XYZ_to_RGB(adapted, srgb, encode=True), 0, 1)
 
     rows = []
-    charts = [("UNDER A NO ADAPTATION", show(XYZ_A / W_A[1] * W_D65[1]))]
+    charts = [("under A, no adaptation", show(XYZ_A / W_A[1] * W_D65[1]))]
     for name in CHROMATIC_ADAPTATION_TRANSFORMS:
         adapted = chromatic_adaptation(XYZ_A, W_A, W_D65, name)
         d = delta_E(XYZ_to_Lab(adapted, W_D65), lab_ref)
         rows.append((name, float(d.mean()), float(d.max())))
         charts.append((name, show(adapted)))
-    charts.append(("REFERENCE D65", show(XYZ_D65)))
+    charts.append(("reference: under D65", show(XYZ_D65)))
+    return rows, charts
 
-    tiles = [_chart(c) for _, c in charts]
-    th, tw = tiles[0].shape[:2]
-    label = 18
+
+_TITLE = "ColorChecker (N. Ohta) under illuminant A, adapted to D65 by each transform"
+_SUBTITLE = "CIEDE2000 against the chart rendered under D65 (mean / max); ★ the lowest mean"
+
+
+def _caption(name: str, rows: list[tuple[str, float, float]], best: str) -> tuple[str, str]:
+    stats = {n: (m, x) for n, m, x in rows}
+    if name not in stats:
+        return name, ""
+    m, x = stats[name]
+    return ("★ " if name == best else "") + name, f"ΔE00 {m:.2f} / {x:.2f}"
+
+
+def _figure_matplotlib(rows: list[tuple[str, float, float]], charts: list[tuple[str, Any]], best: str) -> Any:
+    from matplotlib.figure import Figure
+
     cols = 5
-    nrows = -(-len(tiles) // cols)
-    pad = 10
-    canvas = np.full((pad + nrows * (th + label + pad), pad + cols * (tw + pad), 3), 0.06)
-    for k, ((name, _), tile) in enumerate(zip(charts, tiles)):
+    nrows = -(-len(charts) // cols)
+    fig = Figure(figsize=(2.6 * cols, 2.15 * nrows + 0.9), dpi=110)
+    fig.suptitle(f"{_TITLE}\n{_SUBTITLE}", fontsize=11)
+    for k, (name, srgb) in enumerate(charts):
+        ax = fig.add_subplot(nrows, cols, k + 1)
+        ax.imshow(_chart(srgb), interpolation="nearest")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        title, stats = _caption(name, rows, best)
+        ax.set_title(title, fontsize=9, fontweight="bold" if name == best else "normal")
+        if stats:
+            ax.set_xlabel(stats, fontsize=8)
+        if name == best:
+            for side in ax.spines.values():
+                side.set_edgecolor("#d08000")
+                side.set_linewidth(3)
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.03, top=1 - 0.9 / (2.15 * nrows + 0.9), wspace=0.06, hspace=0.35)
+    return fig
+
+
+def _figure_svg(rows: list[tuple[str, float, float]], charts: list[tuple[str, Any]], best: str) -> str:
+    from xml.sax.saxutils import escape
+
+    patch, gap, cols = 26, 4, 5
+    tw, th = 6 * patch + 7 * gap, 4 * patch + 5 * gap
+    cell_w, cell_h = tw + 24, th + 56
+    top = 64
+    nrows = -(-len(charts) // cols)
+    width, height = cols * cell_w + 16, top + nrows * cell_h
+    out = [
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="sans-serif">',
+        f'<rect width="{width}" height="{height}" fill="white"/>',
+        f'<text x="{width / 2}" y="24" font-size="16" text-anchor="middle">{escape(_TITLE)}</text>',
+        f'<text x="{width / 2}" y="46" font-size="13" text-anchor="middle">{escape(_SUBTITLE)}</text>',
+    ]
+    for k, (name, srgb) in enumerate(charts):
         r, q = divmod(k, cols)
-        y, x = pad + r * (th + label + pad), pad + q * (tw + pad)
-        _text(canvas, x, y + 2, name[:28])
-        canvas[y + label : y + label + th, x : x + tw] = tile
-    write_image(output, canvas.astype(np.float32), bit_depth=8, overwrite=overwrite)
-    return {"rows": rows, "output": os.fspath(output)}
+        x0, y0 = 16 + q * cell_w, top + r * cell_h
+        title, stats = _caption(name, rows, best)
+        weight = ' font-weight="bold"' if name == best else ""
+        out.append(f'<text x="{x0 + tw / 2}" y="{y0 + 14}" font-size="12" text-anchor="middle"{weight}>{escape(title)}</text>')
+        border = ' stroke="#d08000" stroke-width="3"' if name == best else ""
+        out.append(f'<rect x="{x0}" y="{y0 + 20}" width="{tw}" height="{th}" fill="#1f1f1f"{border}/>')
+        for i, c in enumerate(np.clip(srgb, 0, 1)):
+            pr, pq = divmod(i, 6)
+            rgb = ",".join(str(int(round(v * 255))) for v in c)
+            out.append(f'<rect x="{x0 + gap + pq * (patch + gap)}" y="{y0 + 20 + gap + pr * (patch + gap)}" width="{patch}" height="{patch}" fill="rgb({rgb})"/>')
+        if stats:
+            out.append(f'<text x="{x0 + tw / 2}" y="{y0 + 20 + th + 16}" font-size="11" text-anchor="middle">{escape(stats)}</text>')
+    out.append("</svg>")
+    return "\n".join(out) + "\n"
+
+
+def run_demo(output: str | os.PathLike[str] = "chromata-demo.png", overwrite: bool = True) -> dict[str, Any]:
+    """Runs the demo and writes its figure to `output` (PNG or PDF through matplotlib; SVG
+    with no dependency), atomically; returns ``{"rows": [(transform, mean ΔE2000, max
+    ΔE2000)], "best": transform, "output": path}``.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from chromata.demo import run_demo
+    >>> result = run_demo(os.path.join(tempfile.mkdtemp(), "demo.svg"))
+    >>> result["best"] in [name for name, _, _ in result["rows"]]
+    True
+    """
+    rows, charts = _results()
+    best = min(rows, key=lambda r: r[1])[0]
+    path = os.fspath(output)
+    if path.lower().endswith(".svg"):
+        from ._util import write_atomic
+
+        svg = _figure_svg(rows, charts, best).encode()
+        write_atomic(path, lambda f: f.write(svg), overwrite)
+    else:
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise ImportError(
+                f'{path}: the demo draws PNG and PDF figures with matplotlib (pip install "chromata[plot]"); '
+                "without it, write an SVG figure: -o chromata-demo.svg"
+            ) from None
+        from .plotting import save
+
+        save(_figure_matplotlib(rows, charts, best), path, overwrite=overwrite)
+    return {"rows": rows, "best": best, "output": path}

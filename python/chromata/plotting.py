@@ -125,31 +125,11 @@ def save(fig: Any, path: str | os.PathLike[str], overwrite: bool = False) -> Non
     Traceback (most recent call last):
     FileExistsError: ...: file exists; pass overwrite=True to replace it
     """
-    import tempfile
+    from ._util import write_atomic
 
     path = os.fspath(path)
-    if not overwrite and os.path.lexists(path):
-        raise FileExistsError(f"{path}: file exists; pass overwrite=True to replace it")
     ext = os.path.splitext(path)[1].lstrip(".").lower() or "png"
-    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=".tmp", dir=os.path.dirname(os.path.abspath(path)))
-    try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format=ext)
-            f.flush()
-            os.fsync(f.fileno())
-        if overwrite:
-            os.replace(tmp, path)
-        else:
-            try:
-                os.link(tmp, path)
-            except FileExistsError:
-                raise FileExistsError(f"{path}: file exists; pass overwrite=True to replace it") from None
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+    write_atomic(path, lambda f: fig.savefig(f, format=ext), overwrite)
 
 
 def close(fig: Any) -> None:
@@ -683,7 +663,7 @@ def plot_tm30_report(sd: Spectrum, name: str | None = None) -> tuple[Any, Any]:
     ax_rf.set_xticks(bins)
     ax_rf.set_title("local colour fidelity per hue bin", fontsize=10)
     for j, v in zip(bins, spec.R_fs):
-        ax_rf.text(j, v + 2, f"{v:.0f}", ha="center", fontsize=7)
+        ax_rf.text(float(j), float(v) + 2, f"{v:.0f}", ha="center", fontsize=7)
     ax_rcs.bar(bins, spec.R_cs, color=colours)
     ax_rcs.axhline(0, color="black", lw=0.8)
     lim = max(30.0, float(np.nanmax(np.abs(spec.R_cs))) + 5)

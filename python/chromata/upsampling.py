@@ -36,7 +36,7 @@ import os
 import pathlib
 import threading
 import warnings
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 try:
     import fcntl
@@ -91,15 +91,55 @@ class Jakob2019Table:
         self._native = native
 
     @classmethod
-    def build(cls, color_space: str | ColorSpace = "sRGB", resolution: int = 64) -> "Jakob2019Table":
+    def build(
+        cls, color_space: str | ColorSpace = "sRGB", resolution: int = 64, progress: Callable[[int, int], Any] | None = None
+    ) -> "Jakob2019Table":
+        """Builds the table of `color_space` at `resolution`³ nodes per lightness slice
+        (multi-threaded, 3–12 s at 64 on two cores; the same bytes for any thread count).
+        `progress(done, total)` is called from the worker threads, at most ~200 times, as
+        the 3·resolution² continuation chains finish (for a progress bar).
+
+        Examples
+        --------
+        >>> from chromata.upsampling import Jakob2019Table
+        >>> calls = []
+        >>> table = Jakob2019Table.build("sRGB", resolution=8, progress=lambda done, total: calls.append(total))
+        >>> table.resolution, calls[-1]
+        (8, 192)
+        """
         cs = _space(color_space)
-        return cls(_core.JakobTable.build(_space_arg(cs), int(resolution)))
+        return cls(_core.JakobTable.build(_space_arg(cs), int(resolution), progress))
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> "Jakob2019Table":
+        """Reads a table written by `save` (a corrupt, truncated or foreign file is a
+        ValueError naming it).
+
+        Examples
+        --------
+        >>> import os, tempfile
+        >>> from chromata.upsampling import Jakob2019Table
+        >>> path = os.path.join(tempfile.mkdtemp(), "srgb8.bin")
+        >>> Jakob2019Table.build("sRGB", resolution=8).save(path)
+        >>> Jakob2019Table.load(path).resolution
+        8
+        """
         return cls(_core.JakobTable.load(os.fspath(path)))
 
     def save(self, path: str | os.PathLike[str], overwrite: bool = False) -> None:
+        """Writes the table atomically (a unique temporary, fsynced, renamed); an existing
+        file is kept unless `overwrite=True` (FileExistsError).
+
+        Examples
+        --------
+        >>> import os, tempfile
+        >>> from chromata.upsampling import Jakob2019Table
+        >>> table, path = Jakob2019Table.build("sRGB", resolution=4), os.path.join(tempfile.mkdtemp(), "t.bin")
+        >>> table.save(path)
+        >>> table.save(path)
+        Traceback (most recent call last):
+        FileExistsError: ...: file exists; pass overwrite=True to replace it
+        """
         if not overwrite and os.path.exists(path):
             raise FileExistsError(f"{os.fspath(path)}: file exists; pass overwrite=True to replace it")
         self._native.save(os.fspath(path), overwrite)
@@ -150,6 +190,12 @@ if hasattr(os, "register_at_fork"):
     os.register_at_fork(after_in_child=_reset_locks_in_child)
 
 
+# Set by the command line: called as (space name, resolution, cache path) when a default table
+# is about to be built (first use), returning a `progress(done, total)` callable (with an
+# optional `close()`) or None. The library itself stays silent.
+FIRST_BUILD_PROGRESS: Callable[[str, int, Any], Any] | None = None
+
+
 def _default_table(cs: ColorSpace, resolution: int = 64) -> Jakob2019Table:
     """The default table of a space: built once per process (other threads wait for it), and
     cached on disk, where one process builds it while others wait on a file lock and then load
@@ -194,7 +240,11 @@ def _load_or_build(cs: ColorSpace, resolution: int) -> Jakob2019Table:
         pass  # an unwritable cache only costs a rebuild
     try:
         if table is None:
-            table = Jakob2019Table.build(cs, resolution)
+            progress = FIRST_BUILD_PROGRESS(cs.name, resolution, path) if FIRST_BUILD_PROGRESS is not None else None
+            try:
+                table = Jakob2019Table.build(cs, resolution, progress)
+            finally:
+                getattr(progress, "close", lambda: None)()
             try:
                 table.save(path, overwrite=True)
             except OSError:

@@ -17,10 +17,24 @@ struct PyJakobTable {
 #[pymethods]
 impl PyJakobTable {
     #[staticmethod]
-    fn build(py: Python<'_>, space: SpaceArg, resolution: usize) -> PyResult<Self> {
+    #[pyo3(signature = (space, resolution, progress=None))]
+    fn build(py: Python<'_>, space: SpaceArg, resolution: usize, progress: Option<Py<PyAny>>) -> PyResult<Self> {
         let cs = space_from(space)?;
+        // `progress(done, total)` is called with the GIL re-taken, at most ~200 times; an
+        // exception it raises is ignored (a progress bar must not stop the build).
+        let report = |done: usize, total: usize| {
+            if let Some(cb) = &progress {
+                let step = (total / 200).max(1);
+                if done % step == 0 || done == total {
+                    Python::attach(|py| {
+                        let _ = cb.call1(py, (done, total));
+                    });
+                }
+            }
+        };
         let inner =
-            detach(py, || chromata::upsampling::jakob::JakobTable::build(&cs, resolution)).map_err(to_py_err)?;
+            detach(py, || chromata::upsampling::jakob::JakobTable::build_with_progress(&cs, resolution, &report))
+                .map_err(to_py_err)?;
         Ok(PyJakobTable { inner })
     }
 

@@ -297,6 +297,17 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 impl JakobTable {
     /// Builds the table (multi-threaded; identical bytes for any thread count).
     pub fn build(space: &ColorSpace, resolution: usize) -> Result<Self> {
+        Self::build_with_progress(space, resolution, &|_, _| {})
+    }
+
+    /// `build`, calling `progress(done, total)` from the worker threads as each of the
+    /// `total = 3·resolution²` continuation chains finishes (for a progress bar; the calls
+    /// arrive in no particular order of `done` across threads, each `done` once).
+    pub fn build_with_progress(
+        space: &ColorSpace,
+        resolution: usize,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<Self> {
         if !(3..=256).contains(&resolution) {
             return Err(invalid!("the table resolution must be between 3 and 256, got {resolution}"));
         }
@@ -308,6 +319,8 @@ impl JakobTable {
         // One chain per (l, j, i): continuation along k from start_k up, then down.
         let chains: Vec<(usize, usize, usize)> =
             (0..3).flat_map(|l| (0..res).flat_map(move |j| (0..res).map(move |i| (l, j, i)))).collect();
+        let total = chains.len();
+        let finished = std::sync::atomic::AtomicUsize::new(0);
         let solved: Vec<Vec<[f64; 3]>> = crate::parallel::map_owned(chains.clone(), |(l, j, i)| {
             let x = axis(i as f64 / (res - 1) as f64);
             let y = axis(j as f64 / (res - 1) as f64);
@@ -332,6 +345,7 @@ impl JakobTable {
             }
             // Brightness 0 is black: no sigmoid reaches it; reuse the darkest fit.
             out[0] = out[1];
+            progress(finished.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, total);
             out
         });
         let mut data = vec![0.0f32; 3 * res * res * res * 3];
