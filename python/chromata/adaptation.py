@@ -114,8 +114,8 @@ def chromatic_adaptation(
     >>> import numpy as np
     >>> import chromata
     >>> XYZ = [0.20654008, 0.12197225, 0.05136952]  # colour-science's own test colour
-    >>> np.round(chromata.chromatic_adaptation(XYZ, [0.95045593, 1.0, 1.08905775], [0.96429568, 1.0, 0.82510460], method="Von Kries"), 8)
-    array([0.21638819, 0.12570000, 0.03847494])
+    >>> np.round(chromata.chromatic_adaptation(XYZ, [0.95045593, 1.0, 1.08905775], [0.96429568, 1.0, 0.82510460], method="Von Kries"), 8).tolist()
+    [0.21638819, 0.1257, 0.03847494]
     """
     if method is not None:
         from ._util import resolve_name

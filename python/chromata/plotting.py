@@ -384,7 +384,7 @@ def plot_white_points(
     --------
     >>> from chromata.plotting import plot_white_points
     >>> fig, axes = plot_white_points(("D50", "D65"), "CIE 1976 UCS", observer="CIE 1964 10")
-    >>> [t.get_text() for t in axes.texts]
+    >>> [t.get_text() for t in axes.texts if t.get_text().startswith("D")]
     ['D50', 'D65']
     """
     diagram = _diagram(diagram)

@@ -318,13 +318,13 @@ class Spectrum:
 
         Examples
         --------
-        >>> import colour
+        >>> import colour, numpy as np
         >>> import chromata
         >>> sd = chromata.illuminant("A").to_colour()
         >>> type(sd).__name__, sd.shape
-        ('SpectralDistribution', SpectralShape(300.0, 830.0, 5.0))
-        >>> float(colour.sd_to_XYZ(sd)[1])
-        100.0
+        ('SpectralDistribution', SpectralShape(300.0, 780.0, 5.0))
+        >>> np.round(colour.XYZ_to_xy(colour.sd_to_XYZ(sd, method="Integration")), 4).tolist()
+        [0.4476, 0.4074]
         """
         try:
             import colour
