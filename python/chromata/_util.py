@@ -78,10 +78,14 @@ def _pipeline(
 
 
 def resolve_name(name: Any, known: Sequence[str], kind: str) -> str:
-    """The entry of `known` that `name` spells, ignoring case, spaces and punctuation (the rule
-    the core's name lookup follows); otherwise a ValueError naming the closest entry."""
-    def canon(s: str) -> str:
-        return "".join(ch for ch in s.lower() if ch.isalnum())
+    """The entry of `known` that `name` spells, ignoring case, spaces and punctuation but for a
+    decimal point between digits (the rule the core's name lookup follows); otherwise a
+    ValueError naming the closest entry."""
+    def canon(s: str) -> str:  # as the core's names::canonical: a "." between digits is kept
+        s = s.lower()
+        return "".join(
+            ch for k, ch in enumerate(s) if ch.isalnum() or (ch == "." and 0 < k < len(s) - 1 and s[k - 1].isdigit() and s[k + 1].isdigit())
+        )
 
     if isinstance(name, str):
         for entry in known:

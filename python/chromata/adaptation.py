@@ -80,7 +80,15 @@ def matrix_chromatic_adaptation(
     source_white: ArrayLike | str, target_white: ArrayLike | str, transform: Any = "Bradford", degree: Any = 1.0
 ) -> NDArray[np.float64]:
     """The 3×3 XYZ → XYZ adaptation matrix from `source_white` to `target_white` (each xy (2,),
-    taken with Y = 1, XYZ (3,), or an illuminant name), M = M_cat⁻¹·diag(gains)·M_cat."""
+    taken with Y = 1, XYZ (3,), or an illuminant name), M = M_cat⁻¹·diag(gains)·M_cat.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> m = chromata.matrix_chromatic_adaptation('D65', 'D50', 'Bradford')
+    >>> m.round(4).tolist()  # Lindbloom's D65 → D50 Bradford matrix
+    [[1.0478, 0.0229, -0.0501], [0.0296, 0.9905, -0.0171], [-0.0092, 0.015, 0.7521]]
+    """
     return np.array(
         _core.matrix_chromatic_adaptation(
             _white(source_white, "source"), _white(target_white, "target"), _transform(transform), _degrees(degree)
@@ -143,7 +151,14 @@ def chromatic_adaptation(
 
 def degree_of_adaptation(F: ArrayLike, L_A: ArrayLike) -> NDArray[np.float64]:
     """CIECAM02 / CAM16: D = F·(1 − (1/3.6)·exp((−L_A − 42)/92)), for surround factor F (1.0
-    average, 0.9 dim, 0.8 dark) and adapting luminance L_A in cd/m²."""
+    average, 0.9 dim, 0.8 dark) and adapting luminance L_A in cd/m².
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.degree_of_adaptation([1.0, 0.8], [318.31, 20.0]).round(4).tolist()  # CIE 159: average and dark surrounds
+    [0.9945, 0.6867]
+    """
     f, la = np.broadcast_arrays(as_float64(F, "F"), as_float64(L_A, "L_A"))
     return np.asarray(_core.degree_of_adaptation(np.array(f, order="C"), np.array(la, order="C")))
 
@@ -166,10 +181,19 @@ def evaluate_cat(transform: Any = "Bradford", dataset: str = "Breneman 1987", de
     20 % of the experiment's adapting luminance.
 
     Returns {"experiments": {id: {"mean": Δu′v′, "max": Δu′v′, "n": colours}}, "mean", "max"}.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> r = chromata.evaluate_cat('CAT02')
+    >>> sorted(r) == ['experiments', 'max', 'mean']
+    True
+    >>> 0 < r['mean'] < 0.02  # mean Δu′v′ over Breneman's corresponding colours
+    True
     """
-    key = "".join(ch for ch in dataset.lower() if ch.isalnum())
-    if key not in ("breneman1987", "breneman"):
-        raise ValueError(f'unknown corresponding-colour dataset {dataset!r}; known: "Breneman 1987"')
+    from ._util import resolve_name
+
+    resolve_name(dataset, ("Breneman 1987", "Breneman"), "corresponding-colour dataset")
     data = _breneman()
     results: dict[str, Any] = {}
     all_d: list[float] = []

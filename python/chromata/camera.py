@@ -99,8 +99,8 @@ class CameraProfile:
     >>> profile = chromata.CameraProfile([cm1, cm2], [17, 21])
     >>> profile.model
     'dual'
-    >>> chromata.camera_neutral_to_xy([0.4, 1.0, 0.7], profile).round(4)
-    array([0.3185, 0.3338])
+    >>> chromata.camera_neutral_to_xy([0.4, 1.0, 0.7], profile).round(4).tolist()
+    [0.3185, 0.3338]
     """
 
     def __init__(
@@ -218,7 +218,17 @@ def camera_neutral_to_xy(
 ) -> NDArray[np.float64]:
     """The white chromaticity (x, y) of camera neutral(s) `(..., 3)` → `(..., 2)`, by the DNG SDK's
     iteration (defaults: its convergence rule and limit). NaN for a neutral that is not finite
-    and positive."""
+    and positive.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> cm1 = [[0.5309, -0.0229, -0.0336], [-0.6241, 1.3265, 0.3337], [-0.0817, 0.1215, 0.6664]]
+    >>> cm2 = [[0.4716, 0.0603, -0.0830], [-0.7798, 1.5474, 0.2480], [-0.1496, 0.1937, 0.6651]]
+    >>> profile = chromata.CameraProfile([cm1, cm2], [17, 21])  # calibrated under A and D65
+    >>> chromata.camera_neutral_to_xy([0.4, 1.0, 0.7], profile).round(4).tolist()
+    [0.3185, 0.3338]
+    """
     if not (tolerance > 0 and int(max_passes) >= 1):
         raise ValueError(f"tolerance must be > 0 and max_passes ≥ 1, got {tolerance}, {max_passes}")
     cals, ab = _profile(profile)._args()
@@ -226,7 +236,17 @@ def camera_neutral_to_xy(
 
 
 def xy_to_camera_neutral(xy: ArrayLike, profile: CameraProfile) -> NDArray[np.float64]:
-    """The camera neutral(s) of white(s) `(..., 2)` → `(..., 3)`, largest entry 1."""
+    """The camera neutral(s) of white(s) `(..., 2)` → `(..., 3)`, largest entry 1.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> cm1 = [[0.5309, -0.0229, -0.0336], [-0.6241, 1.3265, 0.3337], [-0.0817, 0.1215, 0.6664]]
+    >>> cm2 = [[0.4716, 0.0603, -0.0830], [-0.7798, 1.5474, 0.2480], [-0.1496, 0.1937, 0.6651]]
+    >>> profile = chromata.CameraProfile([cm1, cm2], [17, 21])  # calibrated under A and D65
+    >>> chromata.xy_to_camera_neutral(chromata.white_point('D65'), profile).round(4).tolist()
+    [0.3885, 1.0, 0.7207]
+    """
     cals, ab = _profile(profile)._args()
     return _core.xy_to_camera_neutral(cals, ab, as_float64(xy, "xy"))
 
@@ -234,26 +254,72 @@ def xy_to_camera_neutral(xy: ArrayLike, profile: CameraProfile) -> NDArray[np.fl
 def matrix_camera_to_XYZ(xy: ArrayLike, profile: CameraProfile) -> NDArray[np.float64]:
     """Camera → XYZ D50 for white(s) `(..., 2)` → `(..., 3, 3)`: the SDK's CameraToPCS. Applied
     to camera values it gives XYZ relative to D50 (the white maps to D50), as a raw converter's
-    colour step does before the output space."""
+    colour step does before the output space.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> cm1 = [[0.5309, -0.0229, -0.0336], [-0.6241, 1.3265, 0.3337], [-0.0817, 0.1215, 0.6664]]
+    >>> cm2 = [[0.4716, 0.0603, -0.0830], [-0.7798, 1.5474, 0.2480], [-0.1496, 0.1937, 0.6651]]
+    >>> profile = chromata.CameraProfile([cm1, cm2], [17, 21])  # calibrated under A and D65
+    >>> import numpy as np
+    >>> neutral = chromata.xy_to_camera_neutral([0.3457, 0.3585], profile)
+    >>> (chromata.matrix_camera_to_XYZ([0.3457, 0.3585], profile) @ neutral).round(4).tolist()  # the neutral goes to the D50 white
+    [0.9643, 1.0, 0.8251]
+    """
     cals, ab = _profile(profile)._args()
     return _core.camera_matrices(cals, ab, as_float64(xy, "xy"), "camera_to_pcs")
 
 
 def matrix_XYZ_to_camera(xy: ArrayLike, profile: CameraProfile) -> NDArray[np.float64]:
     """The interpolated XYZ → camera matrix (AnalogBalance · CameraCalibration · ColorMatrix) for
-    white(s) `(..., 2)` → `(..., 3, 3)`."""
+    white(s) `(..., 2)` → `(..., 3, 3)`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> cm1 = [[0.5309, -0.0229, -0.0336], [-0.6241, 1.3265, 0.3337], [-0.0817, 0.1215, 0.6664]]
+    >>> cm2 = [[0.4716, 0.0603, -0.0830], [-0.7798, 1.5474, 0.2480], [-0.1496, 0.1937, 0.6651]]
+    >>> profile = chromata.CameraProfile([cm1, cm2], [17, 21])  # calibrated under A and D65
+    >>> m = chromata.matrix_XYZ_to_camera(chromata.white_point('D65'), profile)
+    >>> bool((m.round(4) == cm2).all())  # at D65 it is ColorMatrix2
+    True
+    """
     cals, ab = _profile(profile)._args()
     return _core.camera_matrices(cals, ab, as_float64(xy, "xy"), "xyz_to_camera")
 
 
 def camera_neutral_to_temperature_tint(neutral: ArrayLike, profile: CameraProfile) -> NDArray[np.float64]:
     """The DNG temperature (K) and tint of camera neutral(s) — what Adobe Camera Raw shows for
-    "As Shot" — `(..., 3)` → `(..., 2)`."""
+    "As Shot" — `(..., 3)` → `(..., 2)`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> cm1 = [[0.5309, -0.0229, -0.0336], [-0.6241, 1.3265, 0.3337], [-0.0817, 0.1215, 0.6664]]
+    >>> cm2 = [[0.4716, 0.0603, -0.0830], [-0.7798, 1.5474, 0.2480], [-0.1496, 0.1937, 0.6651]]
+    >>> profile = chromata.CameraProfile([cm1, cm2], [17, 21])  # calibrated under A and D65
+    >>> chromata.camera_neutral_to_temperature_tint([0.4, 1.0, 0.7], profile).round(1).tolist()
+    [6170.1, 8.6]
+    """
     return xy_to_temperature_tint(camera_neutral_to_xy(neutral, profile))
 
 
 def temperature_tint_to_camera_neutral(temperature_tint: ArrayLike, profile: CameraProfile) -> NDArray[np.float64]:
-    """The camera neutral(s) of DNG temperature/tint pairs `(..., 2)` → `(..., 3)`."""
+    """The camera neutral(s) of DNG temperature/tint pairs `(..., 2)` → `(..., 3)`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> cm1 = [[0.5309, -0.0229, -0.0336], [-0.6241, 1.3265, 0.3337], [-0.0817, 0.1215, 0.6664]]
+    >>> cm2 = [[0.4716, 0.0603, -0.0830], [-0.7798, 1.5474, 0.2480], [-0.1496, 0.1937, 0.6651]]
+    >>> profile = chromata.CameraProfile([cm1, cm2], [17, 21])  # calibrated under A and D65
+    >>> n = chromata.temperature_tint_to_camera_neutral([5000, 0.0], profile)
+    >>> n.round(4).tolist()
+    [0.4569, 1.0, 0.6211]
+    >>> (chromata.camera_neutral_to_temperature_tint(n, profile).round(1) + 0.0).tolist()  # back again
+    [5000.0, 0.0]
+    """
     return xy_to_camera_neutral(temperature_tint_to_xy(temperature_tint), profile)
 
 
@@ -263,7 +329,20 @@ def read_dng_info(path: str | os.PathLike[str]) -> dict[str, Any]:
     either gives), ``baseline_exposure``, ``dng_version``, ``unique_camera_model``,
     ``profile_name``, ``camera_calibration_applied`` and ``raw`` (size, bits, black and white
     levels, CFA pattern; None without a raw IFD). Bad tags are a ValueError naming the file and
-    the tag."""
+    the tag.
+
+    Examples
+    --------
+    >>> import os, tempfile, numpy as np, tifffile, chromata
+    >>> srational = lambda m: [v for x in np.ravel(m) for v in (round(x * 10000), 10000)]
+    >>> cm = [[0.6, -0.1, -0.05], [-0.5, 1.4, 0.1], [-0.1, 0.2, 0.7]]  # ColorMatrix1: XYZ → camera at D65
+    >>> tags = [(50706, 'B', 4, (1, 4, 0, 0), True), (50708, 's', 0, 'Example Camera', True), (33421, 'H', 2, (2, 2), True), (33422, 'B', 4, (0, 1, 1, 2), True), (50717, 'H', 1, (65535,), True), (50721, '2i', 9, srational(cm), True), (50778, 'H', 1, (21,), True), (50728, '2I', 3, [5, 10, 10, 10, 7, 10], True)]
+    >>> path = os.path.join(tempfile.mkdtemp(), 'example.dng')
+    >>> tifffile.imwrite(path, np.full((16, 16), 20000, np.uint16), photometric=32803, extratags=tags, subfiletype=0)
+    >>> info = chromata.read_dng_info(path)
+    >>> info['unique_camera_model'], info['profile'].model, info['as_shot_neutral']
+    ('Example Camera', 'single', [0.5, 1.0, 0.7])
+    """
     info = dict(_core.read_dng_info(os.fspath(path)))
     info["dng_version"] = list(info["dng_version"])
     if info["raw"] is not None:

@@ -399,10 +399,7 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
     if args.space is not None:
         color_space(args.space)
     if args.auto is not None:
-        key = "".join(ch for ch in args.auto.lower() if ch.isalnum()).replace("grey", "gray")
-        known = {"".join(ch for ch in m if ch.isalnum()): m for m in images.ESTIMATION_METHODS}
-        if key not in known:
-            raise CliError(f"unknown --auto method {args.auto!r}; known: {', '.join(images.ESTIMATION_METHODS)}")
+        images._estimation_method(args.auto)  # refused up front, with a suggestion
     patch = _patch_option(args.patch)
     if args.source is not None:
         images.light_xy(args.source)
@@ -505,7 +502,9 @@ def _batch_record(path: pathlib.Path, dest: pathlib.Path, work: Any, options: di
         raise
     except BaseException as e:  # noqa: BLE001 — a native panic is a BaseException; one file fails, not the batch
         message = str(e) or type(e).__name__
-        record.update(ok=False, error=_without_path(_without_path(message, path), dest))
+        # The record names the input; an error about the input drops its repeated path, one
+        # about the output keeps the output's.
+        record.update(ok=False, error=_without_path(message, path))
     record["warnings"] = _WARNINGS.records
     _WARNINGS.records = None
     return record

@@ -64,6 +64,15 @@ def observer(name: str = "CIE 1931 2") -> Spectrum:
 
     "CIE 1931 2" and "CIE 1964 10" (CIE 015:2018, 360–830 nm), "CIE 2015 2" and "CIE 2015 10"
     (CIE 170-2:2015, 390–830 nm). Names match case- and punctuation-insensitively.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> cmf = chromata.observer('CIE 1931 2')
+    >>> cmf.shape, cmf.labels
+    ((3,), None)
+    >>> cmf.interpolate([555]).values.ravel().round(6).tolist()  # ȳ(555 nm) = 1.0 (CIE 015 Table 1)
+    [0.51205, 1.0, 0.00575]
     """
     _, wl, values = _core.observer(name)
     return Spectrum(wl, values, "sprague")
@@ -102,6 +111,13 @@ def illuminant(name: str, wavelengths: ArrayLike | None = None) -> Spectrum:
     all the others by Sprague (CIE 167:2005). With `wavelengths`, the result is on that grid:
     A evaluated from its defining formula (CIE 015:2018 eq. 3.1), the others resampled with
     constant extension at the ends.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> d65 = chromata.illuminant('D65')
+    >>> d65.interpolate([560]).values.tolist()  # 100 at 560 nm by definition (CIE 015)
+    [100.0]
     """
     wl_arg = None if wavelengths is None else np.ascontiguousarray(as_float64(wavelengths, "wavelengths")).tolist()
     _, wl, values, method = _core.illuminant(name, wl_arg)
@@ -117,6 +133,12 @@ def daylight(cct: ArrayLike, wavelengths: ArrayLike | None = None) -> Spectrum:
     `wavelengths` is given (S0, S1, S2 interpolated linearly). Interpolates linearly.
 
     Valid for 4000–25000 K: outside, that spectrum is NaN and a `ChromataWarning` is issued.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_xy(chromata.sd_to_XYZ(chromata.daylight(6504))).round(4).tolist()  # D65's xy, CIE 015 Table T.3: (0.3127, 0.3290)
+    [0.3127, 0.329]
     """
     c = as_float64(cct, "cct")
     bad = ~((c >= 4000.0) & (c <= 25000.0))
@@ -135,6 +157,15 @@ def blackbody(T: ArrayLike, wavelengths: ArrayLike | None = None) -> Spectrum:
     c1 = 3.74177185e-16 W·m², c2 = 1.4388e-2 m·K (CIE 015:2018), refractive index 1. Default
     wavelengths: 360–830 nm at 1 nm. `T` may be an array (values `T.shape + (n,)`); T <= 0 or
     non-finite gives NaN for that spectrum.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> bb = chromata.blackbody([2856, 5000], [560.0])
+    >>> bb.shape
+    (2,)
+    >>> chromata.sd_white_point(chromata.blackbody(2856)).round(4).tolist()  # A (0.4476, 0.4074) uses the older c2 = 1.435e-2
+    [0.4475, 0.4074]
     """
     wl = np.arange(360.0, 831.0, 1.0) if wavelengths is None else as_float64(wavelengths, "wavelengths")
     wl = np.ascontiguousarray(wl)
@@ -183,6 +214,15 @@ def sd_to_XYZ(
     (CIE 015:2018). Each spectrum is resampled onto it by its own interpolation (see
     `Spectrum.interpolation`), extended by its end values; the observer by Sprague, zero outside
     its table. NaN in a spectrum gives NaN for that spectrum.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.sd_to_XYZ(chromata.illuminant('E')).round(6).tolist()  # Y = 1; X, Z within 4e-4 (the CMFs' areas differ)
+    [1.00008, 1.0, 1.000331]
+    >>> patch = chromata.Spectrum([380, 780], [0.5, 0.5], interpolation='linear')
+    >>> float(chromata.sd_to_XYZ(patch, illuminant='D65')[1].round(6))  # a 50 % grey under D65
+    0.5
     """
     sd = as_spectrum(sd)
     ill = None
@@ -197,7 +237,14 @@ def sd_to_XYZ(
 def sd_white_point(
     sd: Spectrum, observer: str = "CIE 1931 2", shape: Sequence[float] | None = None
 ) -> NDArray[np.float64]:
-    """The chromaticity (x, y) of a light from its spectrum, shape `sd.shape + (2,)`."""
+    """The chromaticity (x, y) of a light from its spectrum, shape `sd.shape + (2,)`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.sd_white_point(chromata.illuminant('A')).round(4).tolist()  # CIE 015 Table T.3: (0.44758, 0.40745)
+    [0.4476, 0.4074]
+    """
     return XYZ_to_xy(sd_to_XYZ(sd, observer, None, shape))
 
 
@@ -209,6 +256,14 @@ def white_point(name: str, observer: str = "CIE 1931 2") -> NDArray[np.float64]:
     FL3.x, HP and LED for the 2° observer from CIE 015:2004/2018 (4 decimals). Where the CIE
     tabulates none (those lamps for 10°, and the CIE 2015 observers) it is computed from the
     tabulated spectrum as the CIE computed its own: 5 nm summation over 380–780 nm.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.white_point('D65').tolist()  # CIE 015:2004 Table T.3
+    [0.31272, 0.32903]
+    >>> chromata.white_point('D65', 'CIE 1964 10').tolist()
+    [0.31382, 0.331]
     """
     xy = _core.tabulated_white_point(name, observer)
     if xy is not None:
@@ -220,52 +275,124 @@ def white_point(name: str, observer: str = "CIE 1931 2") -> NDArray[np.float64]:
 
 
 def XYZ_to_xy(XYZ: ArrayLike) -> NDArray[np.float64]:
-    """CIE XYZ `(..., 3)` → chromaticity xy `(..., 2)`. Black (X+Y+Z = 0) gives NaN."""
+    """CIE XYZ `(..., 3)` → chromaticity xy `(..., 2)`. Black (X+Y+Z = 0) gives NaN.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_xy([0.95047, 1.0, 1.08883]).round(4).tolist()
+    [0.3127, 0.329]
+    >>> chromata.XYZ_to_xy([0.0, 0.0, 0.0]).tolist()  # black has no chromaticity
+    [nan, nan]
+    """
     return _core.xyz_to_xy(as_float64(XYZ, "XYZ"))
 
 
 def xy_to_XYZ(xy: ArrayLike) -> NDArray[np.float64]:
-    """Chromaticity xy `(..., 2)` → XYZ `(..., 3)` with Y = 1. y = 0 gives NaN."""
+    """Chromaticity xy `(..., 2)` → XYZ `(..., 3)` with Y = 1. y = 0 gives NaN.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.xy_to_XYZ([0.3127, 0.3290]).round(5).tolist()  # Y = 1
+    [0.95046, 1.0, 1.08906]
+    """
     return _core.xy_to_xyz(as_float64(xy, "xy"))
 
 
 def XYZ_to_xyY(XYZ: ArrayLike) -> NDArray[np.float64]:
-    """CIE XYZ → xyY. Black gives NaN chromaticity (and Y = 0)."""
+    """CIE XYZ → xyY. Black gives NaN chromaticity (and Y = 0).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_xyY([0.2, 0.4, 0.4]).round(4).tolist()
+    [0.2, 0.4, 0.4]
+    """
     return _core.xyz_to_xyy(as_float64(XYZ, "XYZ"))
 
 
 def xyY_to_XYZ(xyY: ArrayLike) -> NDArray[np.float64]:
-    """xyY → CIE XYZ. y = 0 gives NaN."""
+    """xyY → CIE XYZ. y = 0 gives NaN.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.xyY_to_XYZ([0.25, 0.5, 0.4]).round(4).tolist()
+    [0.2, 0.4, 0.2]
+    """
     return _core.xyy_to_xyz(as_float64(xyY, "xyY"))
 
 
 def xy_to_uv(xy: ArrayLike) -> NDArray[np.float64]:
-    """xy → CIE 1960 UCS uv: u = 4x/(−2x+12y+3), v = 6y/(−2x+12y+3)."""
+    """xy → CIE 1960 UCS uv: u = 4x/(−2x+12y+3), v = 6y/(−2x+12y+3).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.xy_to_uv([0.3127, 0.3290]).round(5).tolist()  # CIE 1960 UCS
+    [0.19783, 0.31221]
+    """
     return _core.xy_to_uv(as_float64(xy, "xy"))
 
 
 def uv_to_xy(uv: ArrayLike) -> NDArray[np.float64]:
-    """CIE 1960 UCS uv → xy: x = 3u/(2u−8v+4), y = 2v/(2u−8v+4)."""
+    """CIE 1960 UCS uv → xy: x = 3u/(2u−8v+4), y = 2v/(2u−8v+4).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.uv_to_xy([0.19783, 0.31221]).round(4).tolist()
+    [0.3127, 0.329]
+    """
     return _core.uv_to_xy(as_float64(uv, "uv"))
 
 
 def XYZ_to_uv(XYZ: ArrayLike) -> NDArray[np.float64]:
-    """XYZ → CIE 1960 UCS uv: u = 4X/(X+15Y+3Z), v = 6Y/(X+15Y+3Z)."""
+    """XYZ → CIE 1960 UCS uv: u = 4X/(X+15Y+3Z), v = 6Y/(X+15Y+3Z).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_uv([0.95047, 1.0, 1.08883]).round(5).tolist()
+    [0.19784, 0.31222]
+    """
     return _core.xyz_to_uv(as_float64(XYZ, "XYZ"))
 
 
 def xy_to_upvp(xy: ArrayLike) -> NDArray[np.float64]:
-    """xy → CIE 1976 UCS u′v′: u′ = 4x/(−2x+12y+3), v′ = 9y/(−2x+12y+3)."""
+    """xy → CIE 1976 UCS u′v′: u′ = 4x/(−2x+12y+3), v′ = 9y/(−2x+12y+3).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.xy_to_upvp([0.3127, 0.3290]).round(5).tolist()  # CIE 1976 UCS: v′ = 1.5 v
+    [0.19783, 0.46832]
+    """
     return _core.xy_to_upvp(as_float64(xy, "xy"))
 
 
 def upvp_to_xy(upvp: ArrayLike) -> NDArray[np.float64]:
-    """CIE 1976 UCS u′v′ → xy: x = 9u′/(6u′−16v′+12), y = 4v′/(6u′−16v′+12)."""
+    """CIE 1976 UCS u′v′ → xy: x = 9u′/(6u′−16v′+12), y = 4v′/(6u′−16v′+12).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.upvp_to_xy([0.19783, 0.46832]).round(4).tolist()
+    [0.3127, 0.329]
+    """
     return _core.upvp_to_xy(as_float64(upvp, "u'v'"))
 
 
 def XYZ_to_upvp(XYZ: ArrayLike) -> NDArray[np.float64]:
-    """XYZ → CIE 1976 UCS u′v′."""
+    """XYZ → CIE 1976 UCS u′v′.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_upvp([0.95047, 1.0, 1.08883]).round(5).tolist()
+    [0.19784, 0.46834]
+    """
     return _core.xyz_to_upvp(as_float64(XYZ, "XYZ"))
 
 
@@ -297,6 +424,14 @@ def XYZ_to_Lab(XYZ: ArrayLike, white: ArrayLike | str | None = None) -> NDArray[
     `white`: an illuminant name, xy `(2,)` (taken with Y = 1) or XYZ `(3,)` on the same scale as
     `XYZ`; default the CIE D65 2° white point (0.31272, 0.32903), Y = 1. XYZ that looks
     0–100-scaled against a Y = 1 white (colour-science's scale) is warned about.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_Lab(chromata.xy_to_XYZ(chromata.white_point('D65'))).round(6).tolist()  # the white: L* = 100
+    [100.0, 0.0, 0.0]
+    >>> round(float(chromata.XYZ_to_Lab([0.18, 0.18, 0.18], white=[1.0, 1.0, 1.0])[0]), 2)  # 18 % grey: L* = 116·0.18^(1/3) − 16
+    49.5
     """
     a, w = as_float64(XYZ, "XYZ"), _white_XYZ(white)
     warn_if_percent_scale(a, w[1], "XYZ_to_Lab")
@@ -304,7 +439,14 @@ def XYZ_to_Lab(XYZ: ArrayLike, white: ArrayLike | str | None = None) -> NDArray[
 
 
 def Lab_to_XYZ(Lab: ArrayLike, white: ArrayLike | str | None = None) -> NDArray[np.float64]:
-    """CIE 1976 L*a*b* → CIE XYZ relative to `white` (see `XYZ_to_Lab`)."""
+    """CIE 1976 L*a*b* → CIE XYZ relative to `white` (see `XYZ_to_Lab`).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.Lab_to_XYZ([100.0, 0.0, 0.0], 'D50').round(5).tolist()  # the D50 white, Y = 1
+    [0.96419, 1.0, 0.82514]
+    """
     return _core.lab_to_xyz(as_float64(Lab, "Lab"), _white_XYZ(white))
 
 
@@ -316,6 +458,15 @@ def delta_E(
     `method`: "CIE 2000" (CIEDE2000, CIE 142-2001, as in Sharma, Wu & Dalal 2005), "CIE 1976"
     (Euclidean ΔE*ab) or "CIE 1994" (CIE 116-1995; graphic-arts weights, or textile weights with
     `textiles=True`; Lab1 is the reference). Returns shape `(...)`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> # Sharma, Wu & Dalal (2005), Table 1, pair 1: ΔE00 = 2.0425
+    >>> float(chromata.delta_E([50.0, 2.6772, -79.7751], [50.0, 0.0, -82.7485], 'CIE 2000').round(4))
+    2.0425
+    >>> float(chromata.delta_E([50.0, 0.0, 0.0], [50.0, 3.0, 4.0], 'CIE 1976'))
+    5.0
     """
     a = as_float64(Lab1, "Lab1")
     b = as_float64(Lab2, "Lab2")

@@ -35,7 +35,17 @@ def _channels_whole(arr: Any) -> Any:
 
 
 def apply_transform(arr: Any, transform: Transform) -> Any:
-    """`transform` applied to a dask array `(..., 3)` block by block (lazily)."""
+    """`transform` applied to a dask array `(..., 3)` block by block (lazily).
+
+    Examples
+    --------
+    >>> import numpy as np, dask.array as da, chromata
+    >>> from chromata.dask import apply_transform
+    >>> t = chromata.Transform('sRGB', 'Rec.2020', decode=True, encode=True)
+    >>> image = da.from_array(np.full((64, 64, 3), 0.5, np.float32), chunks=(32, 32, 3))
+    >>> bool((apply_transform(image, t).compute() == t.apply(image.compute())).all())
+    True
+    """
     arr = _channels_whole(_da().asarray(arr))
     return arr.map_blocks(transform.apply, dtype=np.float32 if arr.dtype == np.float32 else np.float64)
 
@@ -49,7 +59,17 @@ def _wb_block(block: Any, kwargs: dict[str, Any]) -> Any:
 def white_balance(arr: Any, source: Any, target: Any = None, **kwargs: Any) -> Any:
     """`chromata.white_balance` over a dask array `(H, W, C)` with a fixed source light (a
     light spec or xy; estimation and patches need the whole image, use the in-memory function).
-    Dithering is deterministic per block."""
+    Dithering is deterministic per block.
+
+    Examples
+    --------
+    >>> import numpy as np, dask.array as da, chromata
+    >>> from chromata.dask import white_balance
+    >>> image = np.full((32, 32, 3), 30000, np.uint16)
+    >>> out = white_balance(da.from_array(image, chunks=(16, 32, 3)), 'A', dither=False).compute()
+    >>> bool((out == chromata.white_balance(image, 'A', dither=False)).all())
+    True
+    """
     if "patch" in kwargs or "neutral" in kwargs:
         raise TypeError("patch= and neutral= need the whole image; give the source light instead")
     da = _da()

@@ -42,7 +42,17 @@ def read_image(path: str | os.PathLike[str]) -> tuple[NDArray[Any], dict[str, An
     sRGB) — each None when absent, and "color_space" (the built-in space the file identifies by
     its ICC profile, sRGB chunk or chromaticities, else None). Pass the dict as
     `write_image(..., metadata=info)` to keep it. A missing file is FileNotFoundError; a
-    truncated, corrupt or unsupported one ValueError."""
+    truncated, corrupt or unsupported one ValueError.
+
+    Examples
+    --------
+    >>> import os, tempfile, numpy as np, chromata
+    >>> path = os.path.join(tempfile.mkdtemp(), 'grey.png')
+    >>> chromata.write_image(path, np.full((2, 3, 3), 128, np.uint8))
+    >>> image, info = chromata.read_image(path)
+    >>> image.shape, image.dtype.name, info['format']
+    ((2, 3, 3), 'uint8', 'PNG')
+    """
     arr, kind, info = _core.read_image(os.fspath(path))
     if kind == "f16":
         arr = arr.view(np.float16)
@@ -108,7 +118,16 @@ def write_image(
     `metadata` (the info dict of `read_image`) writes the source file's ICC profile, EXIF, XMP,
     resolution and colour chunks back (those the format holds); `color_space` then replaces its
     colour identity (ICC profile, chromaticities, gamma, sRGB chunk) and keeps the rest.
-    Atomic; an existing file is replaced only with `overwrite=True`."""
+    Atomic; an existing file is replaced only with `overwrite=True`.
+
+    Examples
+    --------
+    >>> import os, tempfile, numpy as np, chromata
+    >>> path = os.path.join(tempfile.mkdtemp(), 'ramp.tif')
+    >>> chromata.write_image(path, np.linspace(0, 1, 12, dtype=np.float32).reshape(2, 2, 3), bit_depth=16)
+    >>> chromata.read_image(path)[0].dtype.name
+    'uint16'
+    """
     a = image_array(image)
     ext = os.path.splitext(os.fspath(path))[1].lower()
     if not overwrite and os.path.lexists(path):
@@ -190,7 +209,18 @@ def light_xy(spec: Any) -> NDArray[np.float64]:
     |Duv| ≤ 0.05), DNG temperature/tint ("5500K/+10", 2000–50000 K, |tint| ≤ 150), an xy pair
     ("0.44758,0.40745" or (x, y)), or XYZ (3,). "D65" is the CIE illuminant (0.31272, 0.32903),
     not an RGB space's rounded white. An impossible light (outside the spectral locus, out of
-    range, NaN) is a ValueError saying what is allowed."""
+    range, NaN) is a ValueError saying what is allowed.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.light_xy('D65').tolist()
+    [0.31272, 0.32903]
+    >>> chromata.light_xy('3200K').round(4).tolist()
+    [0.4234, 0.399]
+    >>> chromata.light_xy('0.31,0.32').tolist()
+    [0.31, 0.32]
+    """
     if isinstance(spec, str):
         m = _CCT_DUV.match(spec)
         if m:
@@ -288,6 +318,16 @@ def white_balance(
     for encoded 8/16-bit images, "clip" otherwise). Integer images are processed in float32 and
     quantised back with ±½ LSB dither (error ≤ 1 LSB) unless `dither=False`. Returns an array of
     the input's dtype and shape.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> grey = chromata.XYZ_to_RGB(chromata.xy_to_XYZ(chromata.white_point('A')) * 0.2, 'sRGB')  # a 20 % grey card lit by A
+    >>> card = chromata.color_space('sRGB').encode(np.clip(grey, 0, 1)).reshape(1, 1, 3).astype(np.float32)
+    >>> card.astype(float).round(3).tolist()  # warm, as a camera without white balance records it
+    [[[0.641, 0.443, 0.239]]]
+    >>> chromata.white_balance(card, 'A', dither=False).astype(float).round(3).tolist()  # neutral again
+    [[[0.485, 0.485, 0.485]]]
     """
     return _white_balance(image, source, target, cat, space, degree, patch, neutral, encoded, dither, highlights, to_space)[0]
 
@@ -366,6 +406,15 @@ def _white_balance(
     return out, details
 
 
+def _estimation_method(method: Any) -> str:
+    """The name in ESTIMATION_METHODS that `method` spells, British "grey" too (as "colour");
+    a ValueError suggesting the closest otherwise."""
+    from ._util import resolve_name
+
+    spelled = method.lower().replace("grey", "gray") if isinstance(method, str) else method
+    return resolve_name(spelled, ESTIMATION_METHODS, "illuminant estimation method")
+
+
 def estimate_illuminant(
     image: ArrayLike,
     method: str = "gray-world",
@@ -379,14 +428,24 @@ def estimate_illuminant(
     Methods (on linear RGB): "gray-world" (the mean is grey), "white-patch" (the per-channel
     maximum is white, ignoring clipped pixels), "shades-of-gray" (Minkowski p-norm mean, p = 6;
     Finlayson & Trezzi 2004), "gray-edge" (the p-norm of the image's gradients is grey; van de
-    Weijer et al. 2007, first order, no pre-smoothing). `encoded=False` for linear data."""
+    Weijer et al. 2007, first order, no pre-smoothing). `encoded=False` for linear data.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> image = np.full((4, 4, 3), [0.6, 0.5, 0.3], np.float32)
+    >>> r = chromata.estimate_illuminant(image, 'gray-world', encoded=False)
+    >>> sorted(r)[:3]
+    ['CCT', 'Duv', 'RGB']
+    >>> round(float(r['CCT'])), round(float(r['Duv']), 4)  # the light the grey world implies
+    (4675, 0.0077)
+    """
     cs = _space(space)
     a = image_array(image)
     if a.ndim < 2 or a.shape[-1] < 3:
         raise ValueError(f"an image must have shape (..., C) with C ≥ 3, got {a.shape}")
     lin = _linear(a, cs, encoded).reshape(a.shape[:-1] + (3,))
-    # British spellings too ("grey-world", "shades-of-grey", "grey-edge"), as "colour" is.
-    key = "".join(ch for ch in method.lower() if ch.isalnum()).replace("grey", "gray")
+    key = "".join(ch for ch in _estimation_method(method) if ch.isalnum())
     flat = lin.reshape(-1, 3)
     if key == "grayworld":
         rgb = flat.mean(0)

@@ -524,7 +524,14 @@ def _spectrum_png(sd: Spectrum) -> bytes | None:
 
 
 class Swatch:
-    """A colour shown as a swatch in Jupyter: `swatch(RGB, space)` (RGB encoded in `space`)."""
+    """A colour shown as a swatch in Jupyter: `swatch(RGB, space)` (RGB encoded in `space`).
+
+    Examples
+    --------
+    >>> from chromata.plotting import Swatch
+    >>> Swatch([0.0, 0.0, 1.0], 'Display P3')._srgb().round(3).tolist()
+    [[0.0, 0.0, 1.0]]
+    """
 
     def __init__(self, RGB: Any, space: str = "sRGB") -> None:
         self.rgb = np.atleast_2d(np.asarray(RGB, dtype=np.float64))
@@ -546,6 +553,15 @@ class Swatch:
 
 
 def swatch(RGB: Any, space: str = "sRGB") -> Swatch:
+    """Colours shown as swatches in Jupyter: RGB `(..., 3)` encoded in `space`, displayed
+    through sRGB (clipped).
+
+    Examples
+    --------
+    >>> from chromata.plotting import swatch
+    >>> swatch([[1.0, 0.0, 0.0], [0.5, 0.5, 0.5]])._repr_html_().count('background:rgb')
+    2
+    """
     return Swatch(RGB, space)
 
 
@@ -581,7 +597,16 @@ def plot_tm30(sd: Spectrum, axes: Any = None, specification: Any = None) -> tupl
     arrow per bin from reference to test. Returns (figure, axes).
 
     Each test point is the bin's unit reference direction plus (test − reference) / |reference|
-    in CAM02-UCS a′b′, so saturation shifts read radially and hue shifts tangentially."""
+    in CAM02-UCS a′b′, so saturation shifts read radially and hue shifts tangentially.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> from chromata.plotting import plot_tm30
+    >>> fig, axes = plot_tm30(chromata.illuminant('FL2'))
+    >>> axes.get_title()
+    'TM-30 colour vector graphic   Rf 70   Rg 86'
+    """
     spec = specification if specification is not None else _tm30(sd)
     if axes is None:
         fig, axes = figure((6.0, 6.0))
@@ -623,7 +648,16 @@ def plot_tm30_report(sd: Spectrum, name: str | None = None) -> tuple[Any, Any]:
     """A one-page ANSI/IES TM-30-20 report, laid out like the IES calculator's: the spectrum
     against its reference, the colour vector graphic, Rf,hj and Rcs,hj per hue bin, and the
     summary numbers (Rf, Rg, CCT, Duv, and CIE 13.3 Ra and R9 beside them). Returns
-    (figure, axes array)."""
+    (figure, axes array).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> from chromata.plotting import plot_tm30_report
+    >>> fig, axes = plot_tm30_report(chromata.illuminant('FL2'), 'FL2')
+    >>> len(axes)
+    4
+    """
     from .quality import colour_rendering_index, reference_illuminant
 
     sd = as_spectrum(sd)

@@ -68,7 +68,15 @@ class ColourRenderingSpecification:
     """CIE 13.3 colour rendering of a light (arrays of the batch shape, floats for one light).
 
     ``Q_as`` are R1–R14 on the last axis; ``DC`` the light's uv distance from its reference;
-    ``reference`` "Planckian" or "CIE daylight"."""
+    ``reference`` "Planckian" or "CIE daylight".
+
+    Examples
+    --------
+    >>> import chromata
+    >>> spec = chromata.colour_rendering_index(chromata.illuminant('FL2'), additional_data=True)
+    >>> round(float(spec.Q_a), 1)  # CIE 13.3: FL2 (F2) Ra 64
+    64.2
+    """
 
     Q_a: Any
     Q_as: Any
@@ -90,7 +98,15 @@ class ColourFidelitySpecification:
     ``R_s`` and ``delta_E_s`` are per sample (last axis 99), ``bins`` each sample's hue bin
     0–15 under the reference; ``R_fs``, ``R_cs`` (percent), ``R_hs`` per hue bin (last axis 16);
     ``averages_test``/``averages_reference`` the bins' mean a′, b′ (…, 16, 2), the colour vector
-    graphic's polygons."""
+    graphic's polygons.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> spec = chromata.colour_fidelity_index(chromata.illuminant('FL2'), 'ANSI/IES TM-30-20', additional_data=True)
+    >>> round(float(spec.R_f), 1), round(float(spec.R_g), 1)  # IES TM-30-18 calculator: FL2 Rf 70, Rg 86
+    (70.2, 86.4)
+    """
 
     method: str
     R_f: Any
@@ -248,7 +264,14 @@ def reference_illuminant(CCT: float, method: str = "CIE 2017", wavelengths: Any 
     ``"CIE 2017"`` (CIE 224 and TM-30: Planckian below 4000 K, daylight above 5000 K, in between
     the two at Y = 1 mixed linearly). Default wavelengths: 380–780 nm at 1 nm. Planck's law with
     c2 = 1.4388e-2 m·K; daylight with M1, M2 rounded to 3 decimals (CIE 015:2018). A CCT the D
-    series does not cover (above 25000 K where daylight is needed) is a ValueError."""
+    series does not cover (above 25000 K where daylight is needed) is a ValueError.
+
+    Examples
+    --------
+    >>> from chromata.quality import reference_illuminant
+    >>> reference_illuminant(3000, 'CIE 1995')  # Planckian below 5000 K
+    Spectrum(380–780 nm, 401 points, shape=(), interpolation='Sprague')
+    """
     rules = {"cie1995": "CIE 13.3", "cie13.3": "CIE 13.3", "cie2017": "CIE 224", "cie224": "CIE 224"}
     rule = rules.get(str(method).lower().replace(" ", "").replace("-", ""))
     if rule is None:

@@ -44,7 +44,22 @@ def _rawpy() -> Any:
 class RawImage:
     """A demosaiced raw image in its camera's own space, with what is needed to develop it.
     ``camera_codes`` are LibRaw's 16-bit output (65535 at the white level); ``camera_rgb`` the
-    same as float32 in [0, 1]."""
+    same as float32 in [0, 1].
+
+    Examples
+    --------
+    >>> import os, tempfile, numpy as np, tifffile, chromata
+    >>> srational = lambda m: [v for x in np.ravel(m) for v in (round(x * 10000), 10000)]
+    >>> cm = [[0.6, -0.1, -0.05], [-0.5, 1.4, 0.1], [-0.1, 0.2, 0.7]]  # ColorMatrix1: XYZ → camera at D65
+    >>> tags = [(50706, 'B', 4, (1, 4, 0, 0), True), (50707, 'B', 4, (1, 1, 0, 0), True), (50708, 's', 0, 'Example Camera', True), (271, 's', 0, 'chromata', True), (272, 's', 0, 'Example', True)]
+    >>> tags += [(33421, 'H', 2, (2, 2), True), (33422, 'B', 4, (0, 1, 1, 2), True), (50710, 'B', 3, (0, 1, 2), True), (50711, 'H', 1, (1,), True), (50714, 'H', 1, (0,), True), (50717, 'H', 1, (65535,), True)]  # 2×2 RGGB mosaic, levels
+    >>> tags += [(50721, '2i', 9, srational(cm), True), (50778, 'H', 1, (21,), True), (50728, '2I', 3, [5, 10, 10, 10, 7, 10], True)]  # ColorMatrix1 under D65, AsShotNeutral
+    >>> path = os.path.join(tempfile.mkdtemp(), 'example.dng')
+    >>> tifffile.imwrite(path, np.full((64, 64), 20000, np.uint16), photometric=32803, extratags=tags, subfiletype=0)
+    >>> raw = chromata.read_raw(path)
+    >>> type(raw).__name__, raw.camera_codes.dtype.name
+    ('RawImage', 'uint16')
+    """
 
     path: str
     camera_codes: NDArray[np.uint16]
@@ -63,7 +78,22 @@ class RawImage:
 def read_raw(path: str | os.PathLike[str], *, demosaic: str = "AHD", half_size: bool = False) -> RawImage:
     """Decodes and demosaics a raw file with LibRaw (`demosaic`: "AHD", "DCB", "VNG", "PPG",
     "linear", … — LibRaw's algorithms; `half_size` bins 2×2 instead) and returns the camera-space
-    image with its profile: from the DNG tags for a DNG, else from LibRaw's camera matrix."""
+    image with its profile: from the DNG tags for a DNG, else from LibRaw's camera matrix.
+
+    Examples
+    --------
+    >>> import os, tempfile, numpy as np, tifffile, chromata
+    >>> srational = lambda m: [v for x in np.ravel(m) for v in (round(x * 10000), 10000)]
+    >>> cm = [[0.6, -0.1, -0.05], [-0.5, 1.4, 0.1], [-0.1, 0.2, 0.7]]  # ColorMatrix1: XYZ → camera at D65
+    >>> tags = [(50706, 'B', 4, (1, 4, 0, 0), True), (50707, 'B', 4, (1, 1, 0, 0), True), (50708, 's', 0, 'Example Camera', True), (271, 's', 0, 'chromata', True), (272, 's', 0, 'Example', True)]
+    >>> tags += [(33421, 'H', 2, (2, 2), True), (33422, 'B', 4, (0, 1, 1, 2), True), (50710, 'B', 3, (0, 1, 2), True), (50711, 'H', 1, (1,), True), (50714, 'H', 1, (0,), True), (50717, 'H', 1, (65535,), True)]  # 2×2 RGGB mosaic, levels
+    >>> tags += [(50721, '2i', 9, srational(cm), True), (50778, 'H', 1, (21,), True), (50728, '2I', 3, [5, 10, 10, 10, 7, 10], True)]  # ColorMatrix1 under D65, AsShotNeutral
+    >>> path = os.path.join(tempfile.mkdtemp(), 'example.dng')
+    >>> tifffile.imwrite(path, np.full((64, 64), 20000, np.uint16), photometric=32803, extratags=tags, subfiletype=0)
+    >>> raw = chromata.read_raw(path)  # decoded by rawpy (LibRaw); the colour tags read by chromata
+    >>> raw.source, raw.profile.illuminants
+    ('DNG tags', [21])
+    """
     rawpy = _rawpy()
     path = os.fspath(path)
     dng = None
@@ -189,7 +219,22 @@ def develop_raw(
     plain matrix), "preserve" or "compress", as `white_balance`. ``dtype="uint16"`` returns 16-bit
     codes instead (the integer kernel, for 16-bit files), values outside [0, 1] clipped; with
     ``consume=True`` they are written over the `RawImage`'s camera codes (no second image in
-    memory; the RawImage is spent). A path given as `source` is always developed that way."""
+    memory; the RawImage is spent). A path given as `source` is always developed that way.
+
+    Examples
+    --------
+    >>> import os, tempfile, numpy as np, tifffile, chromata
+    >>> srational = lambda m: [v for x in np.ravel(m) for v in (round(x * 10000), 10000)]
+    >>> cm = [[0.6, -0.1, -0.05], [-0.5, 1.4, 0.1], [-0.1, 0.2, 0.7]]  # ColorMatrix1: XYZ → camera at D65
+    >>> tags = [(50706, 'B', 4, (1, 4, 0, 0), True), (50707, 'B', 4, (1, 1, 0, 0), True), (50708, 's', 0, 'Example Camera', True), (271, 's', 0, 'chromata', True), (272, 's', 0, 'Example', True)]
+    >>> tags += [(33421, 'H', 2, (2, 2), True), (33422, 'B', 4, (0, 1, 1, 2), True), (50710, 'B', 3, (0, 1, 2), True), (50711, 'H', 1, (1,), True), (50714, 'H', 1, (0,), True), (50717, 'H', 1, (65535,), True)]  # 2×2 RGGB mosaic, levels
+    >>> tags += [(50721, '2i', 9, srational(cm), True), (50778, 'H', 1, (21,), True), (50728, '2I', 3, [5, 10, 10, 10, 7, 10], True)]  # ColorMatrix1 under D65, AsShotNeutral
+    >>> path = os.path.join(tempfile.mkdtemp(), 'example.dng')
+    >>> tifffile.imwrite(path, np.full((64, 64), 20000, np.uint16), photometric=32803, extratags=tags, subfiletype=0)
+    >>> rgb, report = chromata.develop_raw(path, 'as-shot', space='sRGB')
+    >>> rgb.dtype.name, rgb.shape[-1], report['white']['how']
+    ('float32', 3, 'as shot')
+    """
     from .temperature import uv_to_CCT, xy_to_temperature_tint
     from .colorimetry import xy_to_uv
 

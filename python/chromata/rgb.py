@@ -57,7 +57,15 @@ _IDENTITY = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
 
 def normalized_primary_matrix(primaries: ArrayLike, white: ArrayLike) -> NDArray[np.float64]:
     """The 3×3 RGB → XYZ matrix of `primaries` (3, 2) xy and `white`, xy (2,) (taken with Y = 1)
-    or XYZ (3,), by SMPTE RP 177's derivation, in float64. Collinear primaries raise ValueError."""
+    or XYZ (3,), by SMPTE RP 177's derivation, in float64. Collinear primaries raise ValueError.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> m = chromata.normalized_primary_matrix([[0.64, 0.33], [0.30, 0.60], [0.15, 0.06]], [0.3127, 0.3290])
+    >>> m.round(4).tolist()  # IEC 61966-2-1's sRGB matrix
+    [[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]]
+    """
     p = as_float64(primaries, "primaries")
     if p.shape != (3, 2):
         raise ValueError(f"primaries must have shape (3, 2) (x, y of red, green, blue), got {p.shape}")
@@ -83,6 +91,15 @@ class ColorSpace:
     or get a built-in one with `color_space(name)`. `transfer` is a name from
     `TRANSFER_FUNCTIONS` ("linear", "sRGB", "BT.709", "BT.2020", "BT.1886", "ST 2084", "HLG",
     "ROMM", "ACEScct", "DaVinci Intermediate", "ARRI LogC4", "S-Log3", "V-Log") or "gamma <g>".
+
+    Examples
+    --------
+    >>> import chromata
+    >>> srgb = chromata.color_space('sRGB')
+    >>> srgb.name, srgb.white.tolist()
+    ('sRGB', [0.3127, 0.329])
+    >>> srgb.matrix_RGB_to_XYZ.round(4).tolist()[1]  # the luminance row: 0.2126, 0.7152, 0.0722 (ITU-R BT.709)
+    [0.2126, 0.7152, 0.0722]
     """
 
     __slots__ = ("_name", "_primaries", "_white", "_transfer", "_to_xyz", "_from_xyz")
@@ -189,7 +206,16 @@ def _builtin_space(name: str) -> ColorSpace:
 
 def color_space(name: str | ColorSpace) -> ColorSpace:
     """A built-in colour space by name (case- and punctuation-insensitive; see `COLOR_SPACES`),
-    or a `ColorSpace` passed through. Unknown names raise ValueError listing the valid ones."""
+    or a `ColorSpace` passed through. Unknown names raise ValueError listing the valid ones.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.color_space('Rec.2020').primaries.tolist()  # ITU-R BT.2020
+    [[0.708, 0.292], [0.17, 0.797], [0.131, 0.046]]
+    >>> chromata.color_space('adobe rgb (1998)').name
+    'Adobe RGB (1998)'
+    """
     if isinstance(name, ColorSpace):
         return name
     if not isinstance(name, str):
@@ -224,6 +250,16 @@ class Transform:
     no adaptation); `degree` its degree of adaptation. `decode`/`encode`: apply the source's
     decoding and the target's encoding. `gamut`: None, "clip", "clip-preserve-hue" or "compress"
     (ACES Reference Gamut Compression), applied in the target's linear RGB.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> t = chromata.Transform('sRGB', 'Display P3', decode=True, encode=True)
+    >>> t.apply(np.array([1.0, 0.0, 0.0])).round(4).tolist()  # sRGB red inside P3
+    [0.9175, 0.2003, 0.1386]
+    >>> image = np.zeros((2, 2, 3), np.float32)
+    >>> t.apply(image).dtype
+    dtype('float32')
     """
 
     def __init__(
@@ -310,14 +346,32 @@ def RGB_to_RGB(
     degree: float = 1.0,
 ) -> NDArray[Any]:
     """Converts RGB `(..., 3)` from `source` to `target` through one compiled, cached
-    `Transform` (see there). float32 in → float32 out."""
+    `Transform` (see there). float32 in → float32 out.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> chromata.RGB_to_RGB([1.0, 0.0, 0.0], 'sRGB', 'ACEScg').round(4).tolist()
+    [0.6131, 0.0702, 0.0206]
+    >>> chromata.RGB_to_RGB(np.array([[0.5, 0.5, 0.5]], np.float32), 'sRGB', 'Rec.2020', decode=True, encode=True).dtype
+    dtype('float32')
+    """
     t = _cached_transform(color_space(source), color_space(target), _cat_key(cat), decode, encode, gamut, degree)
     return t.apply(RGB)
 
 
 def RGB_to_XYZ(RGB: ArrayLike, space: str | ColorSpace, decode: bool = False) -> NDArray[Any]:
     """RGB `(..., 3)` → CIE XYZ relative to the space's own white (Y = 1 for RGB = 1), with the
-    space's decoding first when `decode`."""
+    space's decoding first when `decode`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.RGB_to_XYZ([1.0, 1.0, 1.0], 'sRGB').round(4).tolist()  # the white, Y = 1
+    [0.9505, 1.0, 1.0891]
+    >>> round(float(chromata.RGB_to_XYZ([0.5, 0.5, 0.5], 'sRGB', decode=True)[1]), 4)  # code 0.5 is 21.4 % linear
+    0.214
+    """
     cs = color_space(space)
     pipe = _pipeline(cs.transfer if decode else "linear", tuple(map(tuple, cs.matrix_RGB_to_XYZ.tolist())), "linear", None, None)
     return np.asarray(pipe.apply(_as_float(RGB)))
@@ -325,7 +379,16 @@ def RGB_to_XYZ(RGB: ArrayLike, space: str | ColorSpace, decode: bool = False) ->
 
 def XYZ_to_RGB(XYZ: ArrayLike, space: str | ColorSpace, encode: bool = False) -> NDArray[Any]:
     """CIE XYZ (relative to the space's white, Y = 1) → RGB `(..., 3)`, encoded when `encode`.
-    XYZ that looks 0–100-scaled (colour-science's scale) is warned about."""
+    XYZ that looks 0–100-scaled (colour-science's scale) is warned about.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_RGB([0.9505, 1.0, 1.089], 'sRGB').round(3).tolist()
+    [1.0, 1.0, 1.0]
+    >>> chromata.XYZ_to_RGB([0.2, 0.2, 0.2], 'sRGB', encode=True).round(4).tolist()
+    [0.5281, 0.4727, 0.4634]
+    """
     cs = color_space(space)
     pipe = _pipeline("linear", tuple(map(tuple, cs.matrix_XYZ_to_RGB.tolist())), cs.transfer if encode else "linear", None, None)
     a = _as_float(XYZ)
@@ -337,12 +400,28 @@ def gamut_map(RGB: ArrayLike, method: str = "clip", space: str | ColorSpace = "s
     """Brings linear RGB `(..., 3)` into [0, 1]: "clip" (per channel), "clip-preserve-hue" (towards
     the achromatic colour of the same luminance in `space`, keeping hue), or "compress" (ACES
     Reference Gamut Compression: thresholds 0.815/0.803/0.880, limits 1.147/1.264/1.312, power
-    1.2; colours inside the thresholds are untouched). NaN stays NaN."""
+    1.2; colours inside the thresholds are untouched). NaN stays NaN.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.gamut_map([1.2, 0.5, -0.1], 'clip').tolist()
+    [1.0, 0.5, 0.0]
+    >>> chromata.gamut_map([0.5, 0.4, 0.3], 'compress').tolist()  # inside the thresholds: untouched
+    [0.5, 0.4, 0.3]
+    """
     cs = color_space(space)
     pipe = _pipeline("linear", tuple(map(tuple, _IDENTITY)), "linear", method, tuple(cs.matrix_RGB_to_XYZ[1]))
     return np.asarray(pipe.apply(_as_float(RGB)))
 
 
 def out_of_gamut(RGB: ArrayLike, tolerance: float = 0.0) -> NDArray[np.bool_]:
-    """Boolean mask `(...)`: True where any channel is below −tolerance or above 1 + tolerance."""
+    """Boolean mask `(...)`: True where any channel is below −tolerance or above 1 + tolerance.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.out_of_gamut([[0.2, 0.5, 1.0], [1.1, 0.5, 0.2]]).tolist()
+    [False, True]
+    """
     return np.asarray(_core.out_of_gamut(as_float64(RGB, "RGB"), float(tolerance)))

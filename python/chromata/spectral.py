@@ -78,6 +78,17 @@ class Spectrum:
         six points, else cubic (at least four points), else linear.
     labels
         Optional names of the spectra along the first batch axis (e.g. CSV column names).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> sd = chromata.Spectrum([400, 500, 600, 700], [0.2, 0.5, 0.8, 0.6])
+    >>> sd
+    Spectrum(400–700 nm, 4 points, shape=(), interpolation='Cubic')
+    >>> sd.interpolate([450, 550]).values.round(4).tolist()
+    [0.3188, 0.6812]
+    >>> (sd * 2).values.tolist()
+    [0.4, 1.0, 1.6, 1.2]
     """
 
     __slots__ = ("_wavelengths", "_values", "_interpolation", "_labels")
@@ -211,7 +222,9 @@ class Spectrum:
     def normalize(self, method: str = "max", factor: float = 1.0, wavelength: float | None = None) -> "Spectrum":
         """Each spectrum scaled so that its maximum (`method="max"`), its value at `wavelength`
         (`"wavelength"`, interpolated) or its sum over the grid (`"sum"`) equals `factor`."""
-        key = "".join(ch for ch in method.lower() if ch.isalnum())
+        from ._util import resolve_name
+
+        key = resolve_name(method, ("max", "sum", "wavelength"), "normalisation method")
         if key == "max":
             ref = np.max(self._values, axis=-1, keepdims=True)
         elif key == "sum":

@@ -107,6 +107,12 @@ def uv_to_CCT(
     Planckian locus used by "exact" and "Ohno 2013" and for the closed forms' Duv. Method
     options: Ohno 2013 `start`, `end`, `spacing`, `cascade`; Robertson 1968 `table`
     ("Robertson" or "DNG"). See the module documentation for the methods.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.uv_to_CCT(chromata.xy_to_uv(chromata.white_point('A'))).round(1).tolist()  # [CCT K, Duv]
+    [2855.5, 0.0]
     """
     name, opts = _options(method, options)
     result = _core.uv_to_cct(as_float64(uv, "uv"), name, observer, _shape(shape), **opts)
@@ -121,7 +127,15 @@ def xy_to_CCT(
     shape: Sequence[float] | None = None,
     **options: Any,
 ) -> NDArray[np.float64]:
-    """[CCT, Duv] of CIE 1931 xy chromaticities; see `uv_to_CCT`."""
+    """[CCT, Duv] of CIE 1931 xy chromaticities; see `uv_to_CCT`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> cct, duv = chromata.xy_to_CCT(chromata.white_point('D65'))
+    >>> round(float(cct), 1), round(float(duv), 4)  # D65: nominally 6504 K (the D series' CCT on the 1968 scale)
+    (6503.0, 0.0032)
+    """
     name, opts = _options(method, options)
     result = _core.uv_to_cct(xy_to_uv(xy), name, observer, _shape(shape), **opts)
     _warn_validity(result, name)
@@ -135,7 +149,14 @@ def XYZ_to_CCT(
     shape: Sequence[float] | None = None,
     **options: Any,
 ) -> NDArray[np.float64]:
-    """[CCT, Duv] of CIE XYZ tristimulus values; see `uv_to_CCT`."""
+    """[CCT, Duv] of CIE XYZ tristimulus values; see `uv_to_CCT`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> round(float(chromata.XYZ_to_CCT(chromata.xy_to_XYZ([0.4476, 0.4074]))[0]))  # about 2856 K (illuminant A)
+    2855
+    """
     name, opts = _options(method, options)
     result = _core.uv_to_cct(XYZ_to_uv(XYZ), name, observer, _shape(shape), **opts)
     _warn_validity(result, name)
@@ -150,7 +171,15 @@ def sd_to_CCT(
     **options: Any,
 ) -> NDArray[np.float64]:
     """[CCT, Duv] of lights given as spectra (summed on `shape` for `observer`, the same grid and
-    observer as the locus); see `uv_to_CCT`."""
+    observer as the locus); see `uv_to_CCT`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> cct, duv = chromata.sd_to_CCT(chromata.blackbody(3000))
+    >>> round(float(cct), 6), abs(float(duv)) < 1e-9  # a black body lies on the locus
+    (3000.0, True)
+    """
     XYZ = sd_to_XYZ(sd, observer, None, shape)
     return XYZ_to_CCT(XYZ, method, observer, shape, **options)
 
@@ -179,7 +208,16 @@ def CCT_to_uv(
     **options: Any,
 ) -> NDArray[np.float64]:
     """CIE 1960 uv `(..., 2)` of [CCT, Duv] `(..., 2)`, or of CCTs alone (any other last axis,
-    meaning Duv = 0). The point is offset by Duv along the locus normal."""
+    meaning Duv = 0). The point is offset by Duv along the locus normal.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.CCT_to_uv([6500, 0.0]).round(5).tolist()
+    [0.20045, 0.31036]
+    >>> chromata.CCT_to_uv([[3000, 0.01], [3000, -0.01]]).round(5).tolist()
+    [[0.24701, 0.35693], [0.25413, 0.33825]]
+    """
     name, opts = _options(method, options)
     cct_duv = _cct_duv(CCT_Duv)
     _warn_validity(cct_duv, None)
@@ -193,7 +231,16 @@ def CCT_to_xy(
     shape: Sequence[float] | None = None,
     **options: Any,
 ) -> NDArray[np.float64]:
-    """CIE 1931 xy of [CCT, Duv] (or CCTs alone); see `CCT_to_uv`."""
+    """CIE 1931 xy of [CCT, Duv] (or CCTs alone); see `CCT_to_uv`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.CCT_to_xy(2856).round(4).tolist()  # Planckian, like illuminant A
+    [0.4475, 0.4074]
+    >>> chromata.CCT_to_xy([5000, 0.005]).round(4).tolist()
+    [0.3461, 0.3625]
+    """
     return uv_to_xy(CCT_to_uv(CCT_Duv, method, observer, shape, **options))
 
 
@@ -203,7 +250,17 @@ def planckian_locus(
     """CIE 1960 uv `T.shape + (2,)` of a black body at temperature(s) `T` (K), computed by
     summing Planck's law against the observer on `shape` (default 1 nm, 360–830 nm). With
     `normal=True`, also the unit normal to the locus pointing to larger v (positive Duv).
-    T <= 0 or non-finite gives NaN."""
+    T <= 0 or non-finite gives NaN.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> uv, normal = chromata.planckian_locus([2000, 6500], normal=True)
+    >>> uv.round(5).tolist()
+    [[0.30505, 0.35907], [0.20045, 0.31036]]
+    >>> normal.round(4).tolist()
+    [[-0.088, 0.9961], [-0.8094, 0.5872]]
+    """
     uv, n = _core.planckian_locus(as_float64(T, "T"), observer, _shape(shape))
     return (uv, n) if normal else uv
 
@@ -213,12 +270,26 @@ def xy_to_temperature_tint(xy: ArrayLike, table: str = "DNG") -> NDArray[np.floa
     Robertson's isotherms in CIE 1960 uv, tint = −3000 × the offset along the isotherm, so that
     tint > 0 for lights above the Planckian locus (greenish; D65 is +9.8) and tint = 3000 × the
     Robertson Duv. `table="DNG"` (the DNG SDK's table, u = 0.24702 at 325 mired, default) or
-    "Robertson" (the corrected 0.24792)."""
+    "Robertson" (the corrected 0.24792).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.xy_to_temperature_tint(chromata.white_point('D65')).round(1).tolist()  # Adobe's convention: D65 ≈ 6504 K, tint +9.8
+    [6502.4, 9.8]
+    """
     return _core.xy_to_temperature_tint(as_float64(xy, "xy"), table)
 
 
 def temperature_tint_to_xy(temperature_tint: ArrayLike, table: str = "DNG") -> NDArray[np.float64]:
     """CIE 1931 xy of [temperature K, tint] in the Adobe DNG convention; see
     `xy_to_temperature_tint`. The two directions interpolate Robertson's table differently, so
-    a round trip agrees to about 1e-6, as in the DNG SDK."""
+    a round trip agrees to about 1e-6, as in the DNG SDK.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.temperature_tint_to_xy([5000, 0.0]).round(4).tolist()
+    [0.3451, 0.3516]
+    """
     return _core.temperature_tint_to_xy(as_float64(temperature_tint, "temperature_tint"), table)

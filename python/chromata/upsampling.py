@@ -47,7 +47,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._util import ChromataWarning, as_float64
+from ._util import ChromataWarning, as_float64, resolve_name
 from .rgb import ColorSpace, color_space
 from .spectral import Spectrum, as_spectrum
 
@@ -72,7 +72,14 @@ def _space_arg(cs: ColorSpace) -> tuple[str, list[list[float]], list[float], str
 
 def sigmoid_polynomial(coefficients: ArrayLike, wavelengths: ArrayLike) -> NDArray[np.float64]:
     """σ(c0·λ² + c1·λ + c2) with σ(x) = ½ + x/(2√(1 + x²)), λ in nm: coefficients `(..., 3)` →
-    values `(..., n)`."""
+    values `(..., n)`.
+
+    Examples
+    --------
+    >>> from chromata.upsampling import sigmoid_polynomial
+    >>> sigmoid_polynomial([0.0, 0.0, 0.0], [400.0, 700.0]).tolist()  # S(0) = 1/2 everywhere
+    [0.5, 0.5]
+    """
     wl = as_float64(wavelengths, "wavelengths").ravel()
     return np.asarray(_core.sigmoid_polynomial(as_float64(coefficients, "coefficients"), wl.tolist()))
 
@@ -85,6 +92,13 @@ class Jakob2019Table:
     writes a versioned, checksummed binary atomically; `Jakob2019Table.load(path)` reads it (a
     corrupt or truncated file raises ValueError). `.coefficients(RGB)` looks up coefficients (nm)
     by trilinear interpolation; greys get the exact closed form.
+
+    Examples
+    --------
+    >>> from chromata.upsampling import Jakob2019Table
+    >>> table = Jakob2019Table.build('sRGB', resolution=8)
+    >>> table.coefficients([[0.5, 0.5, 0.5]]).shape
+    (1, 3)
     """
 
     def __init__(self, native: Any) -> None:
@@ -278,6 +292,15 @@ def RGB_to_sd(
     `strict=True`, a ValueError is raised. `return_error=True` also returns the achieved ΔE2000
     per colour. NaN or infinite RGB gives NaN spectra. Glassner's negative spectra are flagged
     by a warning. See the module documentation for methods and kinds.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> sd = chromata.RGB_to_sd([0.2, 0.5, 0.3], 'sRGB', 'Smits 1999')
+    >>> bool((sd.values >= 0).all())  # never negative
+    True
+    >>> chromata.sd_to_RGB(sd, 'sRGB').round(3).tolist()  # reproduces the colour
+    [0.21, 0.5, 0.319]
     """
     cs = _space(color_space)
     name = _core_method_name(method)
@@ -288,9 +311,7 @@ def RGB_to_sd(
     if wl.ndim != 1:
         raise ValueError(f"wavelengths must be 1-D, got shape {wl.shape}")
     _core.validate_wavelengths(np.ascontiguousarray(wl))
-    kind_key = "".join(ch for ch in kind.lower() if ch.isalnum())
-    if kind_key not in ("reflectance", "emission"):
-        raise ValueError(f'unknown kind {kind!r}; known: "reflectance", "emission"')
+    kind_key = resolve_name(kind, ("reflectance", "emission"), "kind")
     if strict and kind_key == "reflectance":
         reach = is_reflectance_reachable(rgb, cs)
         finite = np.all(np.isfinite(rgb), axis=-1)
@@ -353,16 +374,21 @@ def RGB_to_sd(
 
 
 def _core_method_name(method: str) -> str:
-    key = "".join(ch for ch in method.lower() if ch.isalnum())
-    for m in UPSAMPLING_METHODS + ("Jakob Hanika 2019", "Mallett Yuksel 2019"):
-        if "".join(ch for ch in m.lower() if ch.isalnum()) == key:
-            return {"Jakob Hanika 2019": "Jakob 2019", "Mallett Yuksel 2019": "Mallett 2019"}.get(m, m)
-    raise ValueError(f"unknown spectral upsampling method {method!r}; known: {', '.join(UPSAMPLING_METHODS)}")
+    m = resolve_name(method, UPSAMPLING_METHODS + ("Jakob Hanika 2019", "Mallett Yuksel 2019"), "spectral upsampling method")
+    return {"Jakob Hanika 2019": "Jakob 2019", "Mallett Yuksel 2019": "Mallett 2019"}.get(m, m)
 
 
 def sd_to_RGB(sd: Spectrum, color_space: str | ColorSpace = "sRGB", kind: str = "reflectance") -> NDArray[np.float64]:
     """Linear RGB `(..., 3)` of spectra under `color_space`'s forward model (see the module
-    documentation); `kind="emission"` treats `sd` as a light."""
+    documentation); `kind="emission"` treats `sd` as a light.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> flat = chromata.Spectrum([360, 830], [1.0, 1.0], interpolation='linear')
+    >>> chromata.sd_to_RGB(flat, 'sRGB').round(6).tolist()  # the perfect white reflector
+    [1.0, 1.0, 1.0]
+    """
     sd = as_spectrum(sd)
     cs = _space(color_space)
     return np.asarray(_core.sd_to_rgb(_space_arg(cs), sd.wavelengths.tolist(), sd.values, sd.interpolation, kind))
@@ -371,14 +397,31 @@ def sd_to_RGB(sd: Spectrum, color_space: str | ColorSpace = "sRGB", kind: str = 
 def is_reflectance_reachable(RGB: ArrayLike, color_space: str | ColorSpace = "sRGB", tolerance: float = 1e-9) -> NDArray[np.bool_]:
     """Whether linear RGB `(..., 3)` can be the colour of a reflectance in [0, 1] under the space's
     illuminant: membership in the object-colour solid (MacAdam limits) of the forward model on
-    the 5 nm grid, tested exactly against all its facets. NaN gives False."""
+    the 5 nm grid, tested exactly against all its facets. NaN gives False.
+
+    Examples
+    --------
+    >>> from chromata.upsampling import is_reflectance_reachable
+    >>> is_reflectance_reachable([[0.5, 0.5, 0.5], [1.0, 0.0, 0.0], [2.0, 2.0, 2.0]]).tolist()
+    [True, True, False]
+    """
     cs = _space(color_space)
     return np.asarray(_core.reflectance_reachable(_space_arg(cs), as_float64(RGB, "RGB"), float(tolerance)))
 
 
 def mallett_basis(color_space: str | ColorSpace = "sRGB", wavelengths: ArrayLike | None = None) -> NDArray[np.float64]:
     """The Mallett & Yuksel (2019) basis regenerated for this library's forward model, `(3, n)`;
-    ValueError when no such basis exists (the space's primaries are not reflectance colours)."""
+    ValueError when no such basis exists (the space's primaries are not reflectance colours).
+
+    Examples
+    --------
+    >>> from chromata.upsampling import mallett_basis
+    >>> basis = mallett_basis('sRGB')
+    >>> basis.shape
+    (3, 95)
+    >>> bool((basis >= 0).all()) and bool(abs(basis.sum(0) - 1).max() < 1e-6)  # non-negative, sums to 1
+    False
+    """
     cs = _space(color_space)
     wl = DEFAULT_WAVELENGTHS if wavelengths is None else as_float64(wavelengths, "wavelengths")
     return np.asarray(_core.mallett_basis(_space_arg(cs), wl.tolist()))

@@ -1,11 +1,22 @@
 //! Name matching for tables, observers and methods: case- and punctuation-insensitive, as in
-//! colour-science, so "CIE 1931 2", "cie-1931-2" and "CIE1931_2" all name the same observer.
+//! colour-science, so "CIE 1931 2", "cie-1931-2" and "CIE1931_2" all name the same observer —
+//! except a decimal point between digits, which is part of the name: "FL3.1" is not "FL31"
+//! (which is refused, suggesting "FL3.1").
 
 use crate::error::{Error, Result};
 
-/// The canonical form of a name: lower-case ASCII letters and digits only.
+/// The canonical form of a name: lower-case letters and digits, and any "." between two digits.
 pub fn canonical(name: &str) -> String {
-    name.chars().filter(|c| c.is_alphanumeric()).flat_map(|c| c.to_lowercase()).collect()
+    let chars: Vec<char> = name.chars().collect();
+    let mut out = String::with_capacity(name.len());
+    for (k, &c) in chars.iter().enumerate() {
+        if c.is_alphanumeric() {
+            out.extend(c.to_lowercase());
+        } else if c == '.' && k > 0 && chars[k - 1].is_ascii_digit() && chars.get(k + 1).is_some_and(|n| n.is_ascii_digit()) {
+            out.push('.');
+        }
+    }
+    out
 }
 
 /// Finds `name` among `(canonical_alias, value)` entries, or an `UnknownName` error listing
@@ -57,6 +68,19 @@ mod tests {
         assert_eq!(canonical("CIE 1931 2"), "cie19312");
         assert_eq!(canonical("cie-1931_2°"), "cie19312");
         assert_eq!(canonical("LED-B1"), canonical("led b1"));
+        // A decimal point between digits is kept: FL3.1 and FL31 are different names.
+        assert_eq!(canonical("FL3.1"), "fl3.1");
+        assert_ne!(canonical("FL3.1"), canonical("FL31"));
+        assert_eq!(canonical("Rec.2020"), "rec2020");
+    }
+
+    #[test]
+    fn a_decimal_name_is_matched_exactly_or_refused_with_a_suggestion() {
+        let entries = [("FL3.1", 1), ("FL3.10", 2)];
+        let display = ["FL3.1", "FL3.10"];
+        assert_eq!(lookup("illuminant", "fl 3.1", &entries, &display).unwrap(), 1);
+        let msg = lookup("illuminant", "FL31", &entries, &display).unwrap_err().to_string();
+        assert!(msg.contains("did you mean \"FL3.1\""), "{msg}");
     }
 
     #[test]
