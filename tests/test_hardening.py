@@ -502,6 +502,13 @@ def test_peak_memory_reading_a_valid_file_is_bounded(tmp_path, name, dtype):
     (lambda n: c.chromatic_adaptation([0.5, 0.5, 0.5], "A", "D65", n), "Bradfrod", "Bradford"),
     (c.color_space, "sRBG", "sRGB"),
     (c.white_point, "D56", "D65"),
+    # Exact or refused: FL31 is not silently FL3.1 (a decimal point between digits counts).
+    (c.illuminant, "FL31", "FL3.1"),
+    (c.white_point, "FL31", "FL3.1"),
+    (lambda n: c.estimate_illuminant(np.full((2, 2, 3), 0.5), n), "grey-wrld", "gray-world"),
+    (lambda n: c.RGB_to_sd([0.5, 0.5, 0.5], method=n), "Smitz 1999", "Smits 1999"),
+    (lambda n: c.chromatic_adaptation([0.5, 0.5, 0.5], "A", "D65", method=n), "Von Kreis", "Von Kries"),
+    (lambda n: c.illuminant("A").normalize(n), "maxx", "max"),
 ])
 def test_misspelled_names_get_a_suggestion(call, typo, right):
     with pytest.raises(ValueError, match=f'did you mean .*"{right}"'):
@@ -512,6 +519,19 @@ def test_cli_misspelled_names_get_a_suggestion(tmp_path):
     for args, right in [(["--cat", "Bradfrod"], "Bradford"), (["--space", "sRBG"], "sRGB"), (["--to", "D56"], "D65")]:
         r = run("white-balance", "in.png", "-o", "o.png", "--from", "A", *args, cwd=tmp_path)
         assert one_line_error(r) and f'"{right}"' in r.stderr, r.stderr
+    r = run("whitepoint", "FL31", cwd=tmp_path)
+    assert one_line_error(r) and '"FL3.1"' in r.stderr, r.stderr
+    assert run("whitepoint", "fl 3.1", cwd=tmp_path).returncode == 0
+    r = run("white-balance", "in.png", "-o", "o.png", "--auto", "grey-wrld", cwd=tmp_path)
+    assert one_line_error(r) and '"gray-world"' in r.stderr, r.stderr
+
+
+def test_a_batch_error_about_the_output_names_the_output(tmp_path):
+    c.write_image(tmp_path / "in.png", np.zeros((2, 2, 3), np.uint8))
+    (tmp_path / "out.png").write_bytes(b"keep me")
+    r = run("white-balance", "in.png", "-o", "out.png", "--from", "A", cwd=tmp_path)
+    assert r.returncode == 1 and "out.png: exists; pass --force" in r.stderr, r.stderr
+    assert (tmp_path / "out.png").read_bytes() == b"keep me"
 
 
 def test_written_files_have_the_usual_permissions(tmp_path):

@@ -12,7 +12,11 @@ pub fn canonical(name: &str) -> String {
     for (k, &c) in chars.iter().enumerate() {
         if c.is_alphanumeric() {
             out.extend(c.to_lowercase());
-        } else if c == '.' && k > 0 && chars[k - 1].is_ascii_digit() && chars.get(k + 1).is_some_and(|n| n.is_ascii_digit()) {
+        } else if c == '.'
+            && k > 0
+            && chars[k - 1].is_ascii_digit()
+            && chars.get(k + 1).is_some_and(|n| n.is_ascii_digit())
+        {
             out.push('.');
         }
     }
@@ -49,14 +53,19 @@ pub fn suggest(name: &str, known: &[&str]) -> Vec<String> {
         return Vec::new();
     }
     let limit = (key.chars().count() / 3).clamp(1, 3);
-    let mut scored: Vec<(usize, &str)> = known
+    // A name that differs only by a decimal point ("FL31" for "FL3.1") comes first.
+    let undotted = |s: &str| s.replace('.', "");
+    let mut scored: Vec<(usize, bool, &str)> = known
         .iter()
-        .map(|k| (strsim::damerau_levenshtein(&key, &canonical(k)), *k))
-        .filter(|(d, _)| *d <= limit)
+        .map(|k| {
+            let c = canonical(k);
+            (strsim::damerau_levenshtein(&key, &c), undotted(&c) != undotted(&key), *k)
+        })
+        .filter(|(d, _, _)| *d <= limit)
         .collect();
-    scored.sort_by_key(|(d, _)| *d);
-    let best = scored.first().map(|(d, _)| *d);
-    scored.into_iter().filter(|(d, _)| Some(*d) == best).take(3).map(|(_, k)| k.to_string()).collect()
+    scored.sort_by_key(|(d, dotted_apart, _)| (*d, *dotted_apart));
+    let best = scored.first().map(|(d, _, _)| *d);
+    scored.into_iter().filter(|(d, _, _)| Some(*d) == best).take(3).map(|(_, _, k)| k.to_string()).collect()
 }
 
 #[cfg(test)]
@@ -76,11 +85,11 @@ mod tests {
 
     #[test]
     fn a_decimal_name_is_matched_exactly_or_refused_with_a_suggestion() {
-        let entries = [("FL3.1", 1), ("FL3.10", 2)];
-        let display = ["FL3.1", "FL3.10"];
+        let entries = [("FL1", 0), ("FL3", 3), ("FL11", 11), ("FL3.1", 1), ("FL3.10", 2)];
+        let display = ["FL1", "FL3", "FL11", "FL3.1", "FL3.10"];
         assert_eq!(lookup("illuminant", "fl 3.1", &entries, &display).unwrap(), 1);
         let msg = lookup("illuminant", "FL31", &entries, &display).unwrap_err().to_string();
-        assert!(msg.contains("did you mean \"FL3.1\""), "{msg}");
+        assert!(msg.contains("did you mean \"FL3.1\""), "{msg}"); // first, before FL1, FL3, FL11
     }
 
     #[test]
