@@ -841,6 +841,50 @@ def _print_plot(r: dict[str, Any]) -> None:
 
 _JSON_HELP = "print the result as JSON (to stdout, or to PATH)"
 
+# Shown at the end of each command's --help.
+_EXAMPLES = {
+    "chromata": [
+        "chromata demo                                   # the ColorChecker under A, adapted by every CAT",
+        "chromata whitepoint D65",
+        "chromata cct 0.3127 0.3290",
+        "chromata white-balance photo.tif -o out.tif --from 3200K",
+        "chromata quality FL2 --plot tm30.png",
+        "chromata <command> --help                       # each command's options and choices",
+    ],
+    "whitepoint": ["chromata whitepoint D65", "chromata whitepoint --blackbody 3200", "chromata whitepoint --daylight 5000", "chromata whitepoint lamp.csv --json"],
+    "cct": ["chromata cct 0.3127 0.3290", 'chromata cct 0.4476 0.4074 --method "Robertson 1968"', "chromata cct 0.31 0.33 --json"],
+    "locus": ["chromata locus 2856", "chromata locus 6500 --duv 0.003"],
+    "spectrum": ["chromata spectrum 0.8 0.2 0.1", 'chromata spectrum 0.8 0.2 0.1 --space "Display P3" --encoded', "chromata spectrum 0.2 0.5 0.3 --csv green.csv --force"],
+    "table": ["chromata table build --space Rec.2020 -o rec2020.bin"],
+    "table build": ["chromata table build --space Rec.2020 -o rec2020.bin", "chromata table build --resolution 32 -o small.bin"],
+    "quality": ["chromata quality FL2", "chromata quality LED-B3 --plot tm30.png", "chromata quality lamp.csv --json report.json"],
+    "develop": ["chromata develop photo.dng -o photo.tif --space sRGB", "chromata develop *.dng -o out/ --white 5200K/+10 -j 2", "chromata develop photo.dng -o photo.exr --white auto --json -"],
+    "raw-info": ["chromata raw-info photo.dng", "chromata raw-info photo.dng --json"],
+    "demo": ["chromata demo", "chromata demo -o demo.svg --force"],
+    "white-balance": [
+        "chromata white-balance photo.tif -o out.tif --from 3200K",
+        "chromata white-balance photo.jpg -o out.jpg --auto grey-world",
+        "chromata white-balance *.png -o out/ --patch 10,10,40,40 -j 2 --json report.json",
+        'chromata white-balance scan.tif -o scan-p3.tif --from A --to D65 --to-space "Display P3"',
+    ],
+    "plot": ["chromata plot chromaticity --planckian --white D65 -o diagram.png", "chromata plot spectrum FL2 -o fl2.svg"],
+    "plot spectrum": ["chromata plot spectrum FL2 -o fl2.svg", "chromata plot spectrum lamp.csv -o lamp.png --force"],
+    "plot chromaticity": ['chromata plot chromaticity --diagram "CIE 1960 UCS" --planckian -o uv.png', "chromata plot chromaticity --gamut sRGB --gamut Rec.2020 --image photo.jpg -o gamut.png"],
+}
+
+
+def _add_examples(parser: argparse.ArgumentParser) -> None:
+    """Appends each (sub)command's examples to its --help, recursively."""
+    name = parser.prog.removeprefix("chromata ").strip() or "chromata"
+    lines = _EXAMPLES.get(name)
+    if lines:
+        parser.epilog = "examples:\n" + "\n".join(f"  {line}" for line in lines)
+        parser.formatter_class = argparse.RawDescriptionHelpFormatter
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for child in action.choices.values():
+                _add_examples(child)
+
 
 def build_parser() -> argparse.ArgumentParser:
     from . import __version__
@@ -1002,6 +1046,7 @@ def build_parser() -> argparse.ArgumentParser:
     ps.add_argument("-o", "--output", required=True, help="PNG, SVG or PDF file")
     ps.add_argument("--force", action="store_true")
     ps.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
+    _add_examples(parser)
     return parser
 
 

@@ -1,0 +1,45 @@
+"""Every command's --help ends with examples; every example is a valid command line, and those
+that need no input file run and succeed."""
+
+import argparse
+import shlex
+
+import pytest
+
+from chromata.cli import _EXAMPLES, build_parser, main
+
+
+def _parsers(parser, name="chromata"):
+    yield name, parser
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for child_name, child in action.choices.items():
+                yield from _parsers(child, f"{name} {child_name}")
+
+
+def test_every_help_has_examples():
+    names = []
+    for name, parser in _parsers(build_parser()):
+        names.append(name)
+        text = parser.format_help()
+        assert "\nexamples:\n  chromata" in text, name
+    assert len(names) >= 14 and set(_EXAMPLES) <= {n.removeprefix("chromata ") for n in names} | {"chromata"}
+
+
+def _lines():
+    return sorted({line.split("  #")[0].strip() for lines in _EXAMPLES.values() for line in lines if "<command>" not in line})
+
+
+@pytest.mark.parametrize("line", _lines())
+def test_every_example_is_a_valid_command_line(line):
+    args = shlex.split(line)[1:]
+    build_parser().parse_args(args)  # raises SystemExit(2) on an unknown option or a bad choice
+
+
+FILE_FREE = ["whitepoint", "cct", "locus", "spectrum 0.8", "quality FL2", "quality LED-B3", "demo", "table build"]
+
+
+@pytest.mark.parametrize("line", [l for l in _lines() if any(l.startswith(f"chromata {p}") for p in FILE_FREE) and ".csv" not in l.split("--csv")[0]])
+def test_the_examples_that_need_no_file_run(line, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(shlex.split(line)[1:] + ["-q"]) == 0, line
