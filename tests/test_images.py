@@ -180,6 +180,39 @@ def test_demo_command(tmp_path):
     assert run("demo", "--force", cwd=tmp_path).returncode == 0
 
 
+def test_demo_photo_reproduces_figure_2_15(tmp_path):
+    """`demo --photo`: the shipped photograph under D65, A, 3200 K, D50, E and F2 by CAT02 —
+    each panel within 1 code of colour-science's own construction (sRGB decode, its sRGB
+    matrix, its CAT02 chromatic_adaptation, encode)."""
+    pytest.importorskip("matplotlib")
+    colour = pytest.importorskip("colour")
+    from chromata.demo import PHOTO_LIGHTS, _photo_panels
+
+    panels = _photo_panels()
+    assert [t for t, _ in panels] == [t for t, _ in PHOTO_LIGHTS]
+    original = panels[0][1]
+    assert original.dtype == np.uint8 and original.shape == (300, 256, 3)
+    srgb = colour.RGB_COLOURSPACES["sRGB"]
+    lin = colour.cctf_decoding(original / 255.0, "sRGB")
+    XYZ = lin @ srgb.matrix_RGB_to_XYZ.T
+    white = c.xy_to_XYZ(c.white_point("D65"))
+    for (title, light), (_, panel) in zip(PHOTO_LIGHTS[1:], panels[1:]):
+        target = c.xy_to_XYZ(c.light_xy(light))
+        adapted = colour.chromatic_adaptation(XYZ, white, target, method="Von Kries", transform="CAT02")
+        expected = np.round(np.clip(colour.cctf_encoding(np.clip(adapted @ srgb.matrix_XYZ_to_RGB.T, 0, 1), "sRGB"), 0, 1) * 255)
+        diff = np.abs(panel.astype(float) - expected)
+        assert diff.max() <= 1, (title, diff.max())
+    # Warmer lights make the picture warmer: red over blue rises from D65 to A.
+    ratio = [p[..., 0].mean() / p[..., 2].mean() for _, p in panels]
+    assert ratio[1] > ratio[2] > ratio[3] > ratio[0]
+    from chromata.cli import main
+
+    assert main(["demo", "--photo", "-o", str(tmp_path / "photo.png"), "-q"]) == 0
+    fig, _ = c.read_image(tmp_path / "photo.png")
+    assert fig.shape[0] > 600
+    assert main(["demo", "--photo", "-o", str(tmp_path / "photo.svg")]) == 2
+
+
 def test_demo_figure_says_which_transform_won(tmp_path):
     import xml.etree.ElementTree as ET
 

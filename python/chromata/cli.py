@@ -355,14 +355,17 @@ def _demo(args: argparse.Namespace) -> dict[str, Any]:
         import importlib.util
 
         args.output = "chromata-demo.png" if importlib.util.find_spec("matplotlib") else "chromata-demo.svg"
+    if args.photo and args.output.lower().endswith(".svg"):
+        raise CliError(f"{args.output}: the --photo figure is PNG or PDF; give -o photo.png")
     if not args.output.lower().endswith(".svg"):
         import importlib.util
 
         if importlib.util.find_spec("matplotlib") is None:
-            raise CliError(f'{args.output}: PNG and PDF figures need matplotlib (pip install "chromata[plot]"); or write SVG: -o chromata-demo.svg')
+            hint = "" if args.photo else "; or write SVG: -o chromata-demo.svg"
+            raise CliError(f'{args.output}: PNG and PDF figures need matplotlib (pip install "chromata[plot]"){hint}')
     if os.path.lexists(args.output) and not args.force:
         raise CliError(f"{args.output}: exists; pass --force to replace it")
-    return run_demo(args.output, overwrite=args.force)
+    return run_demo(args.output, overwrite=args.force, photo=args.photo)
 
 
 def _print_demo(r: dict[str, Any]) -> None:
@@ -860,7 +863,7 @@ _EXAMPLES = {
     "quality": ["chromata quality FL2", "chromata quality LED-B3 --plot tm30.png", "chromata quality lamp.csv --json report.json"],
     "develop": ["chromata develop photo.dng -o photo.tif --space sRGB", "chromata develop *.dng -o out/ --white 5200K/+10 -j 2", "chromata develop photo.dng -o photo.exr --white auto --json -"],
     "raw-info": ["chromata raw-info photo.dng", "chromata raw-info photo.dng --json"],
-    "demo": ["chromata demo", "chromata demo -o demo.svg --force"],
+    "demo": ["chromata demo", "chromata demo -o demo.svg --force", "chromata demo --photo -o photo.png"],
     "white-balance": [
         "chromata white-balance photo.tif -o out.tif --from 3200K",
         "chromata white-balance photo.jpg -o out.jpg --auto grey-world",
@@ -1000,6 +1003,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="the figure to write: PNG or PDF (needs matplotlib, the plot extra) or SVG (default chromata-demo.png, or chromata-demo.svg without matplotlib)",
     )
     de.add_argument("--force", action="store_true", help="replace an existing figure")
+    de.add_argument(
+        "--photo",
+        action="store_true",
+        help="instead of the charts, draw a photograph (shipped, public domain) under D65, A, 3200 K, D50, E and F2 by CAT02 (PNG/PDF; needs matplotlib)",
+    )
     de.add_argument("--json", nargs="?", const="-", metavar="PATH", help=_JSON_HELP)
 
     wb = sub.add_parser("white-balance", help="adapt image files from the light they were shot under to another")

@@ -22,6 +22,11 @@ from .spectral import Spectrum
 __all__ = ["run_demo"]
 
 DATA = pathlib.Path(__file__).parent / "data" / "colorchecker" / "colorchecker_n_ohta.csv"
+PHOTO = pathlib.Path(__file__).parent / "data" / "photos" / "hopper.jpg"
+
+# The lights of the lecture's Figure 2.15: one photograph, taken as seen under D65, shown as it
+# would look under each light to an observer adapted to D65 (CAT02 from D65 to the light).
+PHOTO_LIGHTS = (("D65 (as shot)", "D65"), ("incandescent: A, 2856 K", "A"), ("tungsten halogen, 3200 K", "3200K"), ("D50", "D50"), ("equal energy: E", "E"), ("fluorescent: F2", "FL2"))
 
 def _chart(srgb: Any, patch: int = 28, gap: int = 4) -> Any:
     """A 4 × 6 chart image from 24 encoded sRGB colours."""
@@ -130,10 +135,39 @@ def _figure_svg(rows: list[tuple[str, float, float]], charts: list[tuple[str, An
     return "\n".join(out) + "\n"
 
 
-def run_demo(output: str | os.PathLike[str] = "chromata-demo.png", overwrite: bool = True) -> dict[str, Any]:
+def _photo_panels() -> list[tuple[str, Any]]:
+    from .image import read_image, white_balance
+
+    image, _ = read_image(PHOTO)
+    panels = []
+    for title, light in PHOTO_LIGHTS:
+        shown = image if light == "D65" else white_balance(image, "D65", light, "CAT02", highlights="clip", dither=False)
+        panels.append((title, shown))
+    return panels
+
+
+def _photo_figure_matplotlib(panels: list[tuple[str, Any]]) -> Any:
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(9.0, 7.4), dpi=110)
+    fig.suptitle("One photograph under six lights: CAT02 from D65 to each light's white\n(as an observer adapted to D65 would see it)", fontsize=11)
+    for k, (title, image) in enumerate(panels):
+        ax = fig.add_subplot(2, 3, k + 1)
+        ax.imshow(image, interpolation="lanczos")
+        ax.set_title(title, fontsize=9)
+        ax.set_xticks([])
+        ax.set_yticks([])
+    fig.text(0.5, 0.015, "Photograph: Commodore Grace M. Hopper, U.S. Navy (public domain)", ha="center", fontsize=7, color="#555555")
+    fig.subplots_adjust(left=0.02, right=0.98, bottom=0.05, top=0.88, wspace=0.05, hspace=0.15)
+    return fig
+
+
+def run_demo(output: str | os.PathLike[str] = "chromata-demo.png", overwrite: bool = True, photo: bool = False) -> dict[str, Any]:
     """Runs the demo and writes its figure to `output` (PNG or PDF through matplotlib; SVG
     with no dependency), atomically; returns ``{"rows": [(transform, mean ΔE2000, max
-    ΔE2000)], "best": transform, "output": path}``.
+    ΔE2000)], "best": transform, "output": path}``. With `photo=True` the figure is instead
+    the lecture's Figure 2.15: a photograph (shipped with the package, public domain) shown
+    under D65, A, 3200 K tungsten, D50, E and F2 by CAT02 from D65 (matplotlib).
 
     Examples
     --------
@@ -146,6 +180,13 @@ def run_demo(output: str | os.PathLike[str] = "chromata-demo.png", overwrite: bo
     rows, charts = _results()
     best = min(rows, key=lambda r: r[1])[0]
     path = os.fspath(output)
+    if photo:
+        # The figure of the photograph under each light (PNG or PDF, matplotlib); the
+        # ColorChecker results are still returned (and printed by the CLI).
+        from .plotting import save
+
+        save(_photo_figure_matplotlib(_photo_panels()), path, overwrite=overwrite)
+        return {"rows": rows, "best": best, "output": path, "photo": [light for _, light in PHOTO_LIGHTS]}
     if path.lower().endswith(".svg"):
         from ._util import write_atomic
 
