@@ -259,3 +259,26 @@ def test_gamut_mapping():
     f = thr + (d - thr) / (1 + ((d - thr) / s_) ** p) ** (1 / p)
     np.testing.assert_allclose(c.gamut_map([[1 - d, 1.0, 1.0]], "compress")[0, 0], 1 - f, atol=1e-14)
     assert c.out_of_gamut([[np.nan, 0.5, 0.5]]).tolist() == [False]
+
+
+@pytest.mark.parametrize("dtype", [np.uint8, np.uint16])
+@pytest.mark.parametrize("space", ["sRGB", "Rec.709", "Rec.2020", "Display P3", "Adobe RGB (1998)", "ProPhoto RGB"])
+def test_integer_arrays_are_codes_within_one_code_of_the_exact_pipeline(space, dtype):
+    """Issue 16: uint8/uint16 arrays are image codes through the integer kernel (not the raw
+    numbers through the float path). Every code of every channel (alone, and as a grey), to
+    another space and back to the same one, against the float64 pipeline on code / max,
+    clipped and rounded: within 1 code."""
+    top = np.iinfo(dtype).max
+    k = np.arange(top + 1)
+    zeros = np.zeros_like(k)
+    codes = np.concatenate([np.stack(p, -1) for p in ((k, zeros, zeros), (zeros, k, zeros), (zeros, zeros, k), (k, k, k))]).astype(dtype)
+    for target in ("Rec.2020", space):
+        got = c.RGB_to_RGB(codes, space, target, decode=True, encode=True)
+        assert got.dtype == dtype and got.shape == codes.shape
+        exact = np.clip(c.RGB_to_RGB(codes.astype(np.float64) / top, space, target, decode=True, encode=True) * top, 0, top)
+        assert np.abs(got - exact).max() <= 1.0, (space, target, np.abs(got - exact).max())
+    # Linear codes (no transfer functions) too, and a single pixel.
+    got = c.RGB_to_RGB(codes, space, "ACEScg")
+    exact = np.clip(c.RGB_to_RGB(codes.astype(np.float64) / top, space, "ACEScg") * top, 0, top)
+    assert np.abs(got - exact).max() <= 1.0
+    assert c.RGB_to_RGB(np.array([top, top, top], dtype), space, space, decode=True, encode=True).tolist() == [top, top, top]

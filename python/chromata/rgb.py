@@ -305,7 +305,14 @@ class Transform:
         return self.apply(RGB)
 
     def apply(self, RGB: ArrayLike) -> NDArray[Any]:
-        """Converts `(..., 3)` values; float32 in → float32 out, float64 in → float64 out."""
+        """Converts `(..., 3)` values; float32 in → float32 out, float64 in → float64 out.
+        uint8 / uint16 arrays are image codes (value = code / 255 or / 65535): they go through
+        the integer kernel and come back as codes of the same type, rounded to nearest
+        (clipped to the code range, not dithered; `white_balance` and the image functions
+        dither). Other integer arrays, and lists, are plain numbers."""
+        codes = np.asarray(RGB)
+        if codes.dtype == np.uint8 or codes.dtype == np.uint16:
+            return self._apply_codes(codes)
         a = _as_float(RGB)
         if not self._nonlinear:
             return np.asarray(self._pipe.apply(a))
@@ -318,6 +325,15 @@ class Transform:
         if self.encode:
             out = self.target.encode(out)
         return out.astype(a.dtype, copy=False)
+
+    def _apply_codes(self, codes: NDArray[Any]) -> NDArray[Any]:
+        if codes.shape[-1:] != (3,):
+            raise ValueError(f"RGB must have shape (..., 3), got {codes.shape}")
+        if not self._nonlinear:
+            return np.asarray(self._pipe.apply_image(np.ascontiguousarray(codes)))
+        top = float(np.iinfo(codes.dtype).max)
+        out = self.apply(codes.astype(np.float64) / top)
+        return np.clip(np.round(out * top), 0, top).astype(codes.dtype)
 
     def __reduce__(self) -> Any:
         return (Transform, (self.source, self.target, self.cat, self.decode, self.encode, self.gamut, self.degree))
