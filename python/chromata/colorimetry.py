@@ -119,8 +119,16 @@ def illuminant(name: str, wavelengths: ArrayLike | None = None) -> Spectrum:
     >>> d65.interpolate([560]).values.tolist()  # 100 at 560 nm by definition (CIE 015)
     [100.0]
     """
+    if wavelengths is None and isinstance(name, str):
+        return _tabulated_illuminant(name)  # immutable, so shared
     wl_arg = None if wavelengths is None else np.ascontiguousarray(as_float64(wavelengths, "wavelengths")).tolist()
     _, wl, values, method = _core.illuminant(name, wl_arg)
+    return Spectrum(wl, values, method)
+
+
+@functools.lru_cache(maxsize=128)
+def _tabulated_illuminant(name: str) -> Spectrum:
+    _, wl, values, method = _core.illuminant(name, None)
     return Spectrum(wl, values, method)
 
 

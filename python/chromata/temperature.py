@@ -34,6 +34,7 @@ a `ChromataWarning` says so.
 
 from __future__ import annotations
 
+import math
 import warnings
 from typing import Any, Sequence
 
@@ -82,16 +83,24 @@ def _options(method: str, options: dict[str, Any]) -> tuple[str, dict[str, Any]]
 def _warn_validity(result: NDArray[np.float64], method: str | None) -> None:
     """Warns where [CCT, Duv] lie outside what CIE 015 calls meaningful (|Duv| > 0.05) or the
     method's range; `method=None` checks Duv only."""
-    T, duv = result[..., 0], result[..., 1]
-    with np.errstate(invalid="ignore"):
-        if np.any(np.isfinite(duv) & (np.abs(duv) > 0.05 + 1e-9)):
-            warnings.warn(
-                "|Duv| > 0.05 for some colours: CCT is not meaningful that far from the Planckian locus (CIE 015)",
-                ChromataWarning,
-                stacklevel=3,
-            )
-        if method == "exact" and np.any((T < 1000 * (1 - 1e-9)) | (T > 1e6 * (1 + 1e-9))):
-            warnings.warn("some CCTs lie outside the exact method's valid 1000 K–10⁶ K", ChromataWarning, stacklevel=3)
+    if result.size <= 64:
+        # Plain Python for a few colours: numpy's per-call overhead would dominate the call.
+        pairs = result.reshape(-1, 2).tolist()
+        far = any(math.isfinite(d) and abs(d) > 0.05 + 1e-9 for _, d in pairs)
+        outside = method == "exact" and any(t < 1000 * (1 - 1e-9) or t > 1e6 * (1 + 1e-9) for t, _ in pairs)
+    else:
+        T, duv = result[..., 0], result[..., 1]
+        with np.errstate(invalid="ignore"):
+            far = bool(np.any(np.isfinite(duv) & (np.abs(duv) > 0.05 + 1e-9)))
+            outside = method == "exact" and bool(np.any((T < 1000 * (1 - 1e-9)) | (T > 1e6 * (1 + 1e-9))))
+    if far:
+        warnings.warn(
+            "|Duv| > 0.05 for some colours: CCT is not meaningful that far from the Planckian locus (CIE 015)",
+            ChromataWarning,
+            stacklevel=3,
+        )
+    if outside:
+        warnings.warn("some CCTs lie outside the exact method's valid 1000 K–10⁶ K", ChromataWarning, stacklevel=3)
 
 
 def uv_to_CCT(

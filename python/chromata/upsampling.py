@@ -361,7 +361,9 @@ def RGB_to_sd(
         )
     # A finite colour with no spectrum at all (an emission outside the spectral locus: nothing
     # non-negative has that colour) comes back as NaN, and is said so.
-    unsolved = np.isnan(values).any(axis=-1) & np.all(np.isfinite(rgb), axis=-1)
+    # The core returns an unsolved colour's spectrum as NaN throughout, so one sample per
+    # spectrum tells (a second pass over all the values would cost a third of a large call).
+    unsolved = np.isnan(values[..., 0]) & np.all(np.isfinite(rgb), axis=-1) if values.shape[-1] else np.zeros(values.shape[:-1], bool)
     if np.any(unsolved):
         warnings.warn(
             f"{int(np.sum(unsolved))} colours have no {kind_key} spectrum with this method (for an emission: "

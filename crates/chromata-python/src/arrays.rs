@@ -71,11 +71,40 @@ pub fn output<'py, T: numpy::Element>(
     PyArray1::from_vec(py, data).reshape(shape)
 }
 
-/// A float32 or float64 array from Python (the Python layer converts other dtypes).
-#[derive(FromPyObject)]
-pub enum FloatArray<'py> {
-    F32(PyReadonlyArrayDyn<'py, f32>),
-    F64(PyReadonlyArrayDyn<'py, f64>),
+/// An enum of NumPy arrays of a few element types, extracted by looking at the array's dtype
+/// once — not by trying each variant in turn, which (as `#[derive(FromPyObject)]` does) builds
+/// and formats an error per failed variant: microseconds on every small call.
+macro_rules! dtype_enum {
+    ($(#[$doc:meta])* $vis:vis enum $name:ident<$py:lifetime> as $array:ident { $($variant:ident($t:ty)),+ $(,)? } else $expected:literal) => {
+        $(#[$doc])*
+        $vis enum $name<$py> {
+            $($variant(numpy::$array<$py, $t>),)+
+        }
+
+        impl<'a, $py> pyo3::conversion::FromPyObject<'a, $py> for $name<$py> {
+            type Error = pyo3::PyErr;
+
+            fn extract(obj: pyo3::Borrowed<'a, $py, pyo3::PyAny>) -> pyo3::PyResult<Self> {
+                use numpy::{PyArrayDescrMethods, PyUntypedArray, PyUntypedArrayMethods};
+                let py = obj.py();
+                if let Ok(array) = obj.cast::<PyUntypedArray>() {
+                    let dtype = array.dtype();
+                    $(
+                        if dtype.is_equiv_to(&numpy::dtype::<$t>(py)) {
+                            return Ok($name::$variant(obj.extract()?));
+                        }
+                    )+
+                }
+                Err(pyo3::exceptions::PyTypeError::new_err(concat!("expected a NumPy array of ", $expected)))
+            }
+        }
+    };
+}
+pub(crate) use dtype_enum;
+
+dtype_enum! {
+    /// A float32 or float64 array from Python (the Python layer converts other dtypes).
+    pub enum FloatArray<'py> as PyReadonlyArrayDyn { F32(f32), F64(f64) } else "float32 or float64"
 }
 
 /// The core's errors as Python exceptions: the operating system's refusals as the matching

@@ -124,7 +124,7 @@ fn sd_to_xyz<'py>(
     };
     let v = input(&values, Some(wavelengths.len()), "spectral values")?;
     let out = detach(py, || {
-        TristimulusWeights::new(&wavelengths, method, observer, illuminant.as_ref(), shape, scale)
+        TristimulusWeights::cached(&wavelengths, method, observer, illuminant.as_ref(), shape, scale)
             .map(|w| w.apply(v.data()))
     });
     output(py, out.map_err(to_py_err)?, v.lead(), Some(3))

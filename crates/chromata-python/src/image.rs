@@ -3,7 +3,6 @@
 
 use crate::arrays::{input, output, to_py_err};
 use crate::detach;
-use numpy::PyReadonlyArrayDyn;
 use pyo3::prelude::*;
 
 /// (samples, kind, (H, W, C), info) of an image file; kind is "u8", "u16", "f16" (bits as
@@ -35,11 +34,9 @@ fn read_image<'py>(
     Ok((arr, kind, info))
 }
 
-#[derive(FromPyObject)]
-enum AnyImage<'py> {
-    U8(PyReadonlyArrayDyn<'py, u8>),
-    U16(PyReadonlyArrayDyn<'py, u16>),
-    F32(PyReadonlyArrayDyn<'py, f32>),
+crate::arrays::dtype_enum! {
+    /// A uint8, uint16 or float32 image.
+    enum AnyImage<'py> as PyReadonlyArrayDyn { U8(u8), U16(u16), F32(f32) } else "uint8, uint16 or float32"
 }
 
 /// What a file records besides its samples, from Python (the keys of `read_image`'s info).

@@ -220,17 +220,14 @@ impl PyPipeline {
     }
 }
 
-#[derive(FromPyObject)]
-pub(crate) enum IntImageMut<'py> {
-    U8(numpy::PyReadwriteArrayDyn<'py, u8>),
-    U16(numpy::PyReadwriteArrayDyn<'py, u16>),
+crate::arrays::dtype_enum! {
+    /// A writable uint8 or uint16 image.
+    pub(crate) enum IntImageMut<'py> as PyReadwriteArrayDyn { U8(u8), U16(u16) } else "uint8 or uint16"
 }
 
-#[derive(FromPyObject)]
-pub(crate) enum ImageArray<'py> {
-    U8(PyReadonlyArrayDyn<'py, u8>),
-    U16(PyReadonlyArrayDyn<'py, u16>),
-    F32(PyReadonlyArrayDyn<'py, f32>),
+crate::arrays::dtype_enum! {
+    /// A uint8, uint16 or float32 image.
+    pub(crate) enum ImageArray<'py> as PyReadonlyArrayDyn { U8(u8), U16(u16), F32(f32) } else "uint8, uint16 or float32"
 }
 
 /// Boolean mask `(...)`: any channel outside [−tolerance, 1 + tolerance].

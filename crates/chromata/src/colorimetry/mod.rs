@@ -84,6 +84,17 @@ impl Default for SpectralShape {
     }
 }
 
+/// Everything `TristimulusWeights::new` depends on, floats by their bits.
+#[derive(PartialEq)]
+struct WeightsKey {
+    source: Vec<u64>,
+    method: Interpolation,
+    observer: Observer,
+    illuminant: Option<(Vec<u64>, Vec<u64>, Interpolation)>,
+    shape: [u64; 3],
+    scale: Scale,
+}
+
 /// The three weight vectors that turn a spectrum on `source` wavelengths into X, Y, Z.
 #[derive(Clone, Debug)]
 pub struct TristimulusWeights {
@@ -139,6 +150,49 @@ impl TristimulusWeights {
         Ok(TristimulusWeights { source: source.to_vec(), weights })
     }
 
+    /// `new`, remembered: the last few weight sets built (keyed by every input, bit for bit)
+    /// are kept, so that summing one spectrum at a time does not rebuild the resampling
+    /// operator and the interpolated observer each call. The lock is held only to look up or
+    /// insert, never while building.
+    pub fn cached(
+        source: &[f64],
+        method: Interpolation,
+        observer: Observer,
+        illuminant: Option<&Spectrum>,
+        shape: SpectralShape,
+        scale: Scale,
+    ) -> Result<std::sync::Arc<Self>> {
+        use std::sync::{Arc, Mutex};
+        const KEEP: usize = 16;
+        type Entry = (WeightsKey, Arc<TristimulusWeights>);
+        static CACHE: Mutex<Vec<Entry>> = Mutex::new(Vec::new());
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
+        let key = WeightsKey {
+            source: bits(source),
+            method,
+            observer,
+            illuminant: illuminant.map(|s| (bits(s.wavelengths()), bits(s.values()), s.interpolation())),
+            shape: [shape.start.to_bits(), shape.end.to_bits(), shape.step.to_bits()],
+            scale,
+        };
+        {
+            let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+            if let Some(k) = cache.iter().position(|(e, _)| *e == key) {
+                let entry = cache.remove(k);
+                let weights = entry.1.clone();
+                cache.push(entry); // most recently used last
+                return Ok(weights);
+            }
+        }
+        let weights = Arc::new(Self::new(source, method, observer, illuminant, shape, scale)?);
+        let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+        if cache.len() >= KEEP {
+            cache.remove(0);
+        }
+        cache.push((key, weights.clone()));
+        Ok(weights)
+    }
+
     /// The weights per source wavelength: [wx, wy, wz, 0].
     pub fn weights(&self) -> &[[f64; 4]] {
         &self.weights
@@ -173,7 +227,7 @@ pub fn sd_to_xyz(
     shape: SpectralShape,
     scale: Scale,
 ) -> Result<Vec<f64>> {
-    let w = TristimulusWeights::new(sd.wavelengths(), sd.interpolation(), observer, illuminant, shape, scale)?;
+    let w = TristimulusWeights::cached(sd.wavelengths(), sd.interpolation(), observer, illuminant, shape, scale)?;
     Ok(w.apply(sd.values()))
 }
 
@@ -187,6 +241,28 @@ pub fn sd_white_point(sd: &Spectrum, observer: Observer, shape: SpectralShape) -
 mod tests {
     use super::*;
     use crate::spectral::illuminant::{illuminant, tabulated_white_point};
+
+    #[test]
+    fn cached_weights_are_the_built_ones_and_are_reused() {
+        let d65 = illuminant("D65").unwrap();
+        let a = illuminant("A").unwrap();
+        let wl = d65.wavelengths().to_vec();
+        let shape = SpectralShape::default();
+        let build = |ill: Option<&Spectrum>| {
+            TristimulusWeights::cached(&wl, Interpolation::Sprague, Observer::Cie1931_2, ill, shape, Scale::Relative)
+                .unwrap()
+        };
+        let first = build(Some(&a));
+        let again = build(Some(&a));
+        assert!(std::sync::Arc::ptr_eq(&first, &again));
+        let fresh =
+            TristimulusWeights::new(&wl, Interpolation::Sprague, Observer::Cie1931_2, Some(&a), shape, Scale::Relative)
+                .unwrap();
+        assert_eq!(first.weights(), fresh.weights());
+        // Another illuminant (or none) is another key.
+        assert_ne!(build(Some(&d65)).weights(), first.weights());
+        assert_ne!(build(None).weights(), first.weights());
+    }
 
     #[test]
     fn cie_white_points_at_5nm() {
