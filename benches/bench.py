@@ -2,7 +2,7 @@
 
     python benches/bench.py            # prints the table
     python benches/bench.py --markdown # the same as a Markdown table (for docs/benchmarks.md)
-    CHROMATA_BENCH=rgb python benches/bench.py   # one group: xyz, cct, rgb, images, upsampling, quality or raw
+    CHROMATA_BENCH=rgb python benches/bench.py   # one group: xyz, cct, rgb, images, kernels, upsampling, quality or raw
 
 Needs the `bench` extra (`pip install ".[bench]"`). Each workload reports the best of several
 runs (wall clock), the peer's time, and the ratio peer / chromata (> 1: chromata is faster).
@@ -437,6 +437,102 @@ def bench_raw(width: int = 6000, height: int = 4000) -> None:
     os.rmdir(tmp)
 
 
+def bench_kernels(width: int = 6000, height: int = 4000) -> None:
+    """The image kernels against OpenColorIO (2 Python threads on halves of the image, in
+    place, its optimised CPU processor for the bit depth) and Little CMS (Pillow's ImageCms, 2
+    threads on halves), 24 MP, and against a plain copy of the image (the memory limit)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    rng = np.random.default_rng(1)
+    threads = ch.get_num_threads()
+    pool = ThreadPoolExecutor(max(threads, 1))
+
+    def halves(fn: Callable[[np.ndarray], Any], image: np.ndarray) -> None:
+        rows = image.shape[0] // 2
+        list(pool.map(fn, [image[:rows], image[rows:]]))
+
+    def ocio_apply(cpu: Any, depth: Any) -> Callable[[np.ndarray], None]:
+        # OCIO's own image path (a PackedImageDesc over the numpy buffer, in place). Its Python
+        # applyRGB(array) is 10× slower (it goes through a float list), so it is not used.
+        def run(part: np.ndarray) -> None:
+            h, w, _ = part.shape
+            item = part.dtype.itemsize
+            cpu.apply(ocio.PackedImageDesc(part, w, h, ocio.CHANNEL_ORDERING_RGB, depth, item, 3 * item, 3 * item * w))
+        return run
+
+    t_srgb = ch.Transform("sRGB", "Rec.2020", decode=True, encode=True)
+    t_lin = ch.Transform("sRGB", "Rec.2020")
+    m = t_lin.matrix
+    try:
+        import PyOpenColorIO as ocio
+    except ImportError:
+        ocio = None
+        print("OpenColorIO is not installed: skipping it (pip install opencolorio)")
+    copies: dict[str, float] = {}
+    for dtype, depth_name in ((np.uint16, "UINT16"), (np.uint8, "UINT8"), (np.float32, "F32")):
+        if dtype == np.float32:
+            img = rng.uniform(0, 1, (height, width, 3)).astype(np.float32)
+        else:
+            img = rng.integers(0, np.iinfo(dtype).max + 1, (height, width, 3), dtype=dtype)
+        name = np.dtype(dtype).name
+        work = img.copy()
+        copies[name] = best_of(lambda: img.copy(), repeat=3)
+        t_copy_pre = best_of(lambda: np.copyto(work, img), repeat=3)
+        t_ours = best_of(lambda: t_srgb.apply(img), repeat=3)
+        if dtype != np.float32:
+            t_inplace = best_of(lambda: t_srgb._pipe.apply_image_in_place(work), repeat=3)
+        record(f"sRGB decode → matrix → Rec.2020 encode, 24 MP {name}, {threads} threads (fresh output)", "a numpy copy of the image (fresh pages)",
+               t_ours, copies[name], f"kernel = {t_ours / copies[name]:.1f}× a fresh copy, {t_ours / t_copy_pre:.1f}× a copy into existing pages")
+        if ocio is not None:
+            # sRGB and BT.2020 as OCIO's ExponentWithLinear (forward: encoded → linear).
+            srgb_curve = ocio.ExponentWithLinearTransform(gamma=[2.4] * 3 + [1.0], offset=[0.055] * 3 + [0.0])
+            a = 1.09929682680944
+            bt2020 = ocio.ExponentWithLinearTransform(gamma=[1 / 0.45] * 3 + [1.0], offset=[a - 1] * 3 + [0.0], direction=ocio.TRANSFORM_DIR_INVERSE)
+            mat = ocio.MatrixTransform(matrix=[m[0][0], m[0][1], m[0][2], 0, m[1][0], m[1][1], m[1][2], 0, m[2][0], m[2][1], m[2][2], 0, 0, 0, 0, 1])
+            group = ocio.GroupTransform([srgb_curve, mat, bt2020])
+            depth = getattr(ocio, f"BIT_DEPTH_{depth_name}")
+            cpu = ocio.Config.CreateRaw().getProcessor(group).getOptimizedCPUProcessor(depth, depth, ocio.OPTIMIZATION_DEFAULT)
+            # Both checked against the exact float64 pipeline first (in codes for integers).
+            sample = img[:64]
+            top = 1.0 if dtype == np.float32 else float(np.iinfo(dtype).max)
+            exact = np.clip(t_srgb.apply(sample.astype(np.float64) / top) * top, 0 if dtype != np.float32 else -np.inf, top if dtype != np.float32 else np.inf)
+            theirs = sample.copy()
+            ocio_apply(cpu, depth)(theirs)
+            err_ours = float(np.abs(t_srgb.apply(sample).astype(float) - exact).max())
+            err_ocio = float(np.abs(theirs.astype(float) - exact).max())
+            assert err_ours <= (1e-5 if dtype == np.float32 else 1.0), err_ours
+            assert err_ocio <= (1e-3 if dtype == np.float32 else 32.0), err_ocio
+            unit = "" if dtype == np.float32 else " codes"
+            accuracy = f"max error vs the exact pipeline: chromata {err_ours:.2g}{unit}, OCIO {err_ocio:.2g}{unit}"
+            t_ocio = best_of(lambda: halves(ocio_apply(cpu, depth), work), repeat=3)
+            t_mine_inplace = t_inplace if dtype != np.float32 else t_ours
+            record(f"sRGB → Rec.2020, 24 MP {name}, {threads} threads{', in place' if dtype != np.float32 else ''}", f"OpenColorIO {ocio.__version__}, {threads} threads, in place",
+                   t_mine_inplace, t_ocio, accuracy + ("; chromata float32 writes a fresh array" if dtype == np.float32 else ""))
+            if dtype == np.float32:
+                mat_only = ocio.Config.CreateRaw().getProcessor(mat).getOptimizedCPUProcessor(depth, depth, ocio.OPTIMIZATION_DEFAULT)
+                t_ocio_lin = best_of(lambda: halves(ocio_apply(mat_only, depth), work), repeat=3)
+                t_lin_ours = best_of(lambda: t_lin.apply(img), repeat=3)
+                record(f"linear matrix only, 24 MP float32, {threads} threads", f"OpenColorIO {ocio.__version__}, {threads} threads, in place", t_lin_ours, t_ocio_lin,
+                       "chromata writes a fresh array")
+    try:
+        from PIL import Image, ImageCms
+        import io
+
+        img8 = rng.integers(0, 256, (height, width, 3), dtype=np.uint8)
+        pro = ImageCms.ImageCmsProfile(io.BytesIO(ch._core.icc_profile_for("ProPhoto RGB")))
+        srgb = ImageCms.createProfile("sRGB")
+        lcms = ImageCms.buildTransform(srgb, pro, "RGB", "RGB", renderingIntent=ImageCms.Intent.RELATIVE_COLORIMETRIC)
+        pil_halves = [Image.fromarray(img8[: height // 2]), Image.fromarray(img8[height // 2 :])]
+        t_lcms = best_of(lambda: list(pool.map(lambda im: ImageCms.applyTransform(im, lcms), pil_halves)), repeat=3)
+        t_pro = ch.Transform("sRGB", "ProPhoto RGB", decode=True, encode=True)
+        t_ours8 = best_of(lambda: t_pro.apply(img8), repeat=3)
+        record(f"sRGB → ProPhoto RGB, 24 MP uint8, {threads} threads", f"Little CMS {ImageCms.core.littlecms_version} (Pillow ImageCms), {threads} threads",
+               t_ours8, t_lcms, "chromata: Bradford D65→D50 and exact curves; lcms: its ICC pipeline")
+    except ImportError:
+        print("Pillow is not installed: skipping Little CMS")
+    pool.shutdown()
+
+
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--markdown", action="store_true")
@@ -456,6 +552,8 @@ def main() -> None:
             bench_upsampling()
     if parser_only in ("", "raw"):
         bench_raw()
+    if parser_only in ("", "kernels"):
+        bench_kernels()
     if parser_only in ("", "quality"):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
