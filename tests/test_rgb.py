@@ -207,7 +207,13 @@ def test_layouts_dtypes_and_bad_input():
     ro = rgb.copy()
     ro.flags.writeable = False
     np.testing.assert_array_equal(c.RGB_to_RGB(ro, "sRGB", "ACEScg", decode=True), ref)
-    assert c.RGB_to_RGB((rgb * 255).astype(np.uint8), "sRGB", "ACEScg").dtype == np.float64
+    # uint8/uint16 are image codes: codes of the same type out (issue 16; they were taken as
+    # plain numbers), within 1 code of the float pipeline on code / 255.
+    codes = (rgb * 255).astype(np.uint8)
+    out = c.RGB_to_RGB(codes, "sRGB", "ACEScg")
+    assert out.dtype == np.uint8
+    assert np.abs(out - np.clip(c.RGB_to_RGB(codes / 255.0, "sRGB", "ACEScg") * 255, 0, 255)).max() <= 1
+    assert c.RGB_to_RGB(codes.astype(np.int64), "sRGB", "ACEScg").dtype == np.float64  # other integers: numbers
     with pytest.raises(ValueError, match=r"shape \(\.\.\., 3\)"):
         c.RGB_to_RGB(np.ones((4, 4)), "sRGB", "ACEScg")
     with pytest.raises(ValueError, match="ACEScg"):

@@ -476,15 +476,144 @@ impl IntSample for u16 {
     }
 }
 
-/// A reproducible uniform value in [−½, ½) for sample `i` (SplitMix64), so dithered output is
-/// the same for any thread count.
+/// A 32-bit integer hash (Wellons' "lowbias32": two multiply–xorshift rounds, full avalanche),
+/// chosen because it vectorises with 32-bit lane multiplies.
+#[inline(always)]
+fn lowbias32(mut x: u32) -> u32 {
+    x ^= x >> 16;
+    x = x.wrapping_mul(0x7feb_352d);
+    x ^= x >> 15;
+    x = x.wrapping_mul(0x846c_a68b);
+    x ^ (x >> 16)
+}
+
+/// The dither's key for samples whose index has high word `hi` (0 for images under 2³⁰ pixels).
+#[inline(always)]
+fn dither_key(seed: u64, hi: u32) -> u32 {
+    lowbias32((seed as u32) ^ lowbias32(((seed >> 32) as u32) ^ hi.wrapping_mul(0x9e37_79b9)))
+}
+
+/// A reproducible uniform value in [−½, ½) for sample `i` (pixel × 4 + channel), so dithered
+/// output is the same for any thread count and for the scalar and vector paths.
 #[inline]
 fn dither(i: u64, seed: u64) -> f32 {
-    let mut z = i.wrapping_add(seed).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^= z >> 31;
-    (z >> 40) as f32 * (1.0 / (1u64 << 24) as f32) - 0.5
+    let h = lowbias32((i as u32) ^ dither_key(seed, (i >> 32) as u32));
+    (h >> 8) as f32 * (1.0 / (1u32 << 24) as f32) - 0.5
+}
+
+/// AVX2 kernels for RGB (3-channel) blocks of the integer path: the decode-table gather and
+/// the quantisation with the clip count and the dither. They compute exactly what the scalar
+/// loops in `int_run` do (the same float operations), eight values at a time.
+#[cfg(target_arch = "x86_64")]
+mod int_avx2 {
+    use super::{dither, dither_key, IntSample};
+    use std::arch::x86_64::*;
+
+    /// `lin[j] = table[codes[j]]` for every value.
+    #[target_feature(enable = "avx2,fma")]
+    pub unsafe fn decode<T: IntSample>(codes: &[T], table: &[f32], lin: &mut [f32]) {
+        let n = codes.len().min(lin.len());
+        let mut j = 0;
+        while j + 8 <= n {
+            // SAFETY: T is u8 or u16 (the sealed IntSample), j + 8 ≤ n; every code ≤ MAX indexes the
+            // table of MAX + 1 entries.
+            let idx = if T::MAX == 65535 {
+                _mm256_cvtepu16_epi32(_mm_loadu_si128(codes.as_ptr().add(j) as *const __m128i))
+            } else {
+                _mm256_cvtepu8_epi32(_mm_loadl_epi64(codes.as_ptr().add(j) as *const __m128i))
+            };
+            _mm256_storeu_ps(lin.as_mut_ptr().add(j), _mm256_i32gather_ps::<4>(table.as_ptr(), idx));
+            j += 8;
+        }
+        for k in j..n {
+            lin[k] = table[codes[k].to_u32() as usize];
+        }
+    }
+
+    /// Sample-index offsets (pixel × 4 + channel) of 24 interleaved RGB values, as three
+    /// vectors of eight.
+    const OFFSETS: [[i32; 8]; 3] = {
+        let mut o = [[0i32; 8]; 3];
+        let mut j = 0;
+        while j < 24 {
+            o[j / 8][j % 8] = ((j / 3) * 4 + j % 3) as i32;
+            j += 1;
+        }
+        o
+    };
+
+    /// Quantises encoded RGB values `enc` (3 per pixel) into `dst`: clamp(v·max + noise, 0, max)
+    /// + ½, truncated (NaN → 0), noise the dither of sample (`first` + p) × 4 + k when `seed` is
+    /// given.
+    ///
+    /// Returns how many pixels had a value outside [0, 1] or NaN.
+    #[target_feature(enable = "avx2,fma")]
+    pub unsafe fn quantise<T: IntSample>(enc: &[f32], dst: &mut [T], first: u64, seed: Option<u64>) -> usize {
+        let n = enc.len().min(dst.len());
+        let max = T::MAX as f32;
+        let (vmax, zero, one, half) =
+            (_mm256_set1_ps(max), _mm256_setzero_ps(), _mm256_set1_ps(1.0), _mm256_set1_ps(0.5));
+        let scale = _mm256_set1_ps(1.0 / (1u32 << 24) as f32);
+        let mut clipped = 0usize;
+        let mut j = 0;
+        let mut codes = [0i32; 24];
+        while j + 24 <= n {
+            let px = first + (j / 3) as u64;
+            let base = px * 4;
+            // The vector dither needs one high word across the 24 samples (all but a block
+            // straddling sample 2³²); otherwise fall back to the scalar loop below.
+            let key = match seed {
+                Some(s) if (base >> 32) == ((base + 31) >> 32) => Some(dither_key(s, (base >> 32) as u32)),
+                Some(_) => break,
+                None => None,
+            };
+            let mut mask = 0u32;
+            for v in 0..3 {
+                let x = _mm256_loadu_ps(enc.as_ptr().add(j + 8 * v));
+                // Outside [0, 1] or NaN: not (0 ≤ x ≤ 1), with ordered compares false on NaN.
+                let inside = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(x, zero), _mm256_cmp_ps::<_CMP_LE_OQ>(x, one));
+                mask |= ((!_mm256_movemask_ps(inside)) as u32 & 0xff) << (8 * v);
+                let mut y = _mm256_mul_ps(x, vmax);
+                if let Some(key) = key {
+                    let off = _mm256_loadu_si256(OFFSETS[v].as_ptr() as *const __m256i);
+                    let i = _mm256_add_epi32(_mm256_set1_epi32(base as u32 as i32), off);
+                    let mut h = _mm256_xor_si256(i, _mm256_set1_epi32(key as i32));
+                    h = _mm256_xor_si256(h, _mm256_srli_epi32::<16>(h));
+                    h = _mm256_mullo_epi32(h, _mm256_set1_epi32(0x7feb_352d_u32 as i32));
+                    h = _mm256_xor_si256(h, _mm256_srli_epi32::<15>(h));
+                    h = _mm256_mullo_epi32(h, _mm256_set1_epi32(0x846c_a68b_u32 as i32));
+                    h = _mm256_xor_si256(h, _mm256_srli_epi32::<16>(h));
+                    let u = _mm256_cvtepi32_ps(_mm256_srli_epi32::<8>(h));
+                    y = _mm256_add_ps(y, _mm256_sub_ps(_mm256_mul_ps(u, scale), half));
+                }
+                // max(y, 0) gives 0 for NaN (the second operand), as the scalar clamp + cast.
+                let y = _mm256_add_ps(_mm256_min_ps(_mm256_max_ps(y, zero), vmax), half);
+                _mm256_storeu_si256(codes.as_mut_ptr().add(8 * v) as *mut __m256i, _mm256_cvttps_epi32(y));
+            }
+            // A pixel is clipped if any of its three bits is set.
+            let any = (mask | (mask >> 1) | (mask >> 2)) & 0o11111111;
+            clipped += any.count_ones() as usize;
+            for (d, &c) in dst[j..j + 24].iter_mut().zip(&codes) {
+                *d = T::from_u32(c as u32);
+            }
+            j += 24;
+        }
+        // The tail (and a block straddling sample 2³²), value by value.
+        let inside = |v: f32| (0.0..=1.0).contains(&v);
+        let mut p = j;
+        while p + 3 <= n {
+            let px = first + (p / 3) as u64;
+            if !(inside(enc[p]) && inside(enc[p + 1]) && inside(enc[p + 2])) {
+                clipped += 1;
+            }
+            for k in 0..3 {
+                let noise = seed.map_or(0.0, |s| dither(px * 4 + k as u64, s));
+                dst[p + k] = T::from_u32(((enc[p + k] * max + noise).clamp(0.0, max) + 0.5) as u32);
+            }
+            p += 3;
+        }
+        clipped
+    }
 }
 
 impl Pipeline {
@@ -554,6 +683,10 @@ impl Pipeline {
         // for 16-bit codes, is 256 KiB and does not stay in the L1 cache.
         let linear = self.decode == Transfer::Linear;
         let inv = 1.0 / max;
+        #[cfg(target_arch = "x86_64")]
+        let simd = std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
+        #[cfg(not(target_arch = "x86_64"))]
+        let simd = false;
         let mut clipped = 0;
         let (mut lin, mut enc) = ([0.0f32; 3 * BLOCK], [0.0f32; 3 * BLOCK]);
         for (block, (sb, db)) in s.chunks(channels * BLOCK).zip(d.chunks_mut(channels * BLOCK)).enumerate() {
@@ -568,6 +701,12 @@ impl Pipeline {
                     for (l, &c) in lin.iter_mut().zip(sb) {
                         *l = c.to_u32() as f32 * inv;
                     }
+                } else if channels == 3 && simd {
+                    // SAFETY: the CPU has AVX2 and FMA (checked once below).
+                    #[cfg(target_arch = "x86_64")]
+                    unsafe {
+                        int_avx2::decode(sb, decode, lin)
+                    };
                 } else {
                     for (q, a) in lin.chunks_exact_mut(3).zip(sb.chunks_exact(channels)) {
                         for k in 0..3 {
@@ -577,6 +716,14 @@ impl Pipeline {
                     }
                 }
                 self.linear_block(lin, enc);
+            }
+            if channels == 3 && simd {
+                // SAFETY: as above.
+                #[cfg(target_arch = "x86_64")]
+                {
+                    clipped += unsafe { int_avx2::quantise(enc, db, (offset + block * BLOCK) as u64, dither_seed) };
+                }
+                continue;
             }
             let inside = |v: &f32| (0.0..=1.0).contains(v);
             clipped += enc.chunks_exact(3).filter(|o| !o.iter().all(inside)).count();
@@ -651,6 +798,52 @@ mod tests {
             let a3: Vec<u16> = a.chunks_exact(4).flat_map(|q| [q[0], q[1], q[2]]).collect();
             assert_eq!(a3, b);
         }
+    }
+
+    #[test]
+    fn vector_rgb_kernel_matches_the_scalar_path() {
+        // RGB runs the AVX2 decode/quantise (where the CPU has it), RGBA the scalar loops: the
+        // same codes, clip counts and dither, for 8- and 16-bit codes, with values pushed out of
+        // range by the gains (clipped) and an image length that is not a multiple of the vector.
+        fn check<T: IntSample + PartialEq + std::fmt::Debug + Default>(codes: impl Fn(usize) -> T) {
+            let p = Pipeline::new(
+                Transfer::Srgb,
+                Mat3([[1.6, -0.1, 0.0], [0.0, 0.9, 0.1], [-0.2, 0.0, 1.3]]),
+                Gamut::Keep,
+                Transfer::Bt2020,
+            );
+            let n = PIXELS_PER_TASK + 1021;
+            let rgba: Vec<T> = (0..4 * n).map(&codes).collect();
+            let rgb: Vec<T> = rgba.chunks_exact(4).flat_map(|q| [q[0], q[1], q[2]]).collect();
+            for seed in [None, Some(0x5EED), Some(u64::MAX)] {
+                let (mut a, mut b) = (vec![T::default(); rgba.len()], vec![T::default(); rgb.len()]);
+                let ca = p.apply_int(&rgba, &mut a, 4, seed);
+                let cb = p.apply_int(&rgb, &mut b, 3, seed);
+                assert!(ca > 0, "some pixels are clipped");
+                assert_eq!(ca, cb);
+                let a3: Vec<T> = a.chunks_exact(4).flat_map(|q| [q[0], q[1], q[2]]).collect();
+                assert_eq!(a3, b, "seed {seed:?}");
+            }
+        }
+        check(|i| ((i * 7919 + 13) % 65536) as u16);
+        check(|i| ((i * 31 + 7) % 256) as u8);
+    }
+
+    #[test]
+    fn dither_is_uniform_in_half_an_lsb() {
+        let n = 1 << 20;
+        let (mut sum, mut lo, mut hi) = (0.0f64, f32::MAX, f32::MIN);
+        let mut buckets = [0usize; 16];
+        for i in 0..n {
+            let d = dither(i, 0x5EED);
+            sum += d as f64;
+            lo = lo.min(d);
+            hi = hi.max(d);
+            buckets[((d + 0.5) * 16.0) as usize] += 1;
+        }
+        assert!(lo >= -0.5 && hi < 0.5 && (sum / n as f64).abs() < 1e-3);
+        // Each sixteenth holds 1/16 of the samples to within 1 %.
+        assert!(buckets.iter().all(|&b| (b as f64 / (n as f64 / 16.0) - 1.0).abs() < 0.01), "{buckets:?}");
     }
 
     #[test]
