@@ -37,7 +37,11 @@ def _public(module):
 
 
 def test_every_public_function_and_class_has_an_example():
-    missing = [name for module in MODULES for name, obj in _public(module) if ">>>" not in (inspect.getdoc(obj) or "")]
+    def has_examples(obj):
+        doc = inspect.getdoc(obj) or ""
+        return "\nExamples\n--------\n" in doc and ">>>" in doc.split("\nExamples\n--------\n", 1)[1]
+
+    missing = [name for module in MODULES for name, obj in _public(module) if not has_examples(obj)]
     assert missing == []
 
 

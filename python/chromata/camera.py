@@ -93,6 +93,8 @@ class CameraProfile:
     identity, a missing analog balance (1, 1, 1). Checked on construction: finite, invertible
     matrices, forward matrices that can be normalised to D50, a positive analog balance.
 
+    Examples
+    --------
     >>> import chromata
     >>> cm1 = [[0.5309, -0.0229, -0.0336], [-0.6241, 1.3265, 0.3337], [-0.0817, 0.1215, 0.6664]]
     >>> cm2 = [[0.4716, 0.0603, -0.0830], [-0.7798, 1.5474, 0.2480], [-0.1496, 0.1937, 0.6651]]

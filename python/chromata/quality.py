@@ -153,6 +153,8 @@ def colour_rendering_index(
     CCT from a chromaticity. A `ChromataWarning` says when a light is further from its reference
     than CIE 13.3's DC < 5.4e-3, where the standard calls the index not meaningful.
 
+    Examples
+    --------
     >>> import chromata
     >>> round(float(chromata.colour_rendering_index(chromata.illuminant("FL2"))), 2)
     64.15
@@ -209,6 +211,8 @@ def colour_fidelity_index(
     as zero (a `ChromataWarning` says so), and data coarser than 5 nm, which CIE 224 does not
     allow, is warned about too.
 
+    Examples
+    --------
     >>> import chromata
     >>> round(float(chromata.colour_fidelity_index(chromata.illuminant("FL2"))), 1)
     70.1
