@@ -308,3 +308,29 @@ def test_unknown_icc_profile_warns_not_guesses(tmp_path):
     assert info["color_space"] is None
     with pytest.warns(c.ChromataWarning, match="no standard ICC profile"):
         c.write_image(tmp_path / "v.png", img, color_space="V-Gamut")
+
+
+@pytest.mark.parametrize("dtype", [np.uint8, np.uint16])
+@pytest.mark.parametrize("encoded", [True, False])
+def test_estimate_illuminant_of_codes_equals_the_definitions(dtype, encoded):
+    """Issue 16: 8/16-bit images are estimated from their codes in the core (histograms) — the
+    same as the definitions on the decoded float64 image (numpy here), to 1e-12."""
+    top = np.iinfo(dtype).max
+    rng = np.random.default_rng(7)
+    img = rng.integers(0, top + 1, (123, 77, 4), dtype=dtype)
+    img[::9, ::5, :3] = top  # clipped pixels, which white patch ignores
+    cs = c.color_space("Display P3")
+    lin = img[..., :3].astype(np.float64) / top
+    lin = (cs.decode(lin) if encoded else lin).reshape(-1, 3)
+    unclipped = lin[(lin < 0.999).all(-1)]
+    expected = {
+        "gray-world": lin.mean(0),
+        "white-patch": unclipped.max(0),
+        "shades-of-gray": np.mean(np.abs(lin) ** 3.5, axis=0) ** (1 / 3.5),
+    }
+    for method, rgb in expected.items():
+        got = c.estimate_illuminant(img, method, "Display P3", encoded, p=3.5)
+        np.testing.assert_allclose(got["RGB"], rgb, rtol=1e-12, atol=1e-15, err_msg=method)
+        # The float path (the image as float64 values) gives the same light.
+        floats = c.estimate_illuminant(img.astype(np.float64) / top, method, "Display P3", encoded, p=3.5)
+        np.testing.assert_allclose(got["xy"], floats["xy"], atol=1e-12, err_msg=method)

@@ -12,6 +12,7 @@ is the input plus the output). `estimate_illuminant` guesses the light from the 
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 import warnings
@@ -444,8 +445,14 @@ def estimate_illuminant(
     a = image_array(image)
     if a.ndim < 2 or a.shape[-1] < 3:
         raise ValueError(f"an image must have shape (..., C) with C ≥ 3, got {a.shape}")
+    name = _estimation_method(method)
+    key = "".join(ch for ch in name if ch.isalnum())
+    if a.dtype in (np.uint8, np.uint16) and key != "grayedge":
+        # 8/16-bit codes: statistics of the codes in the core (histograms, one pass), only
+        # the 256 or 65,536 code values decoded; no float copy of the image.
+        rgb = np.array(_core.estimate_light_rgb(np.ascontiguousarray(a), _code_values(a.dtype, cs, encoded), name, float(p)))
+        return _estimate_result(rgb, cs)
     lin = _linear(a, cs, encoded).reshape(a.shape[:-1] + (3,))
-    key = "".join(ch for ch in _estimation_method(method) if ch.isalnum())
     flat = lin.reshape(-1, 3)
     if key == "grayworld":
         rgb = flat.mean(0)
@@ -462,6 +469,20 @@ def estimate_illuminant(
         rgb = np.mean(mag**p, axis=0) ** (1 / p)
     else:
         raise ValueError(f"unknown estimation method {method!r}; known: {', '.join(ESTIMATION_METHODS)}")
+    return _estimate_result(rgb, cs)
+
+
+@functools.lru_cache(maxsize=32)
+def _code_values(dtype: Any, cs: ColorSpace, encoded: bool) -> NDArray[np.float64]:
+    """The linear value of every 8- or 16-bit code (float64, exactly as `_linear` decodes)."""
+    top = 255.0 if dtype == np.uint8 else 65535.0
+    v = np.arange(int(top) + 1, dtype=np.float64) / top
+    out: NDArray[np.float64] = np.ascontiguousarray(cs.decode(v) if encoded else v)
+    out.flags.writeable = False
+    return out
+
+
+def _estimate_result(rgb: NDArray[np.float64], cs: ColorSpace) -> dict[str, Any]:
     xy = _neutral_xy(rgb, cs)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ChromataWarning)

@@ -71,6 +71,55 @@ fn degree_of_adaptation<'py>(
     output(py, out, f.shape(), None)
 }
 
+crate::arrays::dtype_enum! {
+    /// An 8- or 16-bit image.
+    enum IntCodes<'py> as PyReadonlyArrayDyn { U8(u8), U16(u16) } else "uint8 or uint16"
+}
+
+/// The light's linear RGB from an 8/16-bit image `(..., C)`, C ≥ 3, and the linear value of
+/// every code (`decode`): "gray-world", "white-patch" or "shades-of-gray" (power `p`).
+#[pyfunction]
+#[pyo3(signature = (image, decode, method, p=6.0))]
+fn estimate_light_rgb(
+    py: Python<'_>,
+    image: IntCodes<'_>,
+    decode: PyReadonlyArrayDyn<'_, f64>,
+    method: &str,
+    p: f64,
+) -> PyResult<[f64; 3]> {
+    use adaptation::estimate::{estimate_rgb, Estimator};
+    let estimator = match method {
+        "gray-world" => Estimator::GrayWorld,
+        "white-patch" => Estimator::WhitePatch,
+        "shades-of-gray" if p > 0.0 && p.is_finite() => Estimator::ShadesOfGray(p),
+        _ => {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "estimate_light_rgb: no method {method:?} with p = {p}"
+            )))
+        }
+    };
+    let table = input(&decode, None, "decode")?;
+    macro_rules! run {
+        ($a:expr, $t:ty) => {{
+            let a = input(&$a, None, "image")?;
+            let channels = *a.shape().last().unwrap_or(&0);
+            if a.shape().len() < 2 || channels < 3 || table.data().len() != <$t>::MAX as usize + 1 {
+                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "estimate_light_rgb: an image (..., C ≥ 3) and a decode table of {} values, got shape {:?} and {}",
+                    <$t>::MAX as usize + 1,
+                    a.shape(),
+                    table.data().len()
+                )));
+            }
+            Ok(detach(py, || estimate_rgb::<$t>(a.data(), channels, table.data(), estimator)))
+        }};
+    }
+    match image {
+        IntCodes::U8(a) => run!(a, u8),
+        IntCodes::U16(a) => run!(a, u16),
+    }
+}
+
 /// Adds this domain's functions and classes to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cat_names, m)?)?;
@@ -78,5 +127,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cat_is_linear, m)?)?;
     m.add_function(wrap_pyfunction!(bradford_non_linear, m)?)?;
     m.add_function(wrap_pyfunction!(degree_of_adaptation, m)?)?;
+    m.add_function(wrap_pyfunction!(estimate_light_rgb, m)?)?;
     Ok(())
 }

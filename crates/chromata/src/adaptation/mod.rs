@@ -17,6 +17,9 @@
 //!   Brill & Süsstrunk (2008), the CAT02 matrix with its third row replaced by (0, 0, 1).
 //! - CAT16: Li et al. (2017), CAM16. Bianco 2010 and Bianco PC 2010: Bianco & Schettini (2010).
 //!
+//! `estimate`: the scene light of an 8/16-bit image from its statistics (grey world, white
+//! patch, shades of grey), by histograms of its codes.
+//!
 //! ```
 //! use chromata::adaptation::{matrix_chromatic_adaptation, Cat};
 //! use chromata::colorimetry::chromaticity::xy_to_xyz;
@@ -28,6 +31,8 @@
 //! ```
 
 use crate::error::Result;
+
+pub mod estimate;
 use crate::invalid;
 use crate::math::Mat3;
 
