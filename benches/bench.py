@@ -479,8 +479,7 @@ def bench_kernels(width: int = 6000, height: int = 4000) -> None:
         copies[name] = best_of(lambda: img.copy(), repeat=3)
         t_copy_pre = best_of(lambda: np.copyto(work, img), repeat=3)
         t_ours = best_of(lambda: t_srgb.apply(img), repeat=3)
-        if dtype != np.float32:
-            t_inplace = best_of(lambda: t_srgb._pipe.apply_image_in_place(work), repeat=3)
+        t_inplace = best_of(lambda: t_srgb.apply(work, out=work), repeat=3)
         record(f"sRGB decode → matrix → Rec.2020 encode, 24 MP {name}, {threads} threads (fresh output)", "a numpy copy of the image (fresh pages)",
                t_ours, copies[name], f"kernel = {t_ours / copies[name]:.1f}× a fresh copy, {t_ours / t_copy_pre:.1f}× a copy into existing pages")
         if ocio is not None:
@@ -505,15 +504,15 @@ def bench_kernels(width: int = 6000, height: int = 4000) -> None:
             unit = "" if dtype == np.float32 else " codes"
             accuracy = f"max error vs the exact pipeline: chromata {err_ours:.2g}{unit}, OCIO {err_ocio:.2g}{unit}"
             t_ocio = best_of(lambda: halves(ocio_apply(cpu, depth), work), repeat=3)
-            t_mine_inplace = t_inplace if dtype != np.float32 else t_ours
-            record(f"sRGB → Rec.2020, 24 MP {name}, {threads} threads{', in place' if dtype != np.float32 else ''}", f"OpenColorIO {ocio.__version__}, {threads} threads, in place",
-                   t_mine_inplace, t_ocio, accuracy + ("; chromata float32 writes a fresh array" if dtype == np.float32 else ""))
+            record(f"sRGB → Rec.2020, 24 MP {name}, {threads} threads, in place", f"OpenColorIO {ocio.__version__}, {threads} threads, in place",
+                   t_inplace, t_ocio, accuracy)
             if dtype == np.float32:
                 mat_only = ocio.Config.CreateRaw().getProcessor(mat).getOptimizedCPUProcessor(depth, depth, ocio.OPTIMIZATION_DEFAULT)
                 t_ocio_lin = best_of(lambda: halves(ocio_apply(mat_only, depth), work), repeat=3)
-                t_lin_ours = best_of(lambda: t_lin.apply(img), repeat=3)
-                record(f"linear matrix only, 24 MP float32, {threads} threads", f"OpenColorIO {ocio.__version__}, {threads} threads, in place", t_lin_ours, t_ocio_lin,
-                       "chromata writes a fresh array")
+                t_lin_ours = best_of(lambda: t_lin.apply(work, out=work), repeat=3)
+                t_lin_fresh = best_of(lambda: t_lin.apply(img), repeat=3)
+                record(f"linear matrix only, 24 MP float32, {threads} threads, in place", f"OpenColorIO {ocio.__version__}, {threads} threads, in place", t_lin_ours, t_ocio_lin,
+                       f"chromata into a fresh array: {duration(t_lin_fresh)}")
     try:
         from PIL import Image, ImageCms
         import io

@@ -288,3 +288,44 @@ def test_integer_arrays_are_codes_within_one_code_of_the_exact_pipeline(space, d
     exact = np.clip(c.RGB_to_RGB(codes.astype(np.float64) / top, space, "ACEScg") * top, 0, top)
     assert np.abs(got - exact).max() <= 1.0
     assert c.RGB_to_RGB(np.array([top, top, top], dtype), space, space, decode=True, encode=True).tolist() == [top, top, top]
+
+
+@pytest.mark.parametrize("dtype", [np.float32, np.float64, np.uint8, np.uint16])
+def test_out_receives_the_result_and_out_equal_to_the_input_converts_in_place(dtype):
+    """Issue 16: `out=` as in numpy on Transform.apply / RGB_to_RGB / white_balance — the same
+    values as a fresh result, in a given array or in place; wrong arrays refused."""
+    top = {np.uint8: 255, np.uint16: 65535}.get(dtype, 1)
+    x = (np.random.default_rng(3).uniform(-0.05 if top == 1 else 0, 1, (37, 41, 3)) * top).astype(dtype)
+    t = c.Transform("sRGB", "Rec.2020", decode=True, encode=True)
+    fresh = t.apply(x)
+    given = np.empty_like(x)
+    assert t.apply(x, out=given) is given
+    np.testing.assert_array_equal(given, fresh)
+    inplace = x.copy()
+    assert c.RGB_to_RGB(inplace, "sRGB", "Rec.2020", decode=True, encode=True, out=inplace) is inplace
+    np.testing.assert_array_equal(inplace, fresh)
+    # A partly overlapping out gets the result as if the input was read first.
+    flat = x.reshape(-1, 3).copy()
+    t.apply(flat[1:], out=flat[:-1])
+    np.testing.assert_array_equal(flat[:-1], fresh.reshape(-1, 3)[1:])
+    # The non-linear transform (colour by colour) honours out too.
+    nl = c.Transform("sRGB", "Rec.2020", cat="Bradford non-linear", decode=True, encode=True)
+    o = np.empty_like(x)
+    np.testing.assert_array_equal(nl.apply(x, out=o), nl.apply(x))
+    with pytest.raises(TypeError, match="out must be"):
+        t.apply(x, out=np.empty(x.shape, np.float16))
+    with pytest.raises(ValueError, match="shape"):
+        t.apply(x, out=np.empty((2, 3), dtype))
+    with pytest.raises(ValueError, match="C-contiguous"):
+        t.apply(x, out=np.empty((41, 37, 3), dtype).transpose(1, 0, 2))
+    # white_balance, with and without alpha.
+    for channels in (3, 4):
+        img = (np.random.default_rng(channels).uniform(0, 1, (23, 19, channels)) * top).astype(dtype)
+        ref = c.white_balance(img, "A")
+        inplace = img.copy()
+        assert c.white_balance(inplace, "A", out=inplace) is inplace
+        np.testing.assert_array_equal(inplace, ref)
+        given = np.empty_like(img)
+        np.testing.assert_array_equal(c.white_balance(img, "A", out=given), ref)
+    with pytest.raises(ValueError, match="out must be"):
+        c.white_balance(img, "A", out=np.empty((2, 2, 3), dtype))

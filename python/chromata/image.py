@@ -304,6 +304,7 @@ def white_balance(
     dither: bool = True,
     highlights: str | None = None,
     to_space: str | ColorSpace | None = None,
+    out: NDArray[Any] | None = None,
 ) -> NDArray[Any]:
     """Adapts an image shot under `source` to `target` light.
 
@@ -318,7 +319,8 @@ def white_balance(
     `to_space`, default `space`) → encode. `highlights`: see `HIGHLIGHT_MODES` (default "preserve"
     for encoded 8/16-bit images, "clip" otherwise). Integer images are processed in float32 and
     quantised back with ±½ LSB dither (error ≤ 1 LSB) unless `dither=False`. Returns an array of
-    the input's dtype and shape.
+    the input's dtype and shape: a new one, or `out` (an array of the image's shape and dtype,
+    C-contiguous and writable, as in numpy; `out=image` converts in place).
 
     Examples
     --------
@@ -330,7 +332,7 @@ def white_balance(
     >>> chromata.white_balance(card, 'A', dither=False).astype(float).round(3).tolist()  # neutral again
     [[[0.485, 0.485, 0.485]]]
     """
-    return _white_balance(image, source, target, cat, space, degree, patch, neutral, encoded, dither, highlights, to_space)[0]
+    return _white_balance(image, source, target, cat, space, degree, patch, neutral, encoded, dither, highlights, to_space, out)[0]
 
 
 def _white_balance(
@@ -346,6 +348,7 @@ def _white_balance(
     dither: bool,
     highlights: str | None,
     to_space: str | ColorSpace | None,
+    into: NDArray[Any] | None = None,
 ) -> tuple[NDArray[Any], dict[str, Any]]:
     """`white_balance` and what decided its result (the CLI's report)."""
     a = image_array(image)
@@ -379,8 +382,26 @@ def _white_balance(
     blend = "preserve" if mode == "preserve" else "clip"
     pipe = _pipeline(dec, tuple(map(tuple, m.tolist())), enc, gamut, tuple(out_cs.matrix_RGB_to_XYZ[1]), blend)
     clipped: int | None = None
-    if integer:
-        out, clipped = pipe.apply_image(a, 0x5EED if dither else None, count=True)
+    seed = 0x5EED if dither else None
+    if into is not None:
+        # Into the caller's array: the image copied there first unless it is the image
+        # itself, then converted in place (the same results as a fresh output).
+        if not isinstance(into, np.ndarray) or into.dtype != a.dtype or into.shape != a.shape:
+            raise ValueError(f"out must be a {a.dtype.name} array of shape {a.shape} (the image's)")
+        if not (into.flags.c_contiguous and into.flags.writeable):
+            raise ValueError("out must be a writable C-contiguous array")
+        same = np.shares_memory(into, a) and into.__array_interface__["data"][0] == a.__array_interface__["data"][0] and into.strides == a.strides
+        if not same:
+            np.copyto(into, a.copy() if np.shares_memory(into, a) else a)
+        if integer:
+            clipped = pipe.apply_image_in_place(into, seed)
+        elif a.dtype == np.float32 and a.shape[-1] == 3:
+            pipe.apply_in_place(into)
+        else:
+            into[...] = _white_balance(a.copy(), source, target, cat, space, degree, patch, neutral, encoded, dither, highlights, to_space)[0]
+        out = into
+    elif integer:
+        out, clipped = pipe.apply_image(a, seed, count=True)
         out = np.asarray(out)
     elif a.dtype == np.float32:
         out = np.asarray(pipe.apply_image(a))

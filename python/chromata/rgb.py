@@ -301,15 +301,33 @@ class Transform:
             luminance,
         )
 
-    def __call__(self, RGB: ArrayLike) -> NDArray[Any]:
-        return self.apply(RGB)
+    def __call__(self, RGB: ArrayLike, out: NDArray[Any] | None = None) -> NDArray[Any]:
+        return self.apply(RGB, out=out)
 
-    def apply(self, RGB: ArrayLike) -> NDArray[Any]:
+    def apply(self, RGB: ArrayLike, out: NDArray[Any] | None = None) -> NDArray[Any]:
         """Converts `(..., 3)` values; float32 in → float32 out, float64 in → float64 out.
         uint8 / uint16 arrays are image codes (value = code / 255 or / 65535): they go through
         the integer kernel and come back as codes of the same type, rounded to nearest
         (clipped to the code range, not dithered; `white_balance` and the image functions
-        dither). Other integer arrays, and lists, are plain numbers."""
+        dither). Other integer arrays, and lists, are plain numbers.
+
+        `out`, as in numpy: an array of the result's shape and dtype, C-contiguous and
+        writable, that receives the result (and is returned); `out=RGB` converts in place
+        (no second image in memory, none of a fresh array's page faults). An `out` that
+        partly overlaps the input gets the result as if the input had been read first.
+
+        Examples
+        --------
+        >>> import numpy as np, chromata
+        >>> t = chromata.Transform('sRGB', 'Display P3', decode=True, encode=True)
+        >>> image = np.array([[[1.0, 0.0, 0.0]]], np.float32)
+        >>> t.apply(image, out=image) is image  # in place
+        True
+        >>> image.round(4).tolist()
+        [[[0.9175, 0.2003, 0.1386]]]
+        """
+        if out is not None:
+            return self._apply_out(RGB, out)
         codes = np.asarray(RGB)
         if codes.dtype == np.uint8 or codes.dtype == np.uint16:
             return self._apply_codes(codes)
@@ -325,6 +343,32 @@ class Transform:
         if self.encode:
             out = self.target.encode(out)
         return out.astype(a.dtype, copy=False)
+
+    def _apply_out(self, RGB: ArrayLike, out: NDArray[Any]) -> NDArray[Any]:
+        if not isinstance(out, np.ndarray):
+            raise TypeError(f"out must be a numpy array, got {type(out).__name__}")
+        src = np.asarray(RGB)
+        if src.dtype in (np.uint8, np.uint16, np.float32, np.float64):
+            dtype = src.dtype
+        else:
+            dtype = np.dtype(np.float32) if src.dtype == np.float16 else np.dtype(np.float64)
+        if out.dtype != dtype:
+            raise TypeError(f"out must be {dtype.name} for {src.dtype.name} input, got {out.dtype.name}")
+        if out.shape != src.shape:
+            raise ValueError(f"out has shape {out.shape}, the input {src.shape}")
+        if not (out.flags.c_contiguous and out.flags.writeable):
+            raise ValueError("out must be a writable C-contiguous array")
+        if self._nonlinear:
+            out[...] = self.apply(src)
+            return out
+        if np.shares_memory(out, src):
+            same = src.dtype == out.dtype and src.__array_interface__["data"][0] == out.__array_interface__["data"][0] and src.strides == out.strides
+            if same:
+                self._pipe.apply_in_place(out)
+                return out
+            src = src.copy()  # a partial overlap: read the input first, as numpy does
+        self._pipe.apply_into(np.asarray(src, dtype=dtype), out)
+        return out
 
     def _apply_codes(self, codes: NDArray[Any]) -> NDArray[Any]:
         if codes.shape[-1:] != (3,):
@@ -360,9 +404,11 @@ def RGB_to_RGB(
     gamut: str | None = None,
     *,
     degree: float = 1.0,
+    out: NDArray[Any] | None = None,
 ) -> NDArray[Any]:
     """Converts RGB `(..., 3)` from `source` to `target` through one compiled, cached
-    `Transform` (see there). float32 in → float32 out.
+    `Transform` (see there). float32 in → float32 out; `out=` as in `Transform.apply`
+    (`out=RGB` for in place).
 
     Examples
     --------
@@ -373,7 +419,7 @@ def RGB_to_RGB(
     dtype('float32')
     """
     t = _cached_transform(color_space(source), color_space(target), _cat_key(cat), decode, encode, gamut, degree)
-    return t.apply(RGB)
+    return t.apply(RGB, out=out)
 
 
 def RGB_to_XYZ(RGB: ArrayLike, space: str | ColorSpace, decode: bool = False) -> NDArray[Any]:

@@ -218,6 +218,85 @@ impl PyPipeline {
             IntImageMut::U16(a) => run!(a),
         }
     }
+
+    /// `(..., 3)` data converted where it is (a C-contiguous, writable float32, float64, uint8
+    /// or uint16 array; integer codes rounded, not dithered).
+    fn apply_in_place(&self, py: Python<'_>, data: AnyMut<'_>) -> PyResult<()> {
+        macro_rules! slice {
+            ($a:expr) => {{
+                if $a.as_array().shape().last() != Some(&3) {
+                    return Err(pyo3::exceptions::PyValueError::new_err("RGB must have shape (..., 3)"));
+                }
+                $a.as_slice_mut().map_err(|_| {
+                    pyo3::exceptions::PyValueError::new_err("converting in place needs a C-contiguous array")
+                })?
+            }};
+        }
+        match data {
+            AnyMut::F32(mut a) => {
+                let d = slice!(a);
+                detach(py, || self.inner.apply_f32_in_place(d));
+            }
+            AnyMut::F64(mut a) => {
+                let d = slice!(a);
+                detach(py, || self.inner.apply_f64_in_place(d));
+            }
+            AnyMut::U8(mut a) => {
+                let d = slice!(a);
+                detach(py, || self.inner.apply_int_in_place(d, 3, None));
+            }
+            AnyMut::U16(mut a) => {
+                let d = slice!(a);
+                detach(py, || self.inner.apply_int_in_place(d, 3, None));
+            }
+        }
+        Ok(())
+    }
+
+    /// `(..., 3)` data converted into `out` (the same shape and type, C-contiguous, writable,
+    /// not overlapping the input).
+    fn apply_into(&self, py: Python<'_>, rgb: AnyIn<'_>, out: AnyMut<'_>) -> PyResult<()> {
+        macro_rules! run {
+            ($a:expr, $b:expr, $f:expr) => {{
+                let a = input(&$a, Some(3), "RGB")?;
+                let mut b = $b;
+                if b.as_array().shape() != a.shape() {
+                    return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                        "out has shape {:?}, the input {:?}",
+                        b.as_array().shape(),
+                        a.shape()
+                    )));
+                }
+                let d = b
+                    .as_slice_mut()
+                    .map_err(|_| pyo3::exceptions::PyValueError::new_err("out must be a C-contiguous array"))?;
+                let f = $f;
+                detach(py, || f(a.data(), d));
+            }};
+        }
+        match (rgb, out) {
+            (AnyIn::F32(a), AnyMut::F32(b)) => run!(a, b, |s: &[f32], d: &mut [f32]| self.inner.apply_f32(s, d)),
+            (AnyIn::F64(a), AnyMut::F64(b)) => run!(a, b, |s: &[f64], d: &mut [f64]| self.inner.apply_f64(s, d)),
+            (AnyIn::U8(a), AnyMut::U8(b)) => run!(a, b, |s: &[u8], d: &mut [u8]| {
+                self.inner.apply_int(s, d, 3, None);
+            }),
+            (AnyIn::U16(a), AnyMut::U16(b)) => run!(a, b, |s: &[u16], d: &mut [u16]| {
+                self.inner.apply_int(s, d, 3, None);
+            }),
+            _ => return Err(pyo3::exceptions::PyTypeError::new_err("out must have the input's dtype")),
+        }
+        Ok(())
+    }
+}
+
+crate::arrays::dtype_enum! {
+    /// A writable float32, float64, uint8 or uint16 array.
+    pub(crate) enum AnyMut<'py> as PyReadwriteArrayDyn { F32(f32), F64(f64), U8(u8), U16(u16) } else "float32, float64, uint8 or uint16"
+}
+
+crate::arrays::dtype_enum! {
+    /// A float32, float64, uint8 or uint16 array.
+    pub(crate) enum AnyIn<'py> as PyReadonlyArrayDyn { F32(f32), F64(f64), U8(u8), U16(u16) } else "float32, float64, uint8 or uint16"
 }
 
 crate::arrays::dtype_enum! {

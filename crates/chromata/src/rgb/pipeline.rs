@@ -327,6 +327,44 @@ impl Pipeline {
         }
     }
 
+    /// `apply_f64` over its own input: each pixel is read before it is written.
+    pub fn apply_f64_in_place(&self, data: &mut [f64]) {
+        let run = |d: &mut [f64]| {
+            for b in d.chunks_exact_mut(3) {
+                let out = self.apply_pixel([b[0], b[1], b[2]]);
+                b.copy_from_slice(&out);
+            }
+        };
+        if data.len() < 3 * PIXELS_PER_TASK {
+            run(data);
+        } else {
+            crate::parallel::map_owned(data.chunks_mut(3 * PIXELS_PER_TASK).collect(), run);
+        }
+    }
+
+    /// `apply_f32` over its own input (no second image and none of its page faults): each
+    /// block is decoded (or copied) into a buffer before the block is overwritten. The same
+    /// results as `apply_f32`.
+    pub fn apply_f32_in_place(&self, data: &mut [f32]) {
+        let (dec, _, _) = self.fast();
+        let run = |d: &mut [f32]| {
+            let mut buf = [0.0f32; 3 * BLOCK];
+            for block in d.chunks_mut(3 * BLOCK) {
+                let lin = &mut buf[..block.len()];
+                match dec {
+                    Some(l) => l.eval_slice(block, lin),
+                    None => lin.copy_from_slice(block),
+                }
+                self.linear_block(lin, block);
+            }
+        };
+        if data.len() < 3 * PIXELS_PER_TASK {
+            run(data);
+        } else {
+            crate::parallel::map_owned(data.chunks_mut(3 * PIXELS_PER_TASK).collect(), run);
+        }
+    }
+
     fn fast(&self) -> &(Option<FloatLut>, [[f32; 3]; 3], Option<FloatLut>) {
         self.fast.get_or_init(|| {
             let lut = |t: Transfer, enc: bool| {
@@ -844,6 +882,29 @@ mod tests {
         assert!(lo >= -0.5 && hi < 0.5 && (sum / n as f64).abs() < 1e-3);
         // Each sixteenth holds 1/16 of the samples to within 1 %.
         assert!(buckets.iter().all(|&b| (b as f64 / (n as f64 / 16.0) - 1.0).abs() < 0.01), "{buckets:?}");
+    }
+
+    #[test]
+    fn float_in_place_gives_the_out_of_place_result() {
+        let p = Pipeline::new(
+            Transfer::Srgb,
+            Mat3([[1.2, -0.1, 0.0], [0.0, 0.9, 0.1], [0.05, 0.0, 1.1]]),
+            Gamut::Keep,
+            Transfer::Bt2020,
+        );
+        let n = 2 * PIXELS_PER_TASK + 517;
+        let src32: Vec<f32> = (0..3 * n).map(|i| ((i * 7919) % 10007) as f32 / 9000.0 - 0.05).collect();
+        let mut out32 = vec![0.0f32; src32.len()];
+        p.apply_f32(&src32, &mut out32);
+        let mut data32 = src32.clone();
+        p.apply_f32_in_place(&mut data32);
+        assert_eq!(data32, out32);
+        let src64: Vec<f64> = src32.iter().map(|&v| v as f64).collect();
+        let mut out64 = vec![0.0f64; src64.len()];
+        p.apply_f64(&src64, &mut out64);
+        let mut data64 = src64.clone();
+        p.apply_f64_in_place(&mut data64);
+        assert_eq!(data64, out64);
     }
 
     #[test]
