@@ -70,10 +70,34 @@ pub fn check_claim(path: &Path, what: &str, decoded: u128, raw: u128, file_len: 
     Ok(())
 }
 
-/// A zeroed buffer of `n` values, or an error (never an abort) when memory runs out.
+/// A zeroed buffer of `n` values, or an error (never an abort) when memory runs out. On Linux a
+/// large buffer is advised to use transparent huge pages before it is first touched, as numpy
+/// does for its arrays: filling it then takes 2 MiB page faults instead of 4 KiB ones (a
+/// 24-megapixel 16-bit image: ~70 faults instead of ~35,000).
 pub fn zeroed<T: Clone + Default>(path: &Path, n: usize) -> Result<Vec<T>> {
     let mut v = Vec::new();
     v.try_reserve_exact(n).map_err(|_| Error::file(path, format!("out of memory for {n} samples")))?;
+    #[cfg(target_os = "linux")]
+    advise_huge_pages(v.as_mut_ptr() as *mut u8, n * std::mem::size_of::<T>());
     v.resize(n, T::default());
     Ok(v)
+}
+
+/// `madvise(MADV_HUGEPAGE)` on the whole pages inside `[ptr, ptr + len)`, for buffers of 4 MiB
+/// or more; only advice, so a failure is ignored.
+#[cfg(target_os = "linux")]
+fn advise_huge_pages(ptr: *mut u8, len: usize) {
+    const PAGE: usize = 4096;
+    if len < 4 << 20 {
+        return;
+    }
+    let start = (ptr as usize).div_ceil(PAGE) * PAGE;
+    let end = (ptr as usize + len) / PAGE * PAGE;
+    if end > start {
+        // SAFETY: the range lies inside an allocation this process owns; madvise only changes
+        // how the kernel backs it, not its contents or validity.
+        unsafe {
+            libc::madvise(start as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE);
+        }
+    }
 }

@@ -79,31 +79,62 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
     let dpi = resolution(&mut d);
     let has_exif = d.find_tag(Tag::ExifDirectory).ok().flatten().is_some();
     let ifd0 = d.ifd_pointer();
-    let mut result = DecodingResult::U8(Vec::new());
-    let layout = d.read_image_to_buffer(&mut result).map_err(err)?;
     let n = w as usize * h as usize * channels;
-    let got = match &result {
-        DecodingResult::U8(v) => v.len(),
-        DecodingResult::U16(v) => v.len(),
-        DecodingResult::F16(v) => v.len(),
-        DecodingResult::F32(v) => v.len(),
-        DecodingResult::F64(v) => v.len(),
-        _ => 0,
-    };
-    if got < n || layout.planes != if planar { channels } else { 1 } {
-        return Err(Error::file(path, "the decoder returned fewer samples than the image has; the file is corrupt"));
-    }
-    let pixels = match result {
-        DecodingResult::U8(v) => Pixels::U8(interleave(v, n, channels, planar)),
-        DecodingResult::U16(v) => Pixels::U16(interleave(v, n, channels, planar)),
-        DecodingResult::F16(v) => {
-            Pixels::F16(interleave(v.into_iter().map(|x| x.to_bits()).collect(), n, channels, planar))
+    // Chunky 8/16-bit and float32 images are decoded straight into the image's own buffer (no
+    // intermediate copy, huge pages on Linux); the rest through the crate's buffer.
+    let direct = !planar && matches!((format, bits), (1, 8) | (1, 16) | (3, 32));
+    let pixels = if direct {
+        fn bytes<T>(v: &mut [T]) -> &mut [u8] {
+            // SAFETY: u8/u16/f32 have no padding or invalid bit patterns; the length is the
+            // slice's size in bytes.
+            unsafe { std::slice::from_raw_parts_mut(v.as_mut_ptr() as *mut u8, std::mem::size_of_val(v)) }
         }
-        DecodingResult::F32(v) => Pixels::F32(interleave(v, n, channels, planar)),
-        DecodingResult::F64(v) => {
-            Pixels::F32(interleave(v.into_iter().map(|x| x as f32).collect(), n, channels, planar))
+        match (format, bits) {
+            (1, 8) => {
+                let mut v: Vec<u8> = super::limits::zeroed(path, n)?;
+                d.read_image_bytes(bytes(&mut v)).map_err(err)?;
+                Pixels::U8(v)
+            }
+            (1, 16) => {
+                let mut v: Vec<u16> = super::limits::zeroed(path, n)?;
+                d.read_image_bytes(bytes(&mut v)).map_err(err)?;
+                Pixels::U16(v)
+            }
+            _ => {
+                let mut v: Vec<f32> = super::limits::zeroed(path, n)?;
+                d.read_image_bytes(bytes(&mut v)).map_err(err)?;
+                Pixels::F32(v)
+            }
         }
-        _ => return Err(Error::file(path, "unsupported sample type")),
+    } else {
+        let mut result = DecodingResult::U8(Vec::new());
+        let layout = d.read_image_to_buffer(&mut result).map_err(err)?;
+        let got = match &result {
+            DecodingResult::U8(v) => v.len(),
+            DecodingResult::U16(v) => v.len(),
+            DecodingResult::F16(v) => v.len(),
+            DecodingResult::F32(v) => v.len(),
+            DecodingResult::F64(v) => v.len(),
+            _ => 0,
+        };
+        if got < n || layout.planes != if planar { channels } else { 1 } {
+            return Err(Error::file(
+                path,
+                "the decoder returned fewer samples than the image has; the file is corrupt",
+            ));
+        }
+        match result {
+            DecodingResult::U8(v) => Pixels::U8(interleave(v, n, channels, planar)),
+            DecodingResult::U16(v) => Pixels::U16(interleave(v, n, channels, planar)),
+            DecodingResult::F16(v) => {
+                Pixels::F16(interleave(v.into_iter().map(|x| x.to_bits()).collect(), n, channels, planar))
+            }
+            DecodingResult::F32(v) => Pixels::F32(interleave(v, n, channels, planar)),
+            DecodingResult::F64(v) => {
+                Pixels::F32(interleave(v.into_iter().map(|x| x as f32).collect(), n, channels, planar))
+            }
+            _ => return Err(Error::file(path, "unsupported sample type")),
+        }
     };
     // The EXIF sub-IFD, read raw once the pixels are decoded.
     let exif = match (has_exif, ifd0) {
