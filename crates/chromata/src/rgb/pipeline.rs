@@ -458,10 +458,22 @@ impl Pipeline {
             (false, None) => lin.chunks_exact_mut(3).for_each(|p| {
                 mix(p);
             }),
-            (false, Some(h)) => lin.chunks_exact_mut(3).for_each(|p| {
-                let rgb = mix(p);
-                p.copy_from_slice(&h.apply(rgb, [p[0], p[1], p[2]]));
-            }),
+            (false, Some(h)) => {
+                // The plain matrix loop (which vectorises) over the block, then the blend for
+                // the few pixels above the knee, from a copy of the inputs: the same values as
+                // blending pixel by pixel, without a branch inside the matrix loop.
+                let mut inputs = [0.0f32; 3 * BLOCK];
+                let inputs = &mut inputs[..lin.len()];
+                inputs.copy_from_slice(lin);
+                lin.chunks_exact_mut(3).for_each(|p| {
+                    mix(p);
+                });
+                for (p, i) in lin.chunks_exact_mut(3).zip(inputs.chunks_exact(3)) {
+                    if i[0].min(i[1]).min(i[2]) > h.knee {
+                        p.copy_from_slice(&h.apply([i[0], i[1], i[2]], [p[0], p[1], p[2]]));
+                    }
+                }
+            }
         }
         if gamut != Gamut::Keep {
             for p in lin.chunks_exact_mut(3) {
