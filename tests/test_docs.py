@@ -53,17 +53,19 @@ def test_every_example_runs(monkeypatch, tmp_path, capsys):
     monkeypatch.chdir(tmp_path)
     finder = doctest.DocTestFinder()
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    import matplotlib.pyplot as plt
+
     examples = 0
-    for module in MODULES:
-        mod = importlib.import_module(f"chromata.{module}")
-        for test in finder.find(mod, globs={}):
-            examples += len(test.examples)
-            runner.run(test)
+    try:
+        for module in MODULES:
+            mod = importlib.import_module(f"chromata.{module}")
+            for test in finder.find(mod, globs={}):
+                examples += len(test.examples)
+                runner.run(test)
+    finally:
+        plt.close("all")  # the examples' figures
+        shutil.rmtree(tmp_path, ignore_errors=True)
     result = runner.summarize(verbose=False)
     out = capsys.readouterr().out
     assert result.failed == 0, out
-    assert examples >= 330, examples  # 345 when written; a drop means examples were lost
-    import matplotlib.pyplot as plt
-
-    plt.close("all")
-    shutil.rmtree(tmp_path, ignore_errors=True)
+    assert examples >= 330, examples  # 350 when written; a drop means examples were lost

@@ -65,6 +65,7 @@ def test_plots_follow_colour_conventions_and_labels_never_overlap(tmp_path):
 
     from chromata import plotting
 
+    before = set(plt.get_fignums())
     for what, fig, axes in _every_plot(plotting):
         assert isinstance(fig, Figure) and isinstance(axes, Axes) and axes.figure is fig, what
         assert plt.fignum_exists(fig.number), f"{what}: not a pyplot figure"
@@ -74,7 +75,7 @@ def test_plots_follow_colour_conventions_and_labels_never_overlap(tmp_path):
             assert sum(t.endswith(" K") for t in texts) >= 5, texts  # temperature labels placed
             assert {"A", "D50", "D65", "E"} <= set(texts), texts
         plotting.close(fig)
-    assert plt.get_fignums() == []
+    assert set(plt.get_fignums()) == before  # every figure made here was closed
 
 
 def test_plots_clip_isotherms_and_honour_the_observer():

@@ -323,7 +323,7 @@ class Transform:
         >>> image = np.array([[[1.0, 0.0, 0.0]]], np.float32)
         >>> t.apply(image, out=image) is image  # in place
         True
-        >>> image.round(4).tolist()
+        >>> image.astype(float).round(4).tolist()
         [[[0.9175, 0.2003, 0.1386]]]
         """
         if out is not None:
