@@ -463,8 +463,11 @@ def _white_balance_work(settings: dict[str, Any]) -> Any:
             src = None
         else:
             src = settings["source"]
+        # In place: the decoded image is this function's own, so no second image is made
+        # (nor its page faults); the results are those of a fresh output.
+        into = image if image.flags.writeable and image.flags.c_contiguous else None
         balanced, details = images._white_balance(
-            image, src, settings["target_xy"], settings["cat"], space, 1.0, settings["patch"], None, encoded, True, settings["highlights"], settings["to_space"]
+            image, src, settings["target_xy"], settings["cat"], space, 1.0, settings["patch"], None, encoded, True, settings["highlights"], settings["to_space"], into
         )
         if info["sample"] == "float" and details["clipped_pixels"] is None:
             rgb = balanced[..., :3]
