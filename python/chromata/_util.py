@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import os
 from typing import Any, Sequence
 
 import numpy as np
@@ -119,21 +120,35 @@ def warn_if_percent_scale(XYZ: NDArray[Any], white_Y: float, func: str) -> None:
         )
 
 
+# The process's umask, read once at import: reading it means setting it, which per call would
+# race with other threads creating files.
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+
+
+def same_buffer(a: NDArray[Any], b: NDArray[Any]) -> bool:
+    """Whether two arrays are the same data: same start, dtype and strides (so an operation of
+    one into the other is in place, not a partial overlap)."""
+    return bool(
+        a.dtype == b.dtype
+        and a.strides == b.strides
+        and a.__array_interface__["data"][0] == b.__array_interface__["data"][0]
+        and np.shares_memory(a, b)
+    )
+
+
 def write_atomic(path: str, write: Any, overwrite: bool) -> None:
     """Writes a file atomically: `write(binary_file)` fills a unique temporary in the same
     folder, which is fsynced, given the umask's permissions (mkstemp's are private), then
     renamed over `path` (`overwrite=True`) or hard-linked to it, which fails if the file
     exists — even when it appeared while writing (FileExistsError). No temporary is left."""
-    import os
     import tempfile
 
     if not overwrite and os.path.lexists(path):
         raise FileExistsError(f"{path}: file exists; pass overwrite=True to replace it")
     fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=".tmp", dir=os.path.dirname(os.path.abspath(path)))
     try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
+        os.chmod(tmp, 0o666 & ~_UMASK)
         with os.fdopen(fd, "wb") as f:
             write(f)
             f.flush()

@@ -351,16 +351,15 @@ def _demo(args: argparse.Namespace) -> dict[str, Any]:
     from .demo import run_demo
 
     _check_report_path(args.json, args.force)
-    if args.output is None:
-        import importlib.util
+    import importlib.util
 
-        args.output = "chromata-demo.png" if importlib.util.find_spec("matplotlib") else "chromata-demo.svg"
+    has_matplotlib = importlib.util.find_spec("matplotlib") is not None
+    if args.output is None:
+        args.output = "chromata-demo.png" if has_matplotlib else "chromata-demo.svg"
     if args.photo and args.output.lower().endswith(".svg"):
         raise CliError(f"{args.output}: the --photo figure is PNG or PDF; give -o photo.png")
     if not args.output.lower().endswith(".svg"):
-        import importlib.util
-
-        if importlib.util.find_spec("matplotlib") is None:
+        if not has_matplotlib:
             hint = "" if args.photo else "; or write SVG: -o chromata-demo.svg"
             raise CliError(f'{args.output}: PNG and PDF figures need matplotlib (pip install "chromata[plot]"){hint}')
     if os.path.lexists(args.output) and not args.force:

@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._util import ChromataWarning, as_float64, image_array
+from ._util import ChromataWarning, as_float64, image_array, same_buffer
 from .adaptation import matrix_chromatic_adaptation
 from .colorimetry import ILLUMINANTS, XYZ_to_xy, _inside_spectral_locus, white_point, xy_to_XYZ
 from ._util import _pipeline
@@ -384,21 +384,20 @@ def _white_balance(
     clipped: int | None = None
     seed = 0x5EED if dither else None
     if into is not None:
-        # Into the caller's array: the image copied there first unless it is the image
-        # itself, then converted in place (the same results as a fresh output).
         if not isinstance(into, np.ndarray) or into.dtype != a.dtype or into.shape != a.shape:
             raise ValueError(f"out must be a {a.dtype.name} array of shape {a.shape} (the image's)")
         if not (into.flags.c_contiguous and into.flags.writeable):
             raise ValueError("out must be a writable C-contiguous array")
-        same = np.shares_memory(into, a) and into.__array_interface__["data"][0] == a.__array_interface__["data"][0] and into.strides == a.strides
-        if not same:
+    in_place = into is not None and (integer or (a.dtype == np.float32 and a.shape[-1] == 3))
+    if in_place and into is not None:
+        # Into the caller's array: the image copied there first unless it is the image
+        # itself, then converted in place (the same results as a fresh output).
+        if not same_buffer(into, a):
             np.copyto(into, a.copy() if np.shares_memory(into, a) else a)
         if integer:
             clipped = pipe.apply_image_in_place(into, seed)
-        elif a.dtype == np.float32 and a.shape[-1] == 3:
-            pipe.apply_in_place(into)
         else:
-            into[...] = _white_balance(a.copy(), source, target, cat, space, degree, patch, neutral, encoded, dither, highlights, to_space)[0]
+            pipe.apply_in_place(into)
         out = into
     elif integer:
         out, clipped = pipe.apply_image(a, seed, count=True)
@@ -411,6 +410,9 @@ def _white_balance(
         f = as_float64(a, "image")
         out = f.copy()
         out[..., :3] = pipe.apply(np.ascontiguousarray(f[..., :3]))
+    if into is not None and not in_place:
+        into[...] = out
+        out = into
     details = {
         "space": cs.name,
         "output_space": out_cs.name,

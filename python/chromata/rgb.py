@@ -22,7 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from .adaptation import _is_linear, chromatic_adaptation, matrix_chromatic_adaptation
-from ._util import _pipeline, as_float64, warn_if_percent_scale
+from ._util import _pipeline, as_float64, same_buffer, warn_if_percent_scale
 
 __all__ = [
     "COLOR_SPACES",
@@ -361,11 +361,10 @@ class Transform:
         if self._nonlinear:
             out[...] = self.apply(src)
             return out
+        if same_buffer(out, src):
+            self._pipe.apply_in_place(out)
+            return out
         if np.shares_memory(out, src):
-            same = src.dtype == out.dtype and src.__array_interface__["data"][0] == out.__array_interface__["data"][0] and src.strides == out.strides
-            if same:
-                self._pipe.apply_in_place(out)
-                return out
             src = src.copy()  # a partial overlap: read the input first, as numpy does
         self._pipe.apply_into(np.asarray(src, dtype=dtype), out)
         return out
