@@ -1,32 +1,39 @@
 //! Vectorised elementary functions for the elementwise colour-space kernels: the real cube
 //! root, the natural logarithm, the exponential, the power and the two-argument arctangent,
-//! each as a scalar function and an in-place slice kernel that
-//! runs four lanes at a time with AVX2 and gives the same bits as the scalar function.
+//! each as a scalar function and an in-place slice kernel that runs four lanes at a time with
+//! AVX2 and gives the same bits as the scalar function.
+//!
+//! Same bits: the cube root, logarithm, exponential and power kernels need AVX2 and FMA (every
+//! x86-64 CPU with AVX2 has FMA) and fuse each multiply-add; on such a CPU the scalar function
+//! is the kernel's first lane, so a value and a slice of values agree. Elsewhere the scalar
+//! and slice functions run the same formulas portably, each multiply-add rounded twice: a last
+//! bit may differ between the two kinds of machine, both within the bounds below (tested
+//! both ways). The arctangent kernel is unfused AVX2 and its scalar function the same
+//! operations.
 //!
 //! The real cube root (CIELAB, CIELUV, CIE 1964 U*V*W*): glibc's `cbrt` costs about 19 ns a
 //! value on the project machine, most of an XYZ → L*a*b* conversion. Here the root is first
 //! estimated to about 5 bits by the classic bit-level trick (a third of the double's high word
 //! plus a bias, as in Kahan's and FreeBSD msun's `cbrt`), then refined by three steps of
-//! Halley's method for t³ = a (cubic convergence: 5 → 15 → 45 → more than 53 bits), the last
-//! in correction form t + t·(a − t³)/(2t³ + a) so that its rounding stays within an ulp.
-//! Magnitudes outside 10⁻²¹⁰…10²¹⁰ (where the refinement would underflow or overflow), zero,
-//! infinities and NaN take the standard library's root.
-//!
-//! The AVX2 kernel performs exactly the scalar operations, four lanes at a time and without
-//! fused multiply-adds, so both give the same bits (tested); both are within 1 ulp of libm's
-//! `cbrt` (tested over 4·10⁶ values spanning 10⁻³⁶…10³⁶ and the mantissas of [1, 8)). Scalar:
-//! 7.3 ns a value, AVX2: 2.0 ns (single thread, 10⁶ values in memory).
+//! Halley's method for t³ = a (cubic convergence: 5 → 15 → 45 → more than 53 bits): the first
+//! two with a single division (divisions are what the kernel waits on), the last in correction
+//! form t + t·(a − t³)/(2t³ + a) so that its rounding stays within an ulp. Magnitudes outside
+//! 10⁻⁶⁰…10⁵⁵ (where the two steps' intermediates would underflow or overflow), zero,
+//! infinities and NaN take the standard library's root. Within 1 ulp of libm's `cbrt` (tested
+//! over 4·10⁶ values spanning 10⁻³⁶…10³⁶, the mantissas of [1, 8) and the whole fast range).
+//! AVX2: 1.7 ns a value (2.0 with three divisions and no FMA; single thread, in cache).
 
 //! The natural logarithm (the camera log curves, ACEScc): x = 2^e·m with m in [√½, √2), then
-//! ln m = 2 atanh s = 2(s + s³/3 + s⁵/5 + …), s = (m − 1)/(m + 1), |s| ≤ 0.1716, summed to
-//! s¹⁹/19 (the next term is below 2⁻⁵⁴ of the sum), and e·ln 2 added in two parts (ln 2's
-//! leading 32 bits times e is exact). Within 2 ulp of libm's `ln` (tested as the cube root is);
-//! zero, negatives, subnormals, infinities and NaN take the standard library's value.
+//! ln m = 2 atanh s = 2s + 2s·z·p(z), s = (m − 1)/(m + 1), |s| ≤ 0.1716, z = s², p the minimax
+//! polynomial of degree 6 for (atanh s/s − 1)/z (`scripts/fastmath_coefficients.py`), and
+//! e·ln 2 added in two parts (ln 2's leading 32 bits times e is exact). Within 2 ulp of libm's
+//! `ln` (tested as the cube root is); zero, negatives, subnormals, infinities and NaN take the
+//! standard library's value.
 
 //! The exponential: x = k·ln 2 + r with k the nearest integer to x/ln 2 (Cody–Waite, ln 2 in
-//! the two parts above), |r| ≤ ln 2/2, e^r by its Taylor series to r¹³/13! (the next term is
-//! below 2⁻⁵⁸ of the sum), times 2^k put into the exponent bits. Within 1 ulp of libm's `exp`
-//! for |x| ≤ 708; beyond, and for infinities and NaN, the standard library's value.
+//! the two parts above), |r| ≤ ln 2/2, e^r = 1 + r + r²·p(r) with p the minimax polynomial of
+//! degree 9 for (e^r − 1 − r)/r², times 2^k put into the exponent bits. Within 1 ulp of libm's
+//! `exp` for |x| ≤ 708; beyond, and for infinities and NaN, the standard library's value.
 //!
 //! The power a^p for a scalar exponent p: e^(p·ln a) for normal positive a, the standard
 //! library's `powf` for every other a (zero, negatives, subnormals, infinities, NaN). Its
@@ -42,22 +49,26 @@
 //! standard library's value. `hypot` is √(a² + b²) where a² + b² neither overflows nor loses
 //! precision to underflow, else the standard library's.
 
-//! The series of the logarithm and the exponential are summed in Estrin's order (pairs, then
-//! pairs of pairs): the vector kernels were limited by Horner's dependency chain, not by the
-//! issue width (four vectors a step gained nothing; Estrin took ln 2.3 → 1.95 ns and exp
-//! 2.4 → 1.7 ns a value). Curves built on them run block by block (`map_ln`, `map_powf`,
-//! 512 values, in the first-level cache) with their glue compiled for AVX2, as are row kernels
-//! (`map_rows_into`, `avx2_twin!`): AVX2 only, never FMA, so every rounding is the plain
-//! build's and the results the same bits.
+//! Speed, per value on one thread in cache: the polynomials are summed in Estrin's order
+//! (pairs, then pairs of pairs): the vector kernels were limited by Horner's dependency chain,
+//! not by the issue width (four vectors a step gained nothing). ln 2.3 ns (Taylor, Horner) →
+//! 1.95 (Estrin) → 1.4 (fused, minimax); exp 2.4 → 1.7 → 1.15; the power 5.45 → 3.2. A
+//! table-driven logarithm (glibc's design: 128 entries, three gathers a vector) took 2.05 ns:
+//! Zen 3's gathers cost more than the division and series they replace. Curves built on these
+//! run block by block (`map_ln`, `map_powf`, 512 values, in the first-level cache) with their
+//! glue compiled for AVX2, as are row kernels (`map_rows_into`, `avx2_twin!`): the glue is
+//! plain arithmetic, which Rust never fuses, so its roundings are the plain build's.
+
+use std::mem::MaybeUninit;
 
 /// Added to a third of the high word: ≈ (1023 − 1023/3)·2²⁰, lowered so that the estimate's
 /// relative error (≤ 3.2 %) is balanced over a binade.
 const THIRD_BIAS: u32 = 715_094_163;
 
-/// Where the refinement's intermediate t·(t³ + 2a) ≈ 3a^(4/3) neither underflows nor
-/// overflows (with a wide margin).
-const FAST_MIN: f64 = 1e-210;
-const FAST_MAX: f64 = 1e210;
+/// Where the refinement's intermediates (up to ≈ 243·a^(16/3) in `two_halley_steps`) neither
+/// underflow nor overflow, with a margin.
+const FAST_MIN: f64 = 1e-60;
+const FAST_MAX: f64 = 1e55;
 
 #[inline(always)]
 fn estimate(a: f64) -> f64 {
@@ -65,39 +76,61 @@ fn estimate(a: f64) -> f64 {
     f64::from_bits(((hi / 3 + THIRD_BIAS) as u64) << 32)
 }
 
+/// Two steps of Halley's method t → t(t³ + 2a)/(2t³ + a) with one division: with n, d the first
+/// step's numerator and denominator (t₁ = tn/d), the second is
+/// tn·((tn)³ + 2a·d³) / (d·(2(tn)³ + a·d³)). Divisions are what the kernel waits on.
 #[inline(always)]
-fn halley(t: f64, a: f64) -> f64 {
+fn two_halley_steps(t: f64, a: f64) -> f64 {
     let t3 = t * t * t;
-    t * (t3 + 2.0 * a) / (2.0 * t3 + a)
+    let (n, d) = (2.0 * a + t3, 2.0 * t3 + a);
+    let tn = t * n;
+    let u = tn * tn * tn;
+    let v = a * (d * d * d);
+    tn * (2.0 * v + u) / (d * (2.0 * u + v))
 }
 
+/// The last Halley step in correction form, t + t(a − t³)/(2t³ + a), so that its rounding
+/// stays within an ulp.
 #[inline(always)]
 fn halley_correction(t: f64, a: f64) -> f64 {
     let t3 = t * t * t;
     t + t * (a - t3) / (2.0 * t3 + a)
 }
 
-/// The real cube root of `x` (negative for negative `x`), within 1 ulp of libm's.
+/// The real cube root of `x` (negative for negative `x`), within 1 ulp of libm's: the AVX2
+/// kernel's lane where the CPU has AVX2 and FMA, else the same formula with each multiply-add
+/// rounded twice (as `ln`).
 #[inline]
 pub fn cbrt(x: f64) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if vector_kernels() {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above).
+        return unsafe { avx2::cbrt1(x) };
+    }
+    cbrt_portable(x)
+}
+
+/// `cbrt` without the vector unit.
+#[inline]
+fn cbrt_portable(x: f64) -> f64 {
     let a = x.abs();
     if !(FAST_MIN..FAST_MAX).contains(&a) {
         return x.cbrt();
     }
-    halley_correction(halley(halley(estimate(a), a), a), a).copysign(x)
+    halley_correction(two_halley_steps(estimate(a), a), a).copysign(x)
 }
 
 /// Every value replaced by its real cube root (`cbrt`, the same bits), four at a time where the
 /// CPU has AVX2.
 pub fn cbrt_in_place(values: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2 (checked just above).
+    if vector_kernels() {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above).
         unsafe { avx2::cbrt_in_place(values) };
         return;
     }
     for v in values {
-        *v = cbrt(*v);
+        *v = cbrt_portable(*v);
     }
 }
 
@@ -107,9 +140,24 @@ pub fn cbrt_in_place(values: &mut [f64]) {
 const LN2_HI: f64 = f64::from_bits(std::f64::consts::LN_2.to_bits() & 0xFFFF_FFFF_0000_0000);
 const LN2_LO: f64 = 4.749_325_039_031_672_6e-7; // ln 2 (60 digits) − LN2_HI, rounded
 
-/// 1/(2k + 1) for k = 1…9: the atanh series in s² after its first term.
-const ATANH_SERIES: [f64; 9] =
-    [1.0 / 3.0, 1.0 / 5.0, 1.0 / 7.0, 1.0 / 9.0, 1.0 / 11.0, 1.0 / 13.0, 1.0 / 15.0, 1.0 / 17.0, 1.0 / 19.0];
+/// The atanh series after its first term, (atanh s/s − 1)/z in z = s² for z ≤ ((√2 − 1)/(√2 + 1))²:
+/// the minimax polynomial of degree 6 (constant term first), its error weighted by z below 2⁻⁵⁹
+/// of ln m (`scripts/fastmath_coefficients.py`, mpmath at 60 digits; the Taylor series needs
+/// degree 8 for the same).
+const ATANH_SERIES: [f64; 7] = [
+    0.333_333_333_333_336_7,
+    0.199_999_999_997_073_38,
+    0.142_857_143_711_938_1,
+    0.111_110_992_865_922_62,
+    0.090_917_821_630_598_37,
+    0.076_570_252_760_563_56,
+    0.073_979_748_502_914_29,
+];
+
+/// The bits of √½ rounded down (0x3FE6A09E667F3BCC), and what added to x's bits carries into the
+/// exponent field exactly when x's mantissa is at least √2·(its binade's start).
+const SQRT_HALF_BITS: u64 = 0x3FE6_A09E_667F_3BCC;
+const REDUCTION_SHIFT: u64 = 0x3FF0_0000_0000_0000 - SQRT_HALF_BITS;
 
 /// 2⁵² as a double: OR-ing a small integer into its mantissa and subtracting it converts the
 /// integer to a double with bit operations only (AVX2 has no 64-bit integer conversion).
@@ -117,50 +165,67 @@ const TWO_52: f64 = 4_503_599_627_370_496.0;
 
 /// Σ ATANH_SERIES[k]·z^k by Estrin's scheme (pairs, then pairs of pairs): a third of Horner's
 /// dependency chain, which is what limits the vector kernels (the AVX2 kernel performs the same
-/// operations in the same order).
+/// operations in the same order, each multiply-add fused).
 #[inline(always)]
 fn atanh_series(z: f64) -> f64 {
     let c = &ATANH_SERIES;
     let z2 = z * z;
     let z4 = z2 * z2;
-    let (a0, a1, a2, a3) = (c[1] * z + c[0], c[3] * z + c[2], c[5] * z + c[4], c[7] * z + c[6]);
-    let (b0, b1) = (a1 * z2 + a0, a3 * z2 + a2);
-    (c[8] * z4 + b1) * z4 + b0
+    let (a0, a1, a2) = (c[1] * z + c[0], c[3] * z + c[2], c[5] * z + c[4]);
+    let (b0, b1) = (a1 * z2 + a0, c[6] * z2 + a2);
+    b1 * z4 + b0
 }
 
-/// The natural logarithm of `x`, within 2 ulp of libm's.
+/// The natural logarithm of `x`, within 2 ulp of libm's: the AVX2 kernel's lane where the CPU
+/// has AVX2 and FMA (so that a value and a slice of values give the same bits), else the same
+/// formula with each multiply-add rounded twice.
 #[inline]
 pub fn ln(x: f64) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if vector_kernels() {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above).
+        return unsafe { avx2::ln1(x) };
+    }
+    ln_portable(x)
+}
+
+/// `ln` without the vector unit: every multiply-add rounded twice.
+#[inline]
+fn ln_portable(x: f64) -> f64 {
     if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&x) {
         return x.ln();
     }
-    let bits = x.to_bits();
-    // m in [1, 2) and the biased exponent; then m in [√½, √2).
-    let mut m = f64::from_bits((bits & 0x000F_FFFF_FFFF_FFFF) | 0x3FF0_0000_0000_0000);
-    let mut biased = f64::from_bits(TWO_52.to_bits() | (bits >> 52)) - TWO_52;
-    if m > std::f64::consts::SQRT_2 {
-        m *= 0.5;
-        biased += 1.0;
-    }
-    let e = biased - 1023.0;
+    // x = 2^e·m with m in [√½, √2), without a branch: shifted by 1 − √½ in the bits, x's
+    // exponent field is e + 1023 and its mantissa field, shifted back, is m's.
+    let shifted = x.to_bits() + REDUCTION_SHIFT;
+    let m = f64::from_bits((shifted & 0x000F_FFFF_FFFF_FFFF) + SQRT_HALF_BITS);
+    let e = (f64::from_bits(TWO_52.to_bits() | (shifted >> 52)) - TWO_52) - 1023.0;
     let s = (m - 1.0) / (m + 1.0);
     let z = s * s;
     let p = atanh_series(z);
-    let two_s = 2.0 * s;
+    let two_s = s + s;
     e * LN2_HI + (two_s + (two_s * z * p + e * LN2_LO))
 }
 
+/// Whether the vector kernels run: AVX2 and FMA (every x86-64 CPU with AVX2 since 2013 has
+/// FMA; one without takes the portable loops, which give its scalar functions' bits).
+#[cfg(target_arch = "x86_64")]
+#[inline]
+fn vector_kernels() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+}
+
 /// Every value replaced by its natural logarithm (`ln`, the same bits), four at a time where
-/// the CPU has AVX2.
+/// the CPU has AVX2 and FMA.
 pub fn ln_in_place(values: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2 (checked just above).
+    if vector_kernels() {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above).
         unsafe { avx2::ln_in_place(values) };
         return;
     }
     for v in values {
-        *v = ln(*v);
+        *v = ln_portable(*v);
     }
 }
 
@@ -250,10 +315,14 @@ fn map_powf_blocks(x: &[f64], p: f64, out: &mut [f64], arg: impl Fn(f64) -> f64,
     }
 }
 
-/// `f` of every row of `N` values into rows of `M`, the loop compiled for AVX2 where the CPU
-/// has it (no fused multiply-adds: the same bits), so that simple arithmetic runs four lanes
-/// wide.
-pub fn map_rows_into<const N: usize, const M: usize>(src: &[f64], dst: &mut [f64], f: &impl Fn([f64; N]) -> [f64; M]) {
+/// `f` of every row of `N` values into rows of `M` (written into `dst`, which may be new
+/// memory), the loop compiled for AVX2 where the CPU has it (the same bits: Rust never fuses
+/// plain arithmetic), so that simple arithmetic runs four lanes wide.
+pub fn map_rows_into<const N: usize, const M: usize>(
+    src: &[f64],
+    dst: &mut [MaybeUninit<f64>],
+    f: &impl Fn([f64; N]) -> [f64; M],
+) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2 (checked just above).
@@ -264,12 +333,18 @@ pub fn map_rows_into<const N: usize, const M: usize>(src: &[f64], dst: &mut [f64
 }
 
 #[inline(always)]
-fn rows_loop<const N: usize, const M: usize>(src: &[f64], dst: &mut [f64], f: &impl Fn([f64; N]) -> [f64; M]) {
+fn rows_loop<const N: usize, const M: usize>(
+    src: &[f64],
+    dst: &mut [MaybeUninit<f64>],
+    f: &impl Fn([f64; N]) -> [f64; M],
+) {
     // The row length known at compile time: moving a row in and out is N and M register moves
     // rather than a bounds-checked copy of a runtime length.
     for (s, d) in src.chunks_exact(N).zip(dst.chunks_exact_mut(M)) {
         let row: [f64; N] = std::array::from_fn(|k| s[k]);
-        d.copy_from_slice(&f(row));
+        for (d, v) in d.iter_mut().zip(f(row)) {
+            d.write(v);
+        }
     }
 }
 
@@ -280,38 +355,50 @@ const EXP_LIMIT: f64 = 708.0;
 /// then in the low bits of the sum.
 const ROUNDER: f64 = 6_755_399_441_055_744.0;
 
-/// 1/n! for n = 13 down to 2 (Horner order).
-const EXP_SERIES: [f64; 12] = [
-    1.0 / 6_227_020_800.0,
-    1.0 / 479_001_600.0,
-    1.0 / 39_916_800.0,
-    1.0 / 3_628_800.0,
-    1.0 / 362_880.0,
-    1.0 / 40_320.0,
-    1.0 / 5_040.0,
-    1.0 / 720.0,
-    1.0 / 120.0,
-    1.0 / 24.0,
-    1.0 / 6.0,
-    1.0 / 2.0,
+/// (e^r − 1 − r)/r² for |r| ≤ ln 2/2: the minimax polynomial of degree 9 (constant term first),
+/// its error weighted by r²/e^r below 2⁻⁵⁵ (`scripts/fastmath_coefficients.py`; the Taylor
+/// series needs degree 11 for the same).
+const EXP_SERIES: [f64; 10] = [
+    0.500_000_000_000_000_1,
+    0.166_666_666_666_666_74,
+    0.041_666_666_666_624_16,
+    0.008_333_333_333_322_215,
+    0.001_388_888_891_719_838_6,
+    0.000_198_412_698_865_663_99,
+    2.480_152_132_015_615_4e-5,
+    2.755_724_236_484_932e-6,
+    2.762_007_679_916_989_5e-7,
+    2.511_003_917_993_252e-8,
 ];
 
-/// Σ r^k/(k + 2)! for k = 0…11 (EXP_SERIES read from its end) by Estrin's scheme, as
-/// `atanh_series` (the AVX2 kernel performs the same operations in the same order).
+/// Σ EXP_SERIES[k]·r^k by Estrin's scheme, as `atanh_series` (the AVX2 kernel performs the same
+/// operations in the same order, each multiply-add fused).
 #[inline(always)]
 fn exp_series(r: f64) -> f64 {
-    let c = |k: usize| EXP_SERIES[11 - k];
+    let c = &EXP_SERIES;
     let r2 = r * r;
     let r4 = r2 * r2;
     let r8 = r4 * r4;
-    let a = [0, 2, 4, 6, 8, 10].map(|k| c(k + 1) * r + c(k));
-    let (b0, b1, b2) = (a[1] * r2 + a[0], a[3] * r2 + a[2], a[5] * r2 + a[4]);
-    b2 * r8 + (b1 * r4 + b0)
+    let a = [0, 2, 4, 6, 8].map(|k| c[k + 1] * r + c[k]);
+    let (b0, b1) = (a[1] * r2 + a[0], a[3] * r2 + a[2]);
+    a[4] * r8 + (b1 * r4 + b0)
 }
 
-/// e^x, within 1 ulp of libm's.
+/// e^x, within 1 ulp of libm's: the AVX2 kernel's lane where the CPU has AVX2 and FMA, else the
+/// same formula with each multiply-add rounded twice (as `ln`).
 #[inline]
 pub fn exp(x: f64) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if vector_kernels() {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above).
+        return unsafe { avx2::exp1(x) };
+    }
+    exp_portable(x)
+}
+
+/// `exp` without the vector unit.
+#[inline]
+fn exp_portable(x: f64) -> f64 {
     if !(x.abs() <= EXP_LIMIT) {
         return x.exp();
     }
@@ -319,26 +406,27 @@ pub fn exp(x: f64) -> f64 {
     let k = shifted - ROUNDER;
     let r = (x - k * LN2_HI) - k * LN2_LO;
     let p = exp_series(r);
-    let er = 1.0 + (r + r * r * p);
+    let er = 1.0 + (r * r * p + r);
     let scale = f64::from_bits(((shifted.to_bits().wrapping_sub(ROUNDER.to_bits())).wrapping_add(1023)) << 52);
     er * scale
 }
 
 /// Every value replaced by e^value (`exp`, the same bits), four at a time where the CPU has
-/// AVX2.
+/// AVX2 and FMA.
 pub fn exp_in_place(values: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2 (checked just above).
+    if vector_kernels() {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above).
         unsafe { avx2::exp_in_place(values) };
         return;
     }
     for v in values {
-        *v = exp(*v);
+        *v = exp_portable(*v);
     }
 }
 
-/// a^p for a scalar exponent p (see the module's notes on its accuracy).
+/// a^p for a scalar exponent p (see the module's notes on its accuracy): e^(p·ln a) for normal
+/// positive a, the standard library's `powf` for every other a.
 #[inline]
 pub fn powf(a: f64, p: f64) -> f64 {
     if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&a) {
@@ -348,24 +436,16 @@ pub fn powf(a: f64, p: f64) -> f64 {
 }
 
 /// `out[i] = powf(a[i], p)` (the same bits), the logarithm and exponential fused in one AVX2
-/// kernel where the CPU has it.
+/// kernel where the CPU has AVX2 and FMA.
 pub fn powf_slice(a: &[f64], p: f64, out: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2 (checked just above).
+    if vector_kernels() {
+        // SAFETY: the CPU has AVX2 and FMA (checked just above).
         unsafe { avx2::powf_slice(a, p, out) };
         return;
     }
-    out.copy_from_slice(a);
-    ln_in_place(out);
-    for v in out.iter_mut() {
-        *v *= p;
-    }
-    exp_in_place(out);
-    for (v, &a) in out.iter_mut().zip(a) {
-        if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&a) {
-            *v = a.powf(p);
-        }
+    for (o, &a) in out.iter_mut().zip(a) {
+        *o = powf(a, p);
     }
 }
 
@@ -458,11 +538,18 @@ pub fn hypot(a: f64, b: f64) -> f64 {
 mod avx2 {
     use std::arch::x86_64::*;
 
-    /// a·b + c rounded twice (a multiply, then an add; never fused, as the scalar code).
+    /// a·b + c rounded once (fused).
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn madd(a: __m256d, b: __m256d, c: __m256d) -> __m256d {
+        _mm256_fmadd_pd(a, b, c)
+    }
+
+    /// The first lane of a vector.
     #[inline]
     #[target_feature(enable = "avx2")]
-    fn madd(a: __m256d, b: __m256d, c: __m256d) -> __m256d {
-        _mm256_add_pd(_mm256_mul_pd(a, b), c)
+    fn lane0(v: __m256d) -> f64 {
+        _mm256_cvtsd_f64(v)
     }
 
     #[target_feature(enable = "avx2")]
@@ -584,7 +671,7 @@ mod avx2 {
     #[target_feature(enable = "avx2")]
     pub(super) fn map_rows_into<const N: usize, const M: usize>(
         src: &[f64],
-        dst: &mut [f64],
+        dst: &mut [std::mem::MaybeUninit<f64>],
         f: &impl Fn([f64; N]) -> [f64; M],
     ) {
         super::rows_loop(src, dst, f)
@@ -593,7 +680,7 @@ mod avx2 {
     /// `super::powf` of every value: e^(p·ln a) in one pass where a is normal, positive and
     /// finite and |p·ln a| ≤ 708; the eight values of a step with any other lane take the
     /// scalar `powf` (the same bits).
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     pub(super) fn powf_slice(a: &[f64], p: f64, out: &mut [f64]) {
         let n = out.len().min(a.len());
         let (lo, hi) = (_mm256_set1_pd(f64::MIN_POSITIVE), _mm256_set1_pd(f64::INFINITY));
@@ -627,83 +714,103 @@ mod avx2 {
         }
     }
 
-    /// `super::exp` of four lanes with |x| ≤ 708 (others fixed up by the caller).
-    #[target_feature(enable = "avx2")]
+    /// `super::exp_portable`'s formula, fused, on four lanes with |x| ≤ 708 (others fixed up by
+    /// the caller).
+    #[target_feature(enable = "avx2,fma")]
     fn exp4(x: __m256d) -> __m256d {
         let rounder = _mm256_set1_pd(super::ROUNDER);
-        let shifted = _mm256_add_pd(_mm256_mul_pd(x, _mm256_set1_pd(std::f64::consts::LOG2_E)), rounder);
+        let shifted = madd(x, _mm256_set1_pd(std::f64::consts::LOG2_E), rounder);
         let k = _mm256_sub_pd(shifted, rounder);
-        let r = _mm256_sub_pd(
-            _mm256_sub_pd(x, _mm256_mul_pd(k, _mm256_set1_pd(super::LN2_HI))),
-            _mm256_mul_pd(k, _mm256_set1_pd(super::LN2_LO)),
-        );
+        // x − k·LN2_HI is exact (k·LN2_HI is, and the two are close); then k·LN2_LO fused.
+        let minus_k = _mm256_sub_pd(_mm256_setzero_pd(), k);
+        let r = madd(minus_k, _mm256_set1_pd(super::LN2_LO), madd(minus_k, _mm256_set1_pd(super::LN2_HI), x));
         // super::exp_series, operation for operation.
-        let c = |k: usize| _mm256_set1_pd(super::EXP_SERIES[11 - k]);
+        let c = |k: usize| _mm256_set1_pd(super::EXP_SERIES[k]);
         let r2 = _mm256_mul_pd(r, r);
         let r4 = _mm256_mul_pd(r2, r2);
         let r8 = _mm256_mul_pd(r4, r4);
-        let a = [0, 2, 4, 6, 8, 10].map(|k| madd(c(k + 1), r, c(k)));
-        let (b0, b1, b2) = (madd(a[1], r2, a[0]), madd(a[3], r2, a[2]), madd(a[5], r2, a[4]));
-        let p = madd(b2, r8, madd(b1, r4, b0));
-        let er = _mm256_add_pd(_mm256_set1_pd(1.0), _mm256_add_pd(r, _mm256_mul_pd(_mm256_mul_pd(r, r), p)));
+        let a = [0, 2, 4, 6, 8].map(|k| madd(c(k + 1), r, c(k)));
+        let (b0, b1) = (madd(a[1], r2, a[0]), madd(a[3], r2, a[2]));
+        let p = madd(a[4], r8, madd(b1, r4, b0));
+        let er = _mm256_add_pd(_mm256_set1_pd(1.0), madd(r2, p, r));
         let ki = _mm256_sub_epi64(_mm256_castpd_si256(shifted), _mm256_castpd_si256(rounder));
         let scale = _mm256_slli_epi64::<52>(_mm256_add_epi64(ki, _mm256_set1_epi64x(1023)));
         _mm256_mul_pd(er, _mm256_castsi256_pd(scale))
     }
 
-    #[target_feature(enable = "avx2")]
+    /// `super::exp` of one value: the kernel's first lane, or the standard library's outside
+    /// its range.
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) fn exp1(x: f64) -> f64 {
+        if !(x.abs() <= super::EXP_LIMIT) {
+            return x.exp();
+        }
+        lane0(exp4(_mm256_set1_pd(x)))
+    }
+
+    #[target_feature(enable = "avx2,fma")]
     pub(super) fn exp_in_place(values: &mut [f64]) {
         let (limit, sign) = (_mm256_set1_pd(super::EXP_LIMIT), _mm256_set1_pd(-0.0));
         let fast = |x| _mm256_cmp_pd::<_CMP_LE_OQ>(_mm256_andnot_pd(sign, x), limit);
         map4(values, |x| exp4(x), fast, f64::exp, super::exp);
     }
 
-    /// `super::ln` of four lanes in the normal positive range (others fixed up by the caller).
-    #[target_feature(enable = "avx2")]
+    /// `super::ln_portable`'s formula, fused, on four lanes in the normal positive range (others
+    /// fixed up by the caller).
+    #[target_feature(enable = "avx2,fma")]
     fn ln4(x: __m256d) -> __m256d {
-        let bits = _mm256_castpd_si256(x);
         let one = _mm256_set1_pd(1.0);
         let two_52 = _mm256_set1_pd(super::TWO_52);
-        let mantissa = _mm256_and_si256(bits, _mm256_set1_epi64x(0x000F_FFFF_FFFF_FFFF));
-        let mut m = _mm256_castsi256_pd(_mm256_or_si256(mantissa, _mm256_set1_epi64x(0x3FF0_0000_0000_0000)));
-        let exponent = _mm256_or_si256(_mm256_castpd_si256(two_52), _mm256_srli_epi64::<52>(bits));
-        let mut biased = _mm256_sub_pd(_mm256_castsi256_pd(exponent), two_52);
-        let big = _mm256_cmp_pd::<_CMP_GT_OQ>(m, _mm256_set1_pd(std::f64::consts::SQRT_2));
-        m = _mm256_blendv_pd(m, _mm256_mul_pd(m, _mm256_set1_pd(0.5)), big);
-        biased = _mm256_blendv_pd(biased, _mm256_add_pd(biased, one), big);
-        let e = _mm256_sub_pd(biased, _mm256_set1_pd(1023.0));
+        let shifted = _mm256_add_epi64(_mm256_castpd_si256(x), _mm256_set1_epi64x(super::REDUCTION_SHIFT as i64));
+        let mantissa = _mm256_and_si256(shifted, _mm256_set1_epi64x(0x000F_FFFF_FFFF_FFFF));
+        let m = _mm256_castsi256_pd(_mm256_add_epi64(mantissa, _mm256_set1_epi64x(super::SQRT_HALF_BITS as i64)));
+        let exponent = _mm256_or_si256(_mm256_castpd_si256(two_52), _mm256_srli_epi64::<52>(shifted));
+        let e = _mm256_sub_pd(_mm256_sub_pd(_mm256_castsi256_pd(exponent), two_52), _mm256_set1_pd(1023.0));
         let s = _mm256_div_pd(_mm256_sub_pd(m, one), _mm256_add_pd(m, one));
         let z = _mm256_mul_pd(s, s);
         // super::atanh_series, operation for operation.
         let c = |k: usize| _mm256_set1_pd(super::ATANH_SERIES[k]);
         let z2 = _mm256_mul_pd(z, z);
         let z4 = _mm256_mul_pd(z2, z2);
-        let (a0, a1, a2, a3) = (madd(c(1), z, c(0)), madd(c(3), z, c(2)), madd(c(5), z, c(4)), madd(c(7), z, c(6)));
-        let (b0, b1) = (madd(a1, z2, a0), madd(a3, z2, a2));
-        let p = madd(madd(c(8), z4, b1), z4, b0);
-        let two_s = _mm256_mul_pd(_mm256_set1_pd(2.0), s);
-        let tail =
-            _mm256_add_pd(_mm256_mul_pd(_mm256_mul_pd(two_s, z), p), _mm256_mul_pd(e, _mm256_set1_pd(super::LN2_LO)));
-        _mm256_add_pd(_mm256_mul_pd(e, _mm256_set1_pd(super::LN2_HI)), _mm256_add_pd(two_s, tail))
+        let (a0, a1, a2) = (madd(c(1), z, c(0)), madd(c(3), z, c(2)), madd(c(5), z, c(4)));
+        let (b0, b1) = (madd(a1, z2, a0), madd(c(6), z2, a2));
+        let p = madd(b1, z4, b0);
+        let two_s = _mm256_add_pd(s, s);
+        let tail = madd(_mm256_mul_pd(two_s, z), p, _mm256_mul_pd(e, _mm256_set1_pd(super::LN2_LO)));
+        madd(e, _mm256_set1_pd(super::LN2_HI), _mm256_add_pd(two_s, tail))
     }
 
-    #[target_feature(enable = "avx2")]
+    /// `super::ln` of one value: the kernel's first lane, or the standard library's outside the
+    /// normal positive range.
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) fn ln1(x: f64) -> f64 {
+        if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&x) {
+            return x.ln();
+        }
+        lane0(ln4(_mm256_set1_pd(x)))
+    }
+
+    #[target_feature(enable = "avx2,fma")]
     pub(super) fn ln_in_place(values: &mut [f64]) {
         let (lo, hi) = (_mm256_set1_pd(f64::MIN_POSITIVE), _mm256_set1_pd(f64::INFINITY));
         let fast = |x| _mm256_and_pd(_mm256_cmp_pd::<_CMP_GE_OQ>(x, lo), _mm256_cmp_pd::<_CMP_LT_OQ>(x, hi));
         map4(values, |x| ln4(x), fast, f64::ln, super::ln);
     }
 
-    #[target_feature(enable = "avx2")]
-    fn halley(t: __m256d, a: __m256d, two: __m256d) -> __m256d {
+    /// `super::two_halley_steps`, fused.
+    #[target_feature(enable = "avx2,fma")]
+    fn two_halley_steps(t: __m256d, a: __m256d, two: __m256d) -> __m256d {
         let t3 = _mm256_mul_pd(_mm256_mul_pd(t, t), t);
-        let num = _mm256_add_pd(t3, _mm256_mul_pd(two, a));
-        let den = _mm256_add_pd(_mm256_mul_pd(two, t3), a);
-        _mm256_div_pd(_mm256_mul_pd(t, num), den)
+        let (n, d) = (madd(two, a, t3), madd(two, t3, a));
+        let tn = _mm256_mul_pd(t, n);
+        let u = _mm256_mul_pd(_mm256_mul_pd(tn, tn), tn);
+        let v = _mm256_mul_pd(a, _mm256_mul_pd(_mm256_mul_pd(d, d), d));
+        _mm256_div_pd(_mm256_mul_pd(tn, madd(two, v, u)), _mm256_mul_pd(d, madd(two, u, v)))
     }
 
-    /// `super::cbrt` of four lanes in the fast range (other lanes are fixed up by the caller).
-    #[target_feature(enable = "avx2")]
+    /// `super::cbrt_portable`'s formula, fused, on four lanes in the fast range (other lanes
+    /// are fixed up by the caller).
+    #[target_feature(enable = "avx2,fma")]
     fn cbrt4(x: __m256d) -> __m256d {
         let sign = _mm256_set1_pd(-0.0);
         let two = _mm256_set1_pd(2.0);
@@ -713,16 +820,26 @@ mod avx2 {
         let third = _mm256_srli_epi64::<33>(_mm256_mul_epu32(hi, _mm256_set1_epi64x(0xAAAA_AAAB)));
         let biased = _mm256_add_epi64(third, _mm256_set1_epi64x(super::THIRD_BIAS as i64));
         let mut t = _mm256_castsi256_pd(_mm256_slli_epi64::<32>(biased));
-        t = halley(t, a, two);
-        t = halley(t, a, two);
+        t = two_halley_steps(t, a, two);
+        // super::halley_correction.
         let t3 = _mm256_mul_pd(_mm256_mul_pd(t, t), t);
-        let step = _mm256_div_pd(_mm256_mul_pd(t, _mm256_sub_pd(a, t3)), _mm256_add_pd(_mm256_mul_pd(two, t3), a));
+        let step = _mm256_div_pd(_mm256_mul_pd(t, _mm256_sub_pd(a, t3)), madd(two, t3, a));
         t = _mm256_add_pd(t, step);
         // copysign: the magnitude of t with the sign of x.
         _mm256_or_pd(_mm256_andnot_pd(sign, t), _mm256_and_pd(sign, x))
     }
 
-    #[target_feature(enable = "avx2")]
+    /// `super::cbrt` of one value: the kernel's first lane, or the standard library's outside
+    /// the fast range.
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) fn cbrt1(x: f64) -> f64 {
+        if !(super::FAST_MIN..super::FAST_MAX).contains(&x.abs()) {
+            return x.cbrt();
+        }
+        lane0(cbrt4(_mm256_set1_pd(x)))
+    }
+
+    #[target_feature(enable = "avx2,fma")]
     pub(super) fn cbrt_in_place(values: &mut [f64]) {
         let (lo, hi, sign) = (_mm256_set1_pd(super::FAST_MIN), _mm256_set1_pd(super::FAST_MAX), _mm256_set1_pd(-0.0));
         let fast = |x| {
@@ -766,8 +883,17 @@ mod tests {
     fn within_one_ulp_of_libm() {
         let worst = values().into_iter().map(|x| ulps(cbrt(x), x.cbrt())).max().unwrap();
         assert!(worst <= 1, "{worst} ulps");
-        for x in [8.0, -27.0, 0.125, 1e-300, 1e300, 1e-210, 1e210, 0.000001] {
-            assert!(ulps(cbrt(x), x.cbrt()) <= 1, "{x}");
+        let worst = values().into_iter().map(|x| ulps(cbrt_portable(x), x.cbrt())).max().unwrap();
+        assert!(worst <= 1, "portable: {worst} ulps");
+        // The whole fast range, where the two steps' intermediates are largest and smallest.
+        for k in -60..56 {
+            for j in 0..400 {
+                let x = 10f64.powi(k) * (1.0 + j as f64 / 40.0);
+                assert!(ulps(cbrt(x), x.cbrt()) <= 1 && ulps(cbrt_portable(x), x.cbrt()) <= 1, "{x}");
+            }
+        }
+        for x in [8.0, -27.0, 0.125, 1e-300, 1e300, 1e-210, 1e210, 1e-60, 1e55, 0.999_999e55, 1.000_001e-60, 0.000001] {
+            assert!(ulps(cbrt(x), x.cbrt()) <= 1 && ulps(cbrt_portable(x), x.cbrt()) <= 1, "{x}");
         }
     }
 
@@ -785,11 +911,15 @@ mod tests {
             1.0 + 1e-15,
             1.0 - 1e-16,
         ]) {
-            let (got, want) = (ln(x), x.ln());
-            // Near x = 1 the logarithm is near 0: count ulps of the result or 1e-300 absolute.
-            let u = ulps(got, want);
-            assert!(u <= 2 || (got - want).abs() < 1e-300, "{x}: {got} vs {want}");
-            worst = worst.max(u);
+            // The dispatched function (the vector lane on an AVX2 + FMA machine) and the
+            // portable one (unfused), both against libm.
+            for got in [ln(x), ln_portable(x)] {
+                let want = x.ln();
+                // Near x = 1 the logarithm is near 0: count ulps of the result or 1e-300 absolute.
+                let u = ulps(got, want);
+                assert!(u <= 2 || (got - want).abs() < 1e-300, "{x}: {got} vs {want}");
+                worst = worst.max(u);
+            }
         }
         assert!(worst <= 2, "{worst}");
         let specials = [0.0, -0.0, -1.0, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 1e-310, f64::MIN_POSITIVE];
@@ -847,6 +977,8 @@ mod tests {
         ]);
         let worst = input.iter().filter(|x| x.is_finite()).map(|&x| ulps(exp(x), x.exp())).max().unwrap();
         assert!(worst <= 1, "{worst} ulps");
+        let worst = input.iter().filter(|x| x.is_finite()).map(|&x| ulps(exp_portable(x), x.exp())).max().unwrap();
+        assert!(worst <= 1, "portable: {worst} ulps");
         let mut v = input.clone();
         exp_in_place(&mut v);
         for (x, r) in input.iter().zip(&v) {
@@ -869,6 +1001,8 @@ mod tests {
                 if x.is_normal() && x > 0.0 && want.is_normal() {
                     let bound = 2.0 + 3.0 * (p * x.ln()).abs();
                     assert!(ulps(s, want) as f64 <= bound, "{x}^{p}: {s} vs {want}");
+                    let portable = exp_portable(p * ln_portable(x));
+                    assert!(ulps(portable, want) as f64 <= bound, "portable {x}^{p}: {portable} vs {want}");
                 } else {
                     // Zero, infinite, NaN or subnormal results: the same, or within 1e-300.
                     let same = s.to_bits() == want.to_bits() || (s.is_nan() && want.is_nan());
@@ -897,8 +1031,10 @@ mod tests {
         for (&v, &r) in x.iter().zip(&out) {
             assert!(same(r, keep(v, powf(base(v), 2.4))), "pow at {v}: {r}");
         }
-        let mut rows = vec![0.0; 2 * x.len()];
+        let mut rows = vec![MaybeUninit::new(0.0); 2 * x.len()];
         map_rows_into::<1, 2>(&x, &mut rows, &|[v]| [1e6 / v, v * 0.5 + 1.0]);
+        // SAFETY: initialised above.
+        let rows: Vec<f64> = rows.iter().map(|v| unsafe { v.assume_init() }).collect();
         assert!(x.iter().zip(rows.chunks(2)).all(|(v, r)| same(r[0], 1e6 / v) && same(r[1], v * 0.5 + 1.0)));
     }
 

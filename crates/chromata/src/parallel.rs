@@ -150,8 +150,29 @@ pub fn map_rows<const N: usize, const M: usize, F>(input: &[f64], f: F) -> Vec<f
 where
     F: Fn([f64; N]) -> [f64; M] + Sync,
 {
-    // Whole runs of rows, compiled for AVX2 where the CPU has it (the same bits).
-    map_chunks(input, N, M, |src, dst| crate::fastmath::map_rows_into(src, dst, &f))
+    use std::mem::MaybeUninit;
+    let n = input.len() / N * M;
+    let mut out: Vec<MaybeUninit<f64>> = Vec::with_capacity(n);
+    // SAFETY: MaybeUninit needs no initialisation.
+    unsafe { out.set_len(n) };
+    // Whole runs of rows, compiled for AVX2 where the CPU has it (the same bits), written
+    // straight into the new memory: no zeroing first (for one-operation rows such as mired the
+    // zeroing was a sixth of the call).
+    for_each_chunk(input, N, &mut out, M, |src, dst| crate::fastmath::map_rows_into(src, dst, &f));
+    // SAFETY: for_each_chunk hands out all of `out`, each run zipped with an input run of at
+    // least as many whole rows, and map_rows_into writes every row of its run.
+    unsafe { assume_init(out) }
+}
+
+/// The vector of f64 that `v` holds.
+///
+/// # Safety
+/// Every element of `v` is initialised.
+unsafe fn assume_init(v: Vec<std::mem::MaybeUninit<f64>>) -> Vec<f64> {
+    let mut v = std::mem::ManuallyDrop::new(v);
+    // SAFETY: the caller's promise; the allocation is the vector's own, with the same element
+    // layout, length and capacity.
+    unsafe { Vec::from_raw_parts(v.as_mut_ptr() as *mut f64, v.len(), v.capacity()) }
 }
 
 /// `for_each_chunk` into a new vector of `rows × out_len` values (rows of `in_len` in `input`).
@@ -177,10 +198,8 @@ where
         let dst = unsafe { &mut *(dst as *mut [MaybeUninit<f64>] as *mut [f64]) };
         f(src, dst)
     });
-    let mut out = std::mem::ManuallyDrop::new(out);
-    // SAFETY: all n elements are initialised (above); the allocation is the vector's own, with
-    // the same element layout, length and capacity.
-    unsafe { Vec::from_raw_parts(out.as_mut_ptr() as *mut f64, out.len(), out.capacity()) }
+    // SAFETY: all n elements are initialised (above).
+    unsafe { assume_init(out) }
 }
 
 /// Like `map_rows` for two inputs row by row (e.g. the two colours of a colour difference).

@@ -9,12 +9,19 @@ use crate::fastmath;
 const EPSILON: f64 = 216.0 / 24389.0;
 const KAPPA: f64 = 24389.0 / 27.0;
 
+/// f(t) below (6/29)³ as CIE 015:2018 §8.2.1 writes it, (841/108)·t + 4/29 (the
+/// same line as (κt + 16)/116; a multiply rather than a division, within an ulp of it).
+#[inline(always)]
+fn f_linear(t: f64) -> f64 {
+    (841.0 / 108.0) * t + 4.0 / 29.0
+}
+
 #[inline]
 fn f(t: f64) -> f64 {
     if t > EPSILON {
         fastmath::cbrt(t)
     } else {
-        (KAPPA * t + 16.0) / 116.0
+        f_linear(t)
     }
 }
 
@@ -41,14 +48,19 @@ pub fn xyz_to_lab(xyz: [f64; 3], white: [f64; 3]) -> [f64; 3] {
 /// (`fastmath`), the same bits as `f`.
 #[inline(always)]
 fn f_in_place(t: &mut [f64]) {
-    let mut ratios = [0.0f64; fastmath::BLOCK];
-    let ratios = &mut ratios[..t.len()];
-    ratios.copy_from_slice(t);
+    // The linear segment's value where it applies, NaN where the root does (a NaN ratio gives
+    // NaN either way), computed before the roots replace the ratios. Not a copy of the ratios:
+    // a block copy is a `rep movsb`, which Zen 3 runs about 30× slower when the two buffers'
+    // offsets within a cache line differ.
+    let mut linear = [0.0f64; fastmath::BLOCK];
+    let linear = &mut linear[..t.len()];
+    for (l, &r) in linear.iter_mut().zip(t.iter()) {
+        *l = if r > EPSILON { f64::NAN } else { f_linear(r) };
+    }
     fastmath::cbrt_in_place(t);
-    for (v, &r) in t.iter_mut().zip(ratios.iter()) {
-        if !(r > EPSILON) {
-            *v = (KAPPA * r + 16.0) / 116.0;
-        }
+    for (v, &l) in t.iter_mut().zip(linear.iter()) {
+        // Written every time (a blend), not only where it changes (a masked store, slower).
+        *v = if l.is_nan() { *v } else { l };
     }
 }
 
