@@ -516,6 +516,16 @@ def bench_kernels(width: int = 6000, height: int = 4000) -> None:
             t_ocio = best_of(lambda: halves(ocio_apply(cpu, depth), work), repeat=3)
             record(f"sRGB → Rec.2020, 24 MP {name}, {threads} threads, in place", f"OpenColorIO {ocio.__version__}, {threads} threads, in place",
                    t_inplace, t_ocio, accuracy)
+            if dtype == np.uint16:
+                # A dark photograph's codes: 40 % of the rows black, 20 % near black (codes / 400).
+                dark = img.copy()
+                dark[: 2 * height // 5] = 0
+                dark[2 * height // 5 : 3 * height // 5] //= 400
+                dark_ocio = dark.copy()
+                t_dark = best_of(lambda: t_srgb.apply(dark, out=dark), repeat=3)
+                t_dark_ocio = best_of(lambda: halves(ocio_apply(cpu, depth), dark_ocio), repeat=3)
+                record(f"the same, a dark 24 MP uint16 photograph (40 % black, 20 % near black), in place", f"OpenColorIO {ocio.__version__}, {threads} threads, in place",
+                       t_dark, t_dark_ocio, "black and near-black values on the tables (no exact fallback)")
             if dtype == np.float32:
                 mat_only = ocio.Config.CreateRaw().getProcessor(mat).getOptimizedCPUProcessor(depth, depth, ocio.OPTIMIZATION_DEFAULT)
                 t_ocio_lin = best_of(lambda: halves(ocio_apply(mat_only, depth), work), repeat=3)

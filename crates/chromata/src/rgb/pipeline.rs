@@ -3,17 +3,18 @@
 //! do.
 //!
 //! float64 data runs through the exact transfer functions. float32 data (images) runs through
-//! per-transfer lookup tables indexed by the float's exponent and top mantissa bits (2048
-//! segments per octave over 2⁻¹⁴…2⁶, a quadratic through each segment's ends and middle):
-//! error ≲ 1e-8 on the smooth parts, below float32's own resolution; values outside that range,
-//! negatives and non-finite values take the exact function.
+//! per-transfer lookup tables indexed by the float's exponent and top mantissa bits (512
+//! segments per octave over 2⁻²⁴…2⁶, a quadratic through each segment's ends and middle):
+//! error ≲ 1e-8 on the smooth parts, below float32's own resolution; +0 has its own entry;
+//! values outside that range, negatives of curves that are not odd and non-finite values take
+//! the exact function. 8- and 16-bit outputs use a chord per segment instead (`CodeLut`).
 
 use crate::math::Mat3;
 use crate::rgb::gamut::Gamut;
 use crate::rgb::transfer::Transfer;
 use std::sync::OnceLock;
 
-const LUT_LOW_EXP: i32 = -14;
+const LUT_LOW_EXP: i32 = -24;
 const LUT_HIGH_EXP: i32 = 6;
 const LUT_SHIFT: u32 = 14; // 23 − 9 mantissa bits kept: 512 segments per octave
 
@@ -25,6 +26,9 @@ pub struct FloatLut {
     c0: Vec<f32>,
     c1: Vec<f32>,
     c2: Vec<f32>,
+    /// f(+0): photographs are full of black pixels, which would otherwise each take the exact
+    /// function (and make their whole vector of eight take it).
+    zero: f32,
     transfer: Transfer,
     encode: bool,
     /// f(−x) = −f(x) for this curve (the power laws), so negatives use the table too.
@@ -62,7 +66,12 @@ impl FloatLut {
             c1.push(q1 as f32);
             c2.push(q2 as f32);
         }
-        let mirror = matches!(
+        FloatLut { c0, c1, c2, zero: f(0.0) as f32, transfer, encode, mirror: FloatLut::is_odd(transfer) }
+    }
+
+    /// Whether f(−x) = −f(x) for the curve (the power laws), so negatives use the tables too.
+    fn is_odd(transfer: Transfer) -> bool {
+        matches!(
             transfer,
             Transfer::Srgb
                 | Transfer::Bt709
@@ -72,8 +81,7 @@ impl FloatLut {
                 | Transfer::Pq
                 | Transfer::Hlg
                 | Transfer::Romm
-        );
-        FloatLut { c0, c1, c2, transfer, encode, mirror }
+        )
     }
 
     /// The curve at `x`: a table segment's parabola, or the exact function where the table
@@ -89,6 +97,10 @@ impl FloatLut {
     #[inline(always)]
     fn eval_positive(&self, x: f32) -> f32 {
         let bits = x.to_bits();
+        // +0 only: −0 takes the exact function (its sign as the curve gives it).
+        if bits == 0 {
+            return self.zero;
+        }
         let seg = (bits >> LUT_SHIFT).wrapping_sub(LUT_LO) as usize;
         // Negative floats have the sign bit set and land far outside; NaN and ∞ too.
         if seg < self.c0.len() {
@@ -128,6 +140,7 @@ impl FloatLut {
         let scale = _mm256_set1_ps(1.0 / (1u32 << LUT_SHIFT) as f32);
         let sign_mask = _mm256_set1_epi32(i32::MIN);
         let abs_mask = _mm256_set1_epi32(i32::MAX);
+        let (zero_bits, zero_value) = (_mm256_setzero_si256(), _mm256_set1_ps(self.zero));
         let mut i = 0;
         while i + 8 <= n {
             let x = _mm256_loadu_ps(src.as_ptr().add(i));
@@ -136,7 +149,10 @@ impl FloatLut {
             // exact path (their sign bit lands them outside the table).
             let bits = if self.mirror { _mm256_and_si256(raw, abs_mask) } else { raw };
             let sign = _mm256_and_si256(raw, sign_mask);
-            let seg = _mm256_sub_epi32(_mm256_srli_epi32::<{ LUT_SHIFT as i32 }>(bits), lo);
+            // +0 takes segment 0 for the gathers and f(0) after them (−0, rare, the exact
+            // function).
+            let zero = _mm256_cmpeq_epi32(raw, zero_bits);
+            let seg = _mm256_andnot_si256(zero, _mm256_sub_epi32(_mm256_srli_epi32::<{ LUT_SHIFT as i32 }>(bits), lo));
             let inside = _mm256_and_si256(_mm256_cmpgt_epi32(seg, minus_one), _mm256_cmpgt_epi32(len, seg));
             if _mm256_movemask_epi8(inside) == -1 {
                 let c0 = _mm256_i32gather_ps::<4>(self.c0.as_ptr(), seg);
@@ -145,6 +161,158 @@ impl FloatLut {
                     let c2 = _mm256_i32gather_ps::<4>(self.c2.as_ptr(), seg);
                     let t = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(bits, mant)), scale);
                     let y = _mm256_fmadd_ps(t, _mm256_fmadd_ps(t, c2, c1), c0);
+                    let y = _mm256_blendv_ps(y, zero_value, _mm256_castsi256_ps(zero));
+                    let y = if self.mirror {
+                        _mm256_castsi256_ps(_mm256_or_si256(_mm256_castps_si256(y), sign))
+                    } else {
+                        y
+                    };
+                    _mm256_storeu_ps(dst.as_mut_ptr().add(i), y);
+                    i += 8;
+                    continue;
+                }
+            }
+            for k in i..i + 8 {
+                dst[k] = self.eval(src[k]);
+            }
+            i += 8;
+        }
+        for k in i..n {
+            dst[k] = self.eval(src[k]);
+        }
+    }
+}
+
+/// The encoding for integer outputs (8- and 16-bit codes): on `FloatLut`'s segments, the
+/// curve's value at each segment's start and its rise across the segment, interpolated
+/// linearly. The two values of a segment sit side by side, so one 64-bit gather lane fetches
+/// both, where the quadratic `FloatLut` needs three 32-bit gathers a vector: half the encode's
+/// time in the integer kernels. The straight line is within `CODE_LUT_TOLERANCE` (1/15 of half
+/// a 16-bit code) of the exact curve on every segment it serves (checked at 15 points of each
+/// segment when the table is built; the curves are smooth within a segment, so their largest
+/// deviation from the chord is at most a few % above the largest of those samples), and a
+/// segment that cannot meet it (a kink or jump of a piecewise standard inside it) is marked NaN
+/// and takes the exact function, as do values outside 2⁻²⁴…2⁶ other than +0, NaN and ∞
+/// (120 KiB of table).
+#[derive(Clone, Debug)]
+pub struct CodeLut {
+    /// Per segment: f(x₀) (NaN where the exact function is used) and f(x₁) − f(x₀).
+    pairs: Vec<[f32; 2]>,
+    /// f(0).
+    zero: f32,
+    transfer: Transfer,
+    /// f(−x) = −f(x) for this curve, as in `FloatLut`.
+    mirror: bool,
+}
+
+/// How far the chord of a `CodeLut` segment may stray from the exact curve.
+const CODE_LUT_TOLERANCE: f64 = 5e-7;
+
+impl CodeLut {
+    /// The encoding table of `transfer` for integer outputs.
+    pub fn new(transfer: Transfer) -> Self {
+        let hi = ((LUT_HIGH_EXP + 127) as u32) << (23 - LUT_SHIFT);
+        let f = |x: f64| transfer.encode(x);
+        let pairs = (LUT_LO..hi)
+            .map(|k| {
+                let x0 = f32::from_bits(k << LUT_SHIFT) as f64;
+                let x1 = f32::from_bits((k + 1) << LUT_SHIFT) as f64;
+                let (a, b) = (f(x0), f(x1));
+                let off = (1..16).any(|j| {
+                    let t = j as f64 / 16.0;
+                    (a + t * (b - a) - f(x0 + t * (x1 - x0))).abs() > CODE_LUT_TOLERANCE
+                });
+                if off {
+                    [f32::NAN, 0.0]
+                } else {
+                    [a as f32, (b - a) as f32]
+                }
+            })
+            .collect();
+        CodeLut { pairs, zero: f(0.0) as f32, transfer, mirror: FloatLut::is_odd(transfer) }
+    }
+
+    /// The encoded value of `x`: the segment's chord, or the exact function.
+    #[inline(always)]
+    pub fn eval(&self, x: f32) -> f32 {
+        if self.mirror && x < 0.0 {
+            return -self.eval_positive(-x);
+        }
+        self.eval_positive(x)
+    }
+
+    #[inline(always)]
+    fn eval_positive(&self, x: f32) -> f32 {
+        let bits = x.to_bits();
+        // +0 only: −0 takes the exact function (its sign as the curve gives it).
+        if bits == 0 {
+            return self.zero;
+        }
+        let seg = (bits >> LUT_SHIFT).wrapping_sub(LUT_LO) as usize;
+        if let Some(&[a, rise]) = self.pairs.get(seg) {
+            if !a.is_nan() {
+                let t = (bits & ((1 << LUT_SHIFT) - 1)) as f32 * (1.0 / (1u32 << LUT_SHIFT) as f32);
+                // Multiply, then add (not fused): the vector kernel's operations exactly.
+                return a + t * rise;
+            }
+        }
+        self.transfer.encode(x as f64) as f32
+    }
+
+    /// Evaluates every element of `src` into `dst` (the same values as `eval`).
+    pub fn eval_slice(&self, src: &[f32], dst: &mut [f32]) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports the features the function is compiled for.
+                unsafe { self.eval_slice_avx2(src, dst) };
+                return;
+            }
+        }
+        for (d, &x) in dst.iter_mut().zip(src) {
+            *d = self.eval(x);
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn eval_slice_avx2(&self, src: &[f32], dst: &mut [f32]) {
+        use std::arch::x86_64::*;
+        let n = src.len().min(dst.len());
+        let lo = _mm256_set1_epi32(LUT_LO as i32);
+        let len = _mm256_set1_epi32(self.pairs.len() as i32);
+        let minus_one = _mm256_set1_epi32(-1);
+        let mant = _mm256_set1_epi32((1 << LUT_SHIFT) - 1);
+        let scale = _mm256_set1_ps(1.0 / (1u32 << LUT_SHIFT) as f32);
+        let sign_mask = _mm256_set1_epi32(i32::MIN);
+        let abs_mask = _mm256_set1_epi32(i32::MAX);
+        let (zero_bits, zero_value) = (_mm256_setzero_si256(), _mm256_set1_ps(self.zero));
+        // Segments 0, 1, 4, 5 to the first gather and 2, 3, 6, 7 to the second, so that the two
+        // shuffles below give the eight starts and the eight rises in order.
+        let order = _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7);
+        let pairs = self.pairs.as_ptr() as *const i64;
+        let mut i = 0;
+        while i + 8 <= n {
+            let x = _mm256_loadu_ps(src.as_ptr().add(i));
+            let raw = _mm256_castps_si256(x);
+            let bits = if self.mirror { _mm256_and_si256(raw, abs_mask) } else { raw };
+            let sign = _mm256_and_si256(raw, sign_mask);
+            // +0 takes segment 0 for the gather and f(0) after it (−0, rare, the exact function).
+            let zero = _mm256_cmpeq_epi32(raw, zero_bits);
+            let seg = _mm256_andnot_si256(zero, _mm256_sub_epi32(_mm256_srli_epi32::<{ LUT_SHIFT as i32 }>(bits), lo));
+            let inside = _mm256_and_si256(_mm256_cmpgt_epi32(seg, minus_one), _mm256_cmpgt_epi32(len, seg));
+            if _mm256_movemask_epi8(inside) == -1 {
+                // SAFETY: every index is inside the table (checked just above).
+                let ordered = _mm256_permutevar8x32_epi32(seg, order);
+                let first = _mm256_i32gather_epi64::<8>(pairs, _mm256_castsi256_si128(ordered));
+                let second = _mm256_i32gather_epi64::<8>(pairs, _mm256_extracti128_si256::<1>(ordered));
+                let (first, second) = (_mm256_castsi256_ps(first), _mm256_castsi256_ps(second));
+                let start = _mm256_shuffle_ps::<0b10_00_10_00>(first, second);
+                if _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_UNORD_Q>(start, start)) == 0 {
+                    let rise = _mm256_shuffle_ps::<0b11_01_11_01>(first, second);
+                    let t = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(bits, mant)), scale);
+                    let y = _mm256_add_ps(start, _mm256_mul_ps(t, rise));
+                    let y = _mm256_blendv_ps(y, zero_value, _mm256_castsi256_ps(zero));
                     let y = if self.mirror {
                         _mm256_castsi256_ps(_mm256_or_si256(_mm256_castps_si256(y), sign))
                     } else {
@@ -182,6 +350,8 @@ pub struct Pipeline {
     /// Highlight preservation, when asked for (`preserving_highlights`).
     highlights: Option<HighlightBlend>,
     fast: OnceLock<(Option<FloatLut>, [[f32; 3]; 3], Option<FloatLut>)>,
+    /// The encoding for integer outputs (None for linear), built on first use.
+    code_encode: OnceLock<Option<CodeLut>>,
     /// Decoded value of every 8- and 16-bit code, built on first use.
     decode_u8: OnceLock<Vec<f32>>,
     decode_u16: OnceLock<Vec<f32>>,
@@ -280,6 +450,7 @@ impl Pipeline {
             identity: matrix.0 == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
             highlights: None,
             fast: OnceLock::new(),
+            code_encode: OnceLock::new(),
             decode_u8: OnceLock::new(),
             decode_u16: OnceLock::new(),
         }
@@ -375,7 +546,7 @@ impl Pipeline {
                     Some(l) => l.eval_slice(block, lin),
                     None => lin.copy_from_slice(block),
                 }
-                self.linear_block(lin, block);
+                self.linear_block(lin, block, false);
             }
         };
         if data.len() < 3 * PIXELS_PER_TASK {
@@ -411,7 +582,7 @@ impl Pipeline {
                     Some(l) => l.eval_slice(sb, lin),
                     None => lin.copy_from_slice(sb),
                 }
-                self.linear_block(lin, db);
+                self.linear_block(lin, db, false);
             }
         };
         if src.len() < 3 * PIXELS_PER_TASK {
@@ -443,7 +614,7 @@ impl Pipeline {
             o1[p] = m[1][0] * x + m[1][1] * y + m[1][2] * z;
             o2[p] = m[2][0] * x + m[2][1] * y + m[2][2] * z;
         }
-        if let Some(l) = enc {
+        if let (Some(_), Some(l)) = (enc, self.code_encode()) {
             l.eval_slice(o0, r);
             l.eval_slice(o1, g);
             l.eval_slice(o2, b);
@@ -460,8 +631,10 @@ impl Pipeline {
     }
 
     /// A block of linear pixels (RGB interleaved) through the matrix (with highlight
-    /// preservation), gamut mapping and the encoding, into `out`; `lin` is overwritten.
-    fn linear_block(&self, lin: &mut [f32], out: &mut [f32]) {
+    /// preservation), gamut mapping and the encoding, into `out`; `lin` is overwritten. `codes`:
+    /// the result is to be quantised to 8 or 16 bits, so the encoding is the integer outputs'
+    /// table (`CodeLut`).
+    fn linear_block(&self, lin: &mut [f32], out: &mut [f32], codes: bool) {
         let (_, m, enc) = self.fast();
         let (gamut, identity, highlights) = (self.gamut, self.identity, self.highlights);
         // Separate loops per case keep the plain matrix loop branch-free (vectorisable).
@@ -501,10 +674,16 @@ impl Pipeline {
                 p.copy_from_slice(&o.map(|v| v as f32));
             }
         }
-        match enc {
-            Some(l) => l.eval_slice(lin, out),
-            None => out.copy_from_slice(lin),
+        match (codes, enc) {
+            (true, Some(_)) => self.code_encode().expect("an encoding curve has a code table").eval_slice(lin, out),
+            (false, Some(l)) => l.eval_slice(lin, out),
+            (_, None) => out.copy_from_slice(lin),
         }
+    }
+
+    /// The encoding table for integer outputs, None for a linear target.
+    fn code_encode(&self) -> Option<&CodeLut> {
+        self.code_encode.get_or_init(|| (self.encode != Transfer::Linear).then(|| CodeLut::new(self.encode))).as_ref()
     }
 }
 
@@ -785,7 +964,7 @@ impl Pipeline {
                         }
                     }
                 }
-                self.linear_block(lin, enc);
+                self.linear_block(lin, enc, true);
             }
             if channels == 3 && simd {
                 // SAFETY: as above.
@@ -1016,19 +1195,68 @@ mod tests {
     }
 
     #[test]
+    fn code_lut_is_within_a_fifteenth_of_half_a_16_bit_code_and_its_vector_kernel_is_its_scalar() {
+        for t in [
+            Transfer::Srgb,
+            Transfer::Bt709,
+            Transfer::Bt2020,
+            Transfer::Gamma(563.0 / 256.0),
+            Transfer::Romm,
+            Transfer::Pq,
+            Transfer::Hlg,
+            Transfer::AcesCct,
+            Transfer::ArriLogC4,
+        ] {
+            let lut = CodeLut::new(t);
+            // Every 16-bit code's neighbourhood of linear values, negatives, the kinks, specials.
+            let mut x: Vec<f32> = (0..1_200_001).map(|i| i as f32 / 1_000_000.0 - 0.1).collect();
+            x.extend([f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e-30, 1e9, 0.003_130_8, 0.018, -0.0, 0.0]);
+            // The dark end, down to and below the table's 2⁻²⁴, and zeros inside vectors.
+            x.extend((0..4000).map(|i| if i % 7 == 0 { 0.0 } else { 2f32.powf(-26.0 + i as f32 / 200.0) }));
+            let mut fast = vec![0.0f32; x.len()];
+            lut.eval_slice(&x, &mut fast);
+            let mut worst = 0.0f64;
+            for (&v, &y) in x.iter().zip(&fast) {
+                let s = lut.eval(v);
+                assert!(s.to_bits() == y.to_bits() || (s.is_nan() && y.is_nan()), "{t:?} at {v}: {s} vs {y}");
+                let exact = t.encode(v as f64);
+                if exact.is_finite() && exact.abs() <= 1.5 {
+                    worst = worst.max((y as f64 - exact).abs());
+                }
+            }
+            // The chord's tolerance plus float32's rounding of the result and of the table.
+            assert!(worst < CODE_LUT_TOLERANCE + 2e-7, "{t:?}: {worst:e}");
+            assert!(worst < 0.5 / 65535.0 / 10.0);
+        }
+    }
+
+    #[test]
     fn vector_and_scalar_lut_paths_agree() {
-        let lut = FloatLut::new(Transfer::Srgb, false);
-        // Include values that take the exact fallback (negatives, tiny, huge, NaN, kinks).
-        let mut src: Vec<f32> = (0..10_000).map(|i| i as f32 / 9000.0 - 0.05).collect();
-        src.extend([f32::NAN, f32::INFINITY, 1e-30, 1e9, 0.04045, -0.0]);
-        let mut fast = vec![0.0f32; src.len()];
-        lut.eval_slice(&src, &mut fast);
-        for (x, y) in src.iter().zip(&fast) {
-            let s = lut.eval(*x);
-            assert!(
-                (s.is_nan() && y.is_nan()) || s == *y || (s - y).abs() <= 1e-7 * s.abs().max(1.0),
-                "{x}: {s} vs {y}"
-            );
+        for (t, encode) in
+            [(Transfer::Srgb, false), (Transfer::Srgb, true), (Transfer::Pq, true), (Transfer::AcesCct, true)]
+        {
+            let lut = FloatLut::new(t, encode);
+            // Include values that take the exact fallback (negatives, tiny, huge, NaN, kinks),
+            // and the dark end down to the table's 2⁻²⁴ with zeros among them.
+            let mut src: Vec<f32> = (0..10_000).map(|i| i as f32 / 9000.0 - 0.05).collect();
+            src.extend([f32::NAN, f32::INFINITY, 1e-30, 1e9, 0.04045, -0.0, 0.0]);
+            src.extend((0..4000).map(|i| if i % 7 == 0 { 0.0 } else { 2f32.powf(-26.0 + i as f32 / 200.0) }));
+            let mut fast = vec![0.0f32; src.len()];
+            lut.eval_slice(&src, &mut fast);
+            for (x, y) in src.iter().zip(&fast) {
+                let s = lut.eval(*x);
+                assert!(
+                    (s.is_nan() && y.is_nan()) || s == *y || (s - y).abs() <= 1e-7 * s.abs().max(1.0),
+                    "{t:?} {encode} at {x}: {s} vs {y}"
+                );
+                let exact = if encode { t.encode(*x as f64) } else { t.decode(*x as f64) };
+                if exact.is_finite() && exact.abs() < 2.0 {
+                    assert!(
+                        (s as f64 - exact).abs() <= 2e-7 * exact.abs().max(1.0),
+                        "{t:?} {encode} at {x}: {s} vs {exact}"
+                    );
+                }
+            }
         }
     }
 
