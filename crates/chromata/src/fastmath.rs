@@ -52,7 +52,8 @@
 //! Speed, per value on one thread in cache: the polynomials are summed in Estrin's order
 //! (pairs, then pairs of pairs): the vector kernels were limited by Horner's dependency chain,
 //! not by the issue width (four vectors a step gained nothing). ln 2.3 ns (Taylor, Horner) →
-//! 1.95 (Estrin) → 1.4 (fused, minimax); exp 2.4 → 1.7 → 1.15; the power 5.45 → 3.2. A
+//! 1.95 (Estrin) → 1.17 (fused, minimax, reduced in the bits); exp 2.4 → 1.7 → 1.17; the
+//! power 5.45 → 3.0. A
 //! table-driven logarithm (glibc's design: 128 entries, three gathers a vector) took 2.05 ns:
 //! Zen 3's gathers cost more than the division and series they replace. Curves built on these
 //! run block by block (`map_ln`, `map_powf`, 512 values, in the first-level cache) with their

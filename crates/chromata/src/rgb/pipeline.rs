@@ -88,98 +88,168 @@ impl FloatLut {
     /// cannot hold it (outside its range, NaN, ∞).
     #[inline(always)]
     pub fn eval(&self, x: f32) -> f32 {
-        if self.mirror && x < 0.0 {
-            return -self.eval_positive(-x);
-        }
-        self.eval_positive(x)
-    }
-
-    #[inline(always)]
-    fn eval_positive(&self, x: f32) -> f32 {
-        let bits = x.to_bits();
-        // +0 only: −0 takes the exact function (its sign as the curve gives it).
-        if bits == 0 {
-            return self.zero;
-        }
-        let seg = (bits >> LUT_SHIFT).wrapping_sub(LUT_LO) as usize;
-        // Negative floats have the sign bit set and land far outside; NaN and ∞ too.
-        if seg < self.c0.len() {
-            let a = self.c0[seg];
-            if !a.is_nan() {
-                let t = (bits & ((1 << LUT_SHIFT) - 1)) as f32 * (1.0 / (1u32 << LUT_SHIFT) as f32);
-                return a + t * (self.c1[seg] + t * self.c2[seg]);
-            }
-        }
-        self.exact(x)
+        segment_eval(self, x)
     }
 
     /// Evaluates every element of `src` into `dst`.
     pub fn eval_slice(&self, src: &[f32], dst: &mut [f32]) {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-                // SAFETY: the CPU supports the features the function is compiled for.
-                unsafe { self.eval_slice_avx2(src, dst) };
-                return;
+        segment_eval_slice(self, src, dst)
+    }
+}
+
+impl SegmentTable for FloatLut {
+    fn segments(&self) -> usize {
+        self.c0.len()
+    }
+    fn mirror(&self) -> bool {
+        self.mirror
+    }
+    fn zero(&self) -> f32 {
+        self.zero
+    }
+    fn exact(&self, x: f32) -> f32 {
+        FloatLut::exact(self, x)
+    }
+    #[inline(always)]
+    fn at(&self, seg: usize, t: f32) -> Option<f32> {
+        let a = self.c0[seg];
+        (!a.is_nan()).then(|| a + t * (self.c1[seg] + t * self.c2[seg]))
+    }
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    unsafe fn at8(
+        &self,
+        seg: std::arch::x86_64::__m256i,
+        t: std::arch::x86_64::__m256,
+    ) -> Option<std::arch::x86_64::__m256> {
+        use std::arch::x86_64::*;
+        // SAFETY (caller): every index is a segment of the table; the CPU has AVX2 and FMA.
+        unsafe {
+            let c0 = _mm256_i32gather_ps::<4>(self.c0.as_ptr(), seg);
+            if _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_UNORD_Q>(c0, c0)) != 0 {
+                return None;
             }
-        }
-        for (d, &x) in dst.iter_mut().zip(src) {
-            *d = self.eval(x);
+            let c1 = _mm256_i32gather_ps::<4>(self.c1.as_ptr(), seg);
+            let c2 = _mm256_i32gather_ps::<4>(self.c2.as_ptr(), seg);
+            Some(_mm256_fmadd_ps(t, _mm256_fmadd_ps(t, c2, c1), c0))
         }
     }
+}
 
+/// A curve tabulated on the segments of the float's exponent and top mantissa bits (512 an
+/// octave over 2⁻²⁴…2⁶), with +0 apart: `FloatLut` and `CodeLut`, which differ only in what
+/// a segment holds. The lookup around it — the mirror for odd curves, +0, the exact function
+/// outside the tables and on marked segments, eight lanes at a time with AVX2 — is shared.
+trait SegmentTable {
+    /// How many segments the table has (from `LUT_LO`).
+    fn segments(&self) -> usize;
+    /// f(−x) = −f(x): negatives look up |x|.
+    fn mirror(&self) -> bool;
+    /// f(+0).
+    fn zero(&self) -> f32;
+    /// The exact function.
+    fn exact(&self, x: f32) -> f32;
+    /// The value at position t ∈ [0, 1) of segment `seg`, or None where it is marked for the
+    /// exact function.
+    fn at(&self, seg: usize, t: f32) -> Option<f32>;
+    /// `at` of eight lanes, None if any lane's segment is marked.
+    ///
+    /// # Safety
+    /// Every index is below `segments()`; the CPU has AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    unsafe fn eval_slice_avx2(&self, src: &[f32], dst: &mut [f32]) {
-        use std::arch::x86_64::*;
-        let n = src.len().min(dst.len());
-        let lo = _mm256_set1_epi32(LUT_LO as i32);
-        let len = _mm256_set1_epi32(self.c0.len() as i32);
-        let minus_one = _mm256_set1_epi32(-1);
-        let mant = _mm256_set1_epi32((1 << LUT_SHIFT) - 1);
-        let scale = _mm256_set1_ps(1.0 / (1u32 << LUT_SHIFT) as f32);
-        let sign_mask = _mm256_set1_epi32(i32::MIN);
-        let abs_mask = _mm256_set1_epi32(i32::MAX);
-        let (zero_bits, zero_value) = (_mm256_setzero_si256(), _mm256_set1_ps(self.zero));
-        let mut i = 0;
-        while i + 8 <= n {
-            let x = _mm256_loadu_ps(src.as_ptr().add(i));
-            let raw = _mm256_castps_si256(x);
-            // Mirrored curves look up |x| and restore the sign; others send negatives to the
-            // exact path (their sign bit lands them outside the table).
-            let bits = if self.mirror { _mm256_and_si256(raw, abs_mask) } else { raw };
-            let sign = _mm256_and_si256(raw, sign_mask);
-            // +0 takes segment 0 for the gathers and f(0) after them (−0, rare, the exact
-            // function).
-            let zero = _mm256_cmpeq_epi32(raw, zero_bits);
-            let seg = _mm256_andnot_si256(zero, _mm256_sub_epi32(_mm256_srli_epi32::<{ LUT_SHIFT as i32 }>(bits), lo));
-            let inside = _mm256_and_si256(_mm256_cmpgt_epi32(seg, minus_one), _mm256_cmpgt_epi32(len, seg));
-            if _mm256_movemask_epi8(inside) == -1 {
-                let c0 = _mm256_i32gather_ps::<4>(self.c0.as_ptr(), seg);
-                if _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_UNORD_Q>(c0, c0)) == 0 {
-                    let c1 = _mm256_i32gather_ps::<4>(self.c1.as_ptr(), seg);
-                    let c2 = _mm256_i32gather_ps::<4>(self.c2.as_ptr(), seg);
-                    let t = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(bits, mant)), scale);
-                    let y = _mm256_fmadd_ps(t, _mm256_fmadd_ps(t, c2, c1), c0);
-                    let y = _mm256_blendv_ps(y, zero_value, _mm256_castsi256_ps(zero));
-                    let y = if self.mirror {
-                        _mm256_castsi256_ps(_mm256_or_si256(_mm256_castps_si256(y), sign))
-                    } else {
-                        y
-                    };
-                    _mm256_storeu_ps(dst.as_mut_ptr().add(i), y);
-                    i += 8;
-                    continue;
-                }
-            }
-            for k in i..i + 8 {
-                dst[k] = self.eval(src[k]);
-            }
-            i += 8;
+    unsafe fn at8(
+        &self,
+        seg: std::arch::x86_64::__m256i,
+        t: std::arch::x86_64::__m256,
+    ) -> Option<std::arch::x86_64::__m256>;
+}
+
+#[inline(always)]
+fn segment_eval(l: &impl SegmentTable, x: f32) -> f32 {
+    if l.mirror() && x < 0.0 {
+        return -segment_eval_positive(l, -x);
+    }
+    segment_eval_positive(l, x)
+}
+
+#[inline(always)]
+fn segment_eval_positive(l: &impl SegmentTable, x: f32) -> f32 {
+    let bits = x.to_bits();
+    // +0 only: −0 takes the exact function (its sign as the curve gives it).
+    if bits == 0 {
+        return l.zero();
+    }
+    let seg = (bits >> LUT_SHIFT).wrapping_sub(LUT_LO) as usize;
+    // Negative floats have the sign bit set and land far outside; NaN and ∞ too.
+    if seg < l.segments() {
+        let t = (bits & ((1 << LUT_SHIFT) - 1)) as f32 * (1.0 / (1u32 << LUT_SHIFT) as f32);
+        if let Some(y) = l.at(seg, t) {
+            return y;
         }
-        for k in i..n {
-            dst[k] = self.eval(src[k]);
+    }
+    l.exact(x)
+}
+
+fn segment_eval_slice(l: &impl SegmentTable, src: &[f32], dst: &mut [f32]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU supports the features the function is compiled for.
+            unsafe { segment_eval_slice_avx2(l, src, dst) };
+            return;
         }
+    }
+    for (d, &x) in dst.iter_mut().zip(src) {
+        *d = segment_eval(l, x);
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn segment_eval_slice_avx2(l: &impl SegmentTable, src: &[f32], dst: &mut [f32]) {
+    use std::arch::x86_64::*;
+    let n = src.len().min(dst.len());
+    let lo = _mm256_set1_epi32(LUT_LO as i32);
+    let len = _mm256_set1_epi32(l.segments() as i32);
+    let minus_one = _mm256_set1_epi32(-1);
+    let mant = _mm256_set1_epi32((1 << LUT_SHIFT) - 1);
+    let scale = _mm256_set1_ps(1.0 / (1u32 << LUT_SHIFT) as f32);
+    let sign_mask = _mm256_set1_epi32(i32::MIN);
+    let abs_mask = _mm256_set1_epi32(i32::MAX);
+    let (zero_bits, zero_value) = (_mm256_setzero_si256(), _mm256_set1_ps(l.zero()));
+    let mirror = l.mirror();
+    let mut i = 0;
+    while i + 8 <= n {
+        // SAFETY: i + 8 ≤ n ≤ both lengths.
+        let x = unsafe { _mm256_loadu_ps(src.as_ptr().add(i)) };
+        let raw = _mm256_castps_si256(x);
+        // Mirrored curves look up |x| and restore the sign; others send negatives to the
+        // exact path (their sign bit lands them outside the table).
+        let bits = if mirror { _mm256_and_si256(raw, abs_mask) } else { raw };
+        let sign = _mm256_and_si256(raw, sign_mask);
+        // +0 takes segment 0 for the lookup and f(0) after it (−0, rare, the exact function).
+        let zero = _mm256_cmpeq_epi32(raw, zero_bits);
+        let seg = _mm256_andnot_si256(zero, _mm256_sub_epi32(_mm256_srli_epi32::<{ LUT_SHIFT as i32 }>(bits), lo));
+        let inside = _mm256_and_si256(_mm256_cmpgt_epi32(seg, minus_one), _mm256_cmpgt_epi32(len, seg));
+        if _mm256_movemask_epi8(inside) == -1 {
+            let t = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(bits, mant)), scale);
+            // SAFETY: every index is a segment (checked just above); the CPU has AVX2 and FMA.
+            if let Some(y) = unsafe { l.at8(seg, t) } {
+                let y = _mm256_blendv_ps(y, zero_value, _mm256_castsi256_ps(zero));
+                let y = if mirror { _mm256_castsi256_ps(_mm256_or_si256(_mm256_castps_si256(y), sign)) } else { y };
+                // SAFETY: as the load.
+                unsafe { _mm256_storeu_ps(dst.as_mut_ptr().add(i), y) };
+                i += 8;
+                continue;
+            }
+        }
+        for k in i..i + 8 {
+            dst[k] = segment_eval(l, src[k]);
+        }
+        i += 8;
+    }
+    for k in i..n {
+        dst[k] = segment_eval(l, src[k]);
     }
 }
 
@@ -235,101 +305,57 @@ impl CodeLut {
     /// The encoded value of `x`: the segment's chord, or the exact function.
     #[inline(always)]
     pub fn eval(&self, x: f32) -> f32 {
-        if self.mirror && x < 0.0 {
-            return -self.eval_positive(-x);
-        }
-        self.eval_positive(x)
-    }
-
-    #[inline(always)]
-    fn eval_positive(&self, x: f32) -> f32 {
-        let bits = x.to_bits();
-        // +0 only: −0 takes the exact function (its sign as the curve gives it).
-        if bits == 0 {
-            return self.zero;
-        }
-        let seg = (bits >> LUT_SHIFT).wrapping_sub(LUT_LO) as usize;
-        if let Some(&[a, rise]) = self.pairs.get(seg) {
-            if !a.is_nan() {
-                let t = (bits & ((1 << LUT_SHIFT) - 1)) as f32 * (1.0 / (1u32 << LUT_SHIFT) as f32);
-                // Multiply, then add (not fused): the vector kernel's operations exactly.
-                return a + t * rise;
-            }
-        }
-        self.transfer.encode(x as f64) as f32
+        segment_eval(self, x)
     }
 
     /// Evaluates every element of `src` into `dst` (the same values as `eval`).
     pub fn eval_slice(&self, src: &[f32], dst: &mut [f32]) {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::arch::is_x86_feature_detected!("avx2") {
-                // SAFETY: the CPU supports the features the function is compiled for.
-                unsafe { self.eval_slice_avx2(src, dst) };
-                return;
-            }
-        }
-        for (d, &x) in dst.iter_mut().zip(src) {
-            *d = self.eval(x);
-        }
+        segment_eval_slice(self, src, dst)
     }
+}
 
+impl SegmentTable for CodeLut {
+    fn segments(&self) -> usize {
+        self.pairs.len()
+    }
+    fn mirror(&self) -> bool {
+        self.mirror
+    }
+    fn zero(&self) -> f32 {
+        self.zero
+    }
+    fn exact(&self, x: f32) -> f32 {
+        self.transfer.encode(x as f64) as f32
+    }
+    #[inline(always)]
+    fn at(&self, seg: usize, t: f32) -> Option<f32> {
+        let [a, rise] = self.pairs[seg];
+        // Multiply, then add (not fused): the vector kernel's operations exactly.
+        (!a.is_nan()).then_some(a + t * rise)
+    }
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn eval_slice_avx2(&self, src: &[f32], dst: &mut [f32]) {
+    #[inline(always)]
+    unsafe fn at8(
+        &self,
+        seg: std::arch::x86_64::__m256i,
+        t: std::arch::x86_64::__m256,
+    ) -> Option<std::arch::x86_64::__m256> {
         use std::arch::x86_64::*;
-        let n = src.len().min(dst.len());
-        let lo = _mm256_set1_epi32(LUT_LO as i32);
-        let len = _mm256_set1_epi32(self.pairs.len() as i32);
-        let minus_one = _mm256_set1_epi32(-1);
-        let mant = _mm256_set1_epi32((1 << LUT_SHIFT) - 1);
-        let scale = _mm256_set1_ps(1.0 / (1u32 << LUT_SHIFT) as f32);
-        let sign_mask = _mm256_set1_epi32(i32::MIN);
-        let abs_mask = _mm256_set1_epi32(i32::MAX);
-        let (zero_bits, zero_value) = (_mm256_setzero_si256(), _mm256_set1_ps(self.zero));
-        // Segments 0, 1, 4, 5 to the first gather and 2, 3, 6, 7 to the second, so that the two
-        // shuffles below give the eight starts and the eight rises in order.
-        let order = _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7);
         let pairs = self.pairs.as_ptr() as *const i64;
-        let mut i = 0;
-        while i + 8 <= n {
-            let x = _mm256_loadu_ps(src.as_ptr().add(i));
-            let raw = _mm256_castps_si256(x);
-            let bits = if self.mirror { _mm256_and_si256(raw, abs_mask) } else { raw };
-            let sign = _mm256_and_si256(raw, sign_mask);
-            // +0 takes segment 0 for the gather and f(0) after it (−0, rare, the exact function).
-            let zero = _mm256_cmpeq_epi32(raw, zero_bits);
-            let seg = _mm256_andnot_si256(zero, _mm256_sub_epi32(_mm256_srli_epi32::<{ LUT_SHIFT as i32 }>(bits), lo));
-            let inside = _mm256_and_si256(_mm256_cmpgt_epi32(seg, minus_one), _mm256_cmpgt_epi32(len, seg));
-            if _mm256_movemask_epi8(inside) == -1 {
-                // SAFETY: every index is inside the table (checked just above).
-                let ordered = _mm256_permutevar8x32_epi32(seg, order);
-                let first = _mm256_i32gather_epi64::<8>(pairs, _mm256_castsi256_si128(ordered));
-                let second = _mm256_i32gather_epi64::<8>(pairs, _mm256_extracti128_si256::<1>(ordered));
-                let (first, second) = (_mm256_castsi256_ps(first), _mm256_castsi256_ps(second));
-                let start = _mm256_shuffle_ps::<0b10_00_10_00>(first, second);
-                if _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_UNORD_Q>(start, start)) == 0 {
-                    let rise = _mm256_shuffle_ps::<0b11_01_11_01>(first, second);
-                    let t = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_and_si256(bits, mant)), scale);
-                    let y = _mm256_add_ps(start, _mm256_mul_ps(t, rise));
-                    let y = _mm256_blendv_ps(y, zero_value, _mm256_castsi256_ps(zero));
-                    let y = if self.mirror {
-                        _mm256_castsi256_ps(_mm256_or_si256(_mm256_castps_si256(y), sign))
-                    } else {
-                        y
-                    };
-                    _mm256_storeu_ps(dst.as_mut_ptr().add(i), y);
-                    i += 8;
-                    continue;
-                }
+        // SAFETY (caller): every index is a segment of the table; the CPU has AVX2.
+        unsafe {
+            // Segments 0, 1, 4, 5 to the first gather and 2, 3, 6, 7 to the second, so that the
+            // two shuffles give the eight starts and the eight rises in order.
+            let ordered = _mm256_permutevar8x32_epi32(seg, _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
+            let first = _mm256_castsi256_ps(_mm256_i32gather_epi64::<8>(pairs, _mm256_castsi256_si128(ordered)));
+            let second =
+                _mm256_castsi256_ps(_mm256_i32gather_epi64::<8>(pairs, _mm256_extracti128_si256::<1>(ordered)));
+            let start = _mm256_shuffle_ps::<0b10_00_10_00>(first, second);
+            if _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_UNORD_Q>(start, start)) != 0 {
+                return None;
             }
-            for k in i..i + 8 {
-                dst[k] = self.eval(src[k]);
-            }
-            i += 8;
-        }
-        for k in i..n {
-            dst[k] = self.eval(src[k]);
+            let rise = _mm256_shuffle_ps::<0b11_01_11_01>(first, second);
+            Some(_mm256_add_ps(start, _mm256_mul_ps(t, rise)))
         }
     }
 }
