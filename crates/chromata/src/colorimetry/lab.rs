@@ -64,22 +64,32 @@ fn f_in_place(t: &mut [f64]) {
     }
 }
 
-/// Rows of three per block of `xyz_to_lab_rows` (a whole number of rows within a block).
-const LAB_ROWS: usize = fastmath::BLOCK / 3;
+/// Rows of three per block of `xyz_to_lab_rows`: a whole number of rows within a block, and
+/// 504 values, a whole number of the cube root's eight-value steps (510 left six values a
+/// block to its scalar remainder, 2.5 % of a conversion).
+const LAB_ROWS: usize = fastmath::BLOCK / 3 / 8 * 8;
 
 fastmath::avx2_twin! {
     /// XYZ rows (flat, three values a row) → L*a*b* rows in `out` relative to `white`: the values
     /// of `xyz_to_lab` row by row, with the cube roots vectorised, block by block.
     pub fn xyz_to_lab_rows(xyz: &[f64], white: [f64; 3], out: &mut [f64]) {
+        // Three passes a block: the ratios (and the linear segment's values beside them, NaN
+        // where the root applies, as `f_in_place`), the roots, then the segment choice with
+        // the row formula.
+        let mut linear = [0.0f64; 3 * LAB_ROWS];
         for (xs, os) in xyz.chunks(3 * LAB_ROWS).zip(out.chunks_mut(3 * LAB_ROWS)) {
-            for (o, x) in os.chunks_exact_mut(3).zip(xs.chunks_exact(3)) {
+            let linear = &mut linear[..os.len()];
+            for ((o, l), x) in os.chunks_exact_mut(3).zip(linear.chunks_exact_mut(3)).zip(xs.chunks_exact(3)) {
                 for c in 0..3 {
-                    o[c] = x[c] / white[c];
+                    let r = x[c] / white[c];
+                    o[c] = r;
+                    l[c] = if r > EPSILON { f64::NAN } else { f_linear(r) };
                 }
             }
-            f_in_place(os);
-            for o in os.chunks_exact_mut(3) {
-                let (fx, fy, fz) = (o[0], o[1], o[2]);
+            fastmath::cbrt_in_place(os);
+            for (o, l) in os.chunks_exact_mut(3).zip(linear.chunks_exact(3)) {
+                let f = [0, 1, 2].map(|c| if l[c].is_nan() { o[c] } else { l[c] });
+                let (fx, fy, fz) = (f[0], f[1], f[2]);
                 o.copy_from_slice(&[116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)]);
             }
         }
