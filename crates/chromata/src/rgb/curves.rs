@@ -154,14 +154,36 @@ impl LogEncoder {
     }
 
     /// The argument of the formula's logarithm for a linear value (`curve` is `self.curve`,
-    /// passed apart so that the slice kernels name it as a constant).
+    /// passed apart so that the slice kernels name it as a constant), or 1 where `encoded`
+    /// takes the linear segment (the same conditions) and the logarithm is unused: a positive
+    /// argument there keeps the vector logarithm off its per-lane fallback, which the
+    /// non-positive arguments of values below the join took (a quarter of the steps of
+    /// the benchmark's values in [−0.05, 1.2]).
     #[inline(always)]
     fn log_argument(&self, curve: CameraLog, x: f64) -> f64 {
         let x = x * self.in_scale;
         match curve {
-            CameraLog::SLog | CameraLog::SLog2 => x + 0.037_584,
-            CameraLog::SLog3 => (x + 0.01) * (1.0 / 0.19),
-            CameraLog::VLog => x + VLOG_B,
+            CameraLog::SLog | CameraLog::SLog2 => {
+                if x >= 0.0 {
+                    x + 0.037_584
+                } else {
+                    1.0
+                }
+            }
+            CameraLog::SLog3 => {
+                if x >= 0.011_25 {
+                    (x + 0.01) * (1.0 / 0.19)
+                } else {
+                    1.0
+                }
+            }
+            CameraLog::VLog => {
+                if x < 0.01 {
+                    1.0
+                } else {
+                    x + VLOG_B
+                }
+            }
         }
     }
 
@@ -284,7 +306,9 @@ fn acescc_encoded(x: f64, ln_arg: f64) -> f64 {
 
 /// `acescc_encode` of every value of `x` into `out`, the logarithms vectorised (the same bits).
 pub fn acescc_encode_slice(x: &[f64], out: &mut [f64]) {
-    fastmath::map_ln(x, out, acescc_log_argument, acescc_encoded);
+    // The logarithm's argument 1 where `acescc_encoded` does not use it (x < 0), as in
+    // `LogEncoder::log_argument`.
+    fastmath::map_ln(x, out, |v| if v >= 0.0 { acescc_log_argument(v) } else { 1.0 }, acescc_encoded);
 }
 
 /// ACEScc decode (capped at 65504, the largest half float, as S-2014-003).
@@ -361,7 +385,8 @@ fn logc3_encoded(x: f64, ln_arg: f64, k: &[f64; 7]) -> f64 {
 /// `logc3_encode_with` of every value of `x` into `out`, the logarithms vectorised (the same
 /// bits).
 pub fn logc3_encode_slice(x: &[f64], out: &mut [f64], k: &[f64; 7]) {
-    fastmath::map_ln(x, out, |v| k[1] * v + k[2], |v, l| logc3_encoded(v, l, k));
+    // The logarithm's argument 1 on the linear segment, as in `LogEncoder::log_argument`.
+    fastmath::map_ln(x, out, |v| if v > k[0] { k[1] * v + k[2] } else { 1.0 }, |v, l| logc3_encoded(v, l, k));
 }
 
 /// ARRI LogC3 decode with a curve's constants.
