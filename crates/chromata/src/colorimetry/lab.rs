@@ -49,9 +49,10 @@ pub fn xyz_to_lab(xyz: [f64; 3], white: [f64; 3]) -> [f64; 3] {
 #[inline(always)]
 fn f_in_place(t: &mut [f64]) {
     // The linear segment's value where it applies, NaN where the root does (a NaN ratio gives
-    // NaN either way), computed before the roots replace the ratios. Not a copy of the ratios:
-    // a block copy is a `rep movsb`, which Zen 3 runs about 30× slower when the two buffers'
-    // offsets within a cache line differ.
+    // NaN either way), computed before the roots replace the ratios: no copy of the ratios is
+    // kept (copying is one more pass, and on Zen 3 about 30× slower when the destination sits
+    // a few bytes past the source modulo 4096, a stack buffer beside an array being at any
+    // such offset).
     let mut linear = [0.0f64; fastmath::BLOCK];
     let linear = &mut linear[..t.len()];
     for (l, &r) in linear.iter_mut().zip(t.iter()) {
