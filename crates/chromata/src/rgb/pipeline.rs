@@ -907,11 +907,11 @@ impl Pipeline {
     ) -> usize {
         let per = PIXELS_PER_TASK * channels;
         if src.len() < per {
-            self.int_run(0, src, dst, channels, dither_seed)
+            self.int_run(0, Some(src), dst, channels, dither_seed)
         } else {
             let parts: Vec<_> = src.chunks(per).zip(dst.chunks_mut(per)).enumerate().collect();
             crate::parallel::map_owned(parts, |(k, (s, d))| {
-                self.int_run(k * PIXELS_PER_TASK, s, d, channels, dither_seed)
+                self.int_run(k * PIXELS_PER_TASK, Some(s), d, channels, dither_seed)
             })
             .into_iter()
             .sum()
@@ -919,34 +919,29 @@ impl Pipeline {
     }
 
     /// `apply_int` writing over its input (no second image in memory, and none of the page
-    /// faults a fresh output costs): each block of codes is copied aside, then converted back
-    /// into place. The same results as `apply_int`.
+    /// faults a fresh output costs): each block of codes is decoded before it is overwritten,
+    /// with no copy aside. The same results as `apply_int`.
     pub fn apply_int_in_place<T: IntSample>(&self, data: &mut [T], channels: usize, dither_seed: Option<u64>) -> usize {
-        let run = |offset: usize, d: &mut [T]| -> usize {
-            let mut scratch: Vec<T> = Vec::with_capacity(channels * BLOCK);
-            let mut clipped = 0;
-            for (b, block) in d.chunks_mut(channels * BLOCK).enumerate() {
-                scratch.clear();
-                scratch.extend_from_slice(block);
-                clipped += self.int_run(offset + b * BLOCK, &scratch, block, channels, dither_seed);
-            }
-            clipped
-        };
         let per = PIXELS_PER_TASK * channels;
         if data.len() < per {
-            run(0, data)
+            self.int_run(0, None, data, channels, dither_seed)
         } else {
             let parts: Vec<_> = data.chunks_mut(per).enumerate().collect();
-            crate::parallel::map_owned(parts, |(k, d)| run(k * PIXELS_PER_TASK, d)).into_iter().sum()
+            crate::parallel::map_owned(parts, |(k, d)| {
+                self.int_run(k * PIXELS_PER_TASK, None, d, channels, dither_seed)
+            })
+            .into_iter()
+            .sum()
         }
     }
 
     /// The integer path on one run of pixels whose first is pixel `offset` of the image (for
-    /// the dither's sequence).
+    /// the dither's sequence): from `s` into `d`, or in place in `d` when `s` is None (each
+    /// block is read whole, into the float buffers, before it is written).
     fn int_run<T: IntSample>(
         &self,
         offset: usize,
-        s: &[T],
+        s: Option<&[T]>,
         d: &mut [T],
         channels: usize,
         dither_seed: Option<u64>,
@@ -964,7 +959,20 @@ impl Pipeline {
         let simd = false;
         let mut clipped = 0;
         let (mut lin, mut enc) = ([0.0f32; 3 * BLOCK], [0.0f32; 3 * BLOCK]);
-        for (block, (sb, db)) in s.chunks(channels * BLOCK).zip(d.chunks_mut(channels * BLOCK)).enumerate() {
+        for (block, db) in d.chunks_mut(channels * BLOCK).enumerate() {
+            let source = match s {
+                Some(s) => match s.chunks(channels * BLOCK).nth(block) {
+                    Some(sb) => Some(sb),
+                    None => break,
+                },
+                None => None,
+            };
+            // The codes to convert: the source's block, or this block itself (read only before
+            // the quantisation below writes it).
+            let sb: &[T] = match source {
+                Some(sb) => sb,
+                None => &*db,
+            };
             let n = sb.len() / channels;
             let (lin, enc) = (&mut lin[..3 * n], &mut enc[..3 * n]);
             // Decode and the linear part. RGB with linear codes runs as flat loops, which
@@ -1014,17 +1022,18 @@ impl Pipeline {
                 }
                 _ => {
                     let first = offset + block * BLOCK;
-                    for (p, (o, (a, b))) in enc
-                        .chunks_exact(3)
-                        .zip(sb.chunks_exact(channels).zip(db.chunks_exact_mut(channels)))
-                        .enumerate()
-                    {
+                    for (p, (o, b)) in enc.chunks_exact(3).zip(db.chunks_exact_mut(channels)).enumerate() {
                         let px = (first + p) as u64;
                         for k in 0..3 {
                             let noise = dither_seed.map_or(0.0, |seed| dither(px * 4 + k as u64, seed));
                             b[k] = quantise(o[k] * max + noise);
                         }
-                        b[3..].copy_from_slice(&a[3..]);
+                    }
+                    // Channels beyond the third (alpha) are the source's (in place, already there).
+                    if let Some(sb) = source {
+                        for (a, b) in sb.chunks_exact(channels).zip(db.chunks_exact_mut(channels)) {
+                            b[3..].copy_from_slice(&a[3..]);
+                        }
                     }
                 }
             }
@@ -1153,12 +1162,24 @@ mod tests {
             Transfer::Srgb,
         );
         let n = 3 * PIXELS_PER_TASK + 777;
-        let src: Vec<u16> = (0..4 * n).map(|i| ((i * 7919) % 65536) as u16).collect();
-        let mut out = vec![0u16; src.len()];
-        let clipped = p.apply_int(&src, &mut out, 4, Some(3));
-        let mut data = src.clone();
-        assert_eq!(p.apply_int_in_place(&mut data, 4, Some(3)), clipped);
-        assert_eq!(data, out);
+        // RGBA (the scalar loops, alpha kept) and RGB (the vector decode and quantise), with
+        // and without dither, 8- and 16-bit.
+        for channels in [4, 3] {
+            for seed in [Some(3), None] {
+                let src: Vec<u16> = (0..channels * n).map(|i| ((i * 7919) % 65536) as u16).collect();
+                let mut out = vec![0u16; src.len()];
+                let clipped = p.apply_int(&src, &mut out, channels, seed);
+                let mut data = src.clone();
+                assert_eq!(p.apply_int_in_place(&mut data, channels, seed), clipped);
+                assert_eq!(data, out, "{channels} channels, seed {seed:?}");
+                let src8: Vec<u8> = src.iter().map(|&v| (v >> 8) as u8).collect();
+                let mut out8 = vec![0u8; src8.len()];
+                let clipped8 = p.apply_int(&src8, &mut out8, channels, seed);
+                let mut data8 = src8.clone();
+                assert_eq!(p.apply_int_in_place(&mut data8, channels, seed), clipped8);
+                assert_eq!(data8, out8, "8-bit, {channels} channels, seed {seed:?}");
+            }
+        }
     }
 
     #[test]
