@@ -56,12 +56,33 @@ fn f_in_place(t: &mut [f64]) {
     let mut linear = [0.0f64; fastmath::BLOCK];
     let linear = &mut linear[..t.len()];
     for (l, &r) in linear.iter_mut().zip(t.iter()) {
-        *l = if r > EPSILON { f64::NAN } else { f_linear(r) };
+        *l = linear_or_nan(r);
     }
     fastmath::cbrt_in_place(t);
     for (v, &l) in t.iter_mut().zip(linear.iter()) {
         // Written every time (a blend), not only where it changes (a masked store, slower).
-        *v = if l.is_nan() { *v } else { l };
+        *v = root_or_linear(*v, l);
+    }
+}
+
+/// `f`'s linear segment at the ratio r, or NaN where `f` takes the cube root (a NaN ratio is
+/// NaN either way): kept beside the ratios while the roots replace them in place.
+#[inline(always)]
+fn linear_or_nan(r: f64) -> f64 {
+    if r > EPSILON {
+        f64::NAN
+    } else {
+        f_linear(r)
+    }
+}
+
+/// `f` from the ratio's cube root and `linear_or_nan` of it.
+#[inline(always)]
+fn root_or_linear(root: f64, linear: f64) -> f64 {
+    if linear.is_nan() {
+        root
+    } else {
+        linear
     }
 }
 
@@ -84,12 +105,12 @@ fastmath::avx2_twin! {
                 for c in 0..3 {
                     let r = x[c] / white[c];
                     o[c] = r;
-                    l[c] = if r > EPSILON { f64::NAN } else { f_linear(r) };
+                    l[c] = linear_or_nan(r);
                 }
             }
             fastmath::cbrt_in_place(os);
             for (o, l) in os.chunks_exact_mut(3).zip(linear.chunks_exact(3)) {
-                let f = [0, 1, 2].map(|c| if l[c].is_nan() { o[c] } else { l[c] });
+                let f = [0, 1, 2].map(|c| root_or_linear(o[c], l[c]));
                 let (fx, fy, fz) = (f[0], f[1], f[2]);
                 o.copy_from_slice(&[116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)]);
             }

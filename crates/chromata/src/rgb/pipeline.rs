@@ -45,12 +45,9 @@ impl FloatLut {
 
     /// The table of one transfer curve: its encoding when `encode`, else its decoding.
     pub fn new(transfer: Transfer, encode: bool) -> Self {
-        let hi = ((LUT_HIGH_EXP + 127) as u32) << (23 - LUT_SHIFT);
         let f = |x: f64| if encode { transfer.encode(x) } else { transfer.decode(x) };
         let (mut c0, mut c1, mut c2) = (Vec::new(), Vec::new(), Vec::new());
-        for k in LUT_LO..hi {
-            let x0 = f32::from_bits(k << LUT_SHIFT) as f64;
-            let x1 = f32::from_bits((k + 1) << LUT_SHIFT) as f64;
+        for (x0, x1) in segment_ends() {
             let (a, m, b) = (f(x0), f(0.5 * (x0 + x1)), f(x1));
             // The parabola through t = 0, ½, 1.
             let q2 = 2.0 * (a + b - 2.0 * m);
@@ -162,6 +159,12 @@ trait SegmentTable {
         seg: std::arch::x86_64::__m256i,
         t: std::arch::x86_64::__m256,
     ) -> Option<std::arch::x86_64::__m256>;
+}
+
+/// The start and end of every segment of the tables, in order.
+fn segment_ends() -> impl Iterator<Item = (f64, f64)> {
+    let hi = ((LUT_HIGH_EXP + 127) as u32) << (23 - LUT_SHIFT);
+    (LUT_LO..hi).map(|k| (f32::from_bits(k << LUT_SHIFT) as f64, f32::from_bits((k + 1) << LUT_SHIFT) as f64))
 }
 
 #[inline(always)]
@@ -281,12 +284,9 @@ const CODE_LUT_TOLERANCE: f64 = 5e-7;
 impl CodeLut {
     /// The encoding table of `transfer` for integer outputs.
     pub fn new(transfer: Transfer) -> Self {
-        let hi = ((LUT_HIGH_EXP + 127) as u32) << (23 - LUT_SHIFT);
         let f = |x: f64| transfer.encode(x);
-        let pairs = (LUT_LO..hi)
-            .map(|k| {
-                let x0 = f32::from_bits(k << LUT_SHIFT) as f64;
-                let x1 = f32::from_bits((k + 1) << LUT_SHIFT) as f64;
+        let pairs = segment_ends()
+            .map(|(x0, x1)| {
                 let (a, b) = (f(x0), f(x1));
                 let off = (1..16).any(|j| {
                     let t = j as f64 / 16.0;
@@ -1271,9 +1271,9 @@ mod tests {
                     worst = worst.max((y as f64 - exact).abs());
                 }
             }
-            // The chord's tolerance plus float32's rounding of the result and of the table.
+            // The chord's tolerance plus float32's rounding of the result and of the table:
+            // under a tenth of half a 16-bit code (7.6e-7).
             assert!(worst < CODE_LUT_TOLERANCE + 2e-7, "{t:?}: {worst:e}");
-            assert!(worst < 0.5 / 65535.0 / 10.0);
         }
     }
 
