@@ -11,8 +11,6 @@
 //! Without the `parallel` feature everything runs on the calling thread, with the same results.
 
 #[cfg(feature = "parallel")]
-use rayon::prelude::*;
-#[cfg(feature = "parallel")]
 use std::sync::atomic::{AtomicUsize, Ordering};
 #[cfg(feature = "parallel")]
 use std::sync::{Arc, Mutex};
@@ -97,10 +95,45 @@ pub fn num_threads() -> usize {
 /// `parallel` feature (one task per item), else on this thread.
 pub fn map_owned<T: Send, R: Send, F: Fn(T) -> R + Sync + Send>(items: Vec<T>, f: F) -> Vec<R> {
     #[cfg(feature = "parallel")]
-    if items.len() > 1 && num_threads() > 1 {
-        return install(|| items.into_par_iter().map(f).collect());
+    if items.len() > 1 {
+        let pool = pool();
+        let helpers = pool.current_num_threads().min(items.len()) - 1;
+        if helpers > 0 {
+            return map_with_helpers(&pool, helpers, items, f);
+        }
     }
     items.into_iter().map(f).collect()
+}
+
+/// `map_owned` on this thread and `helpers` tasks of the pool, each taking the next item until
+/// none is left: this thread starts at once, rather than waiting for a sleeping worker to wake up
+/// (on a 10⁵-value call the wake-up was as long as half the work).
+#[cfg(feature = "parallel")]
+fn map_with_helpers<T: Send, R: Send, F: Fn(T) -> R + Sync>(
+    pool: &rayon::ThreadPool,
+    helpers: usize,
+    items: Vec<T>,
+    f: F,
+) -> Vec<R> {
+    let n = items.len();
+    let queue = Mutex::new(items.into_iter().enumerate());
+    let done = Mutex::new(Vec::with_capacity(n));
+    let work = || loop {
+        let next = queue.lock().unwrap_or_else(|e| e.into_inner()).next();
+        let Some((k, item)) = next else { break };
+        let result = f(item);
+        done.lock().unwrap_or_else(|e| e.into_inner()).push((k, result));
+    };
+    let work = &work;
+    pool.in_place_scope(|s| {
+        for _ in 0..helpers {
+            s.spawn(move |_| work());
+        }
+        work();
+    });
+    let mut done = done.into_inner().unwrap_or_else(|e| e.into_inner());
+    done.sort_unstable_by_key(|&(k, _)| k);
+    done.into_iter().map(|(_, r)| r).collect()
 }
 
 /// Rows per parallel task: large enough that scheduling is negligible.
@@ -218,4 +251,38 @@ where
         dst.copy_from_slice(&f(x, y));
     });
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    #[test]
+    fn map_owned_keeps_the_order_and_runs_each_item_once_also_nested() {
+        let calls = AtomicUsize::new(0);
+        for n in [0, 1, 2, 3, 17, 1000] {
+            calls.store(0, Ordering::Relaxed);
+            let out = map_owned((0..n).collect(), |i: usize| {
+                calls.fetch_add(1, Ordering::Relaxed);
+                // A nested call from whichever thread runs this item (this one or the pool's).
+                let inner = map_owned((0..3).collect(), |j: usize| 10 * i + j);
+                inner.iter().sum::<usize>()
+            });
+            assert_eq!(out, (0..n).map(|i| 30 * i + 3).collect::<Vec<_>>());
+            assert_eq!(calls.load(Ordering::Relaxed), n);
+        }
+    }
+
+    #[test]
+    fn for_each_chunk_covers_every_row_of_a_large_input() {
+        let input: Vec<f64> = (0..3 * 50_001).map(|v| v as f64).collect();
+        let mut out = vec![0.0; 50_001];
+        for_each_chunk(&input, 3, &mut out, 1, |src, dst| {
+            for (s, d) in src.chunks_exact(3).zip(dst.iter_mut()) {
+                *d = s[0] + s[1] + s[2];
+            }
+        });
+        assert!(out.iter().enumerate().all(|(i, &v)| v == (9 * i + 3) as f64));
+    }
 }
