@@ -56,11 +56,15 @@
 //! power 5.45 → 3.0. A
 //! table-driven logarithm (glibc's design: 128 entries, three gathers a vector) took 2.05 ns:
 //! Zen 3's gathers cost more than the division and series they replace. Curves built on these
-//! run block by block (`map_ln`, `map_powf`, 512 values, in the first-level cache) with their
+//! run block by block (`map_ln`, 512 values, in the first-level cache) with their
 //! glue compiled for AVX2, as are row kernels (`map_rows_into`, `avx2_twin!`): the glue is
 //! plain arithmetic, which Rust never fuses, so its roundings are the plain build's.
 
 use std::mem::MaybeUninit;
+
+mod lanes;
+pub(crate) use lanes::lanes_fn;
+pub use lanes::{map_lanes, map_lanes_in_place, Lanes, Mask};
 
 /// Added to a third of the high word: ≈ (1023 − 1023/3)·2²⁰, lowered so that the estimate's
 /// relative error (≤ 3.2 %) is balanced over a binade.
@@ -283,33 +287,6 @@ fn map_ln_blocks(x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: i
             *o = arg(v);
         }
         ln_in_place(os);
-        for (o, &v) in os.iter_mut().zip(xs) {
-            *o = finish(v, *o);
-        }
-    }
-}
-
-/// `out[i] = finish(x[i], powf(arg(x[i]), p))` with the powers vectorised (the same bits as the
-/// scalar composition with `powf`), block by block as `map_ln`.
-pub fn map_powf(x: &[f64], p: f64, out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2 (checked just above).
-        unsafe { avx2::map_powf(x, p, out, arg, finish) };
-        return;
-    }
-    map_powf_blocks(x, p, out, arg, finish);
-}
-
-#[inline(always)]
-fn map_powf_blocks(x: &[f64], p: f64, out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
-    let mut base = [0.0f64; BLOCK];
-    for (xs, os) in x.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
-        let base = &mut base[..xs.len()];
-        for (b, &v) in base.iter_mut().zip(xs) {
-            *b = arg(v);
-        }
-        powf_slice(base, p, os);
         for (o, &v) in os.iter_mut().zip(xs) {
             *o = finish(v, *o);
         }
@@ -659,17 +636,6 @@ mod avx2 {
     }
 
     #[target_feature(enable = "avx2")]
-    pub(super) fn map_powf(
-        x: &[f64],
-        p: f64,
-        out: &mut [f64],
-        arg: impl Fn(f64) -> f64,
-        finish: impl Fn(f64, f64) -> f64,
-    ) {
-        super::map_powf_blocks(x, p, out, arg, finish)
-    }
-
-    #[target_feature(enable = "avx2")]
     pub(super) fn map_rows_into<const N: usize, const M: usize>(
         src: &[f64],
         dst: &mut [std::mem::MaybeUninit<f64>],
@@ -718,7 +684,7 @@ mod avx2 {
     /// `super::exp_portable`'s formula, fused, on four lanes with |x| ≤ 708 (others fixed up by
     /// the caller).
     #[target_feature(enable = "avx2,fma")]
-    fn exp4(x: __m256d) -> __m256d {
+    pub(super) fn exp4(x: __m256d) -> __m256d {
         let rounder = _mm256_set1_pd(super::ROUNDER);
         let shifted = madd(x, _mm256_set1_pd(std::f64::consts::LOG2_E), rounder);
         let k = _mm256_sub_pd(shifted, rounder);
@@ -759,7 +725,7 @@ mod avx2 {
     /// `super::ln_portable`'s formula, fused, on four lanes in the normal positive range (others
     /// fixed up by the caller).
     #[target_feature(enable = "avx2,fma")]
-    fn ln4(x: __m256d) -> __m256d {
+    pub(super) fn ln4(x: __m256d) -> __m256d {
         let one = _mm256_set1_pd(1.0);
         let two_52 = _mm256_set1_pd(super::TWO_52);
         let shifted = _mm256_add_epi64(_mm256_castpd_si256(x), _mm256_set1_epi64x(super::REDUCTION_SHIFT as i64));
@@ -1026,11 +992,21 @@ mod tests {
         for (&v, &r) in x.iter().zip(&out) {
             assert!(same(r, finish(v, ln(arg(v)))), "ln at {v}: {r}");
         }
-        let base = |v: f64| if v <= 0.0 { 1.0 } else { v };
-        let keep = |v: f64, p: f64| if v <= 0.0 { v } else { p };
-        map_powf(&x, 2.4, &mut out, base, keep);
+        // A kernel in lanes: the scalar formula's operations; steps of eight with a lane the
+        // power does not handle (v ≤ 0, NaN, ±∞, the subnormal) are recomputed by the formula.
+        let scalar = |v: f64| if v <= 0.05 { v * 0.5 } else { powf(v * 1.7, 2.4) + v };
+        map_lanes(
+            &x,
+            &mut out,
+            |v| {
+                let low = v.le(v.splat(0.05));
+                let (power, ok) = (v * v.splat(1.7)).powf(2.4);
+                (low.select(v * v.splat(0.5), power + v), ok)
+            },
+            scalar,
+        );
         for (&v, &r) in x.iter().zip(&out) {
-            assert!(same(r, keep(v, powf(base(v), 2.4))), "pow at {v}: {r}");
+            assert!(same(r, scalar(v)), "lanes at {v}: {r}");
         }
         let mut rows = vec![MaybeUninit::new(0.0); 2 * x.len()];
         map_rows_into::<1, 2>(&x, &mut rows, &|[v]| [1e6 / v, v * 0.5 + 1.0]);

@@ -487,17 +487,27 @@ fn keep_non_positive(a: f64, power: f64, low: f64) -> f64 {
     }
 }
 
-/// `gamma_function` of every value of `a` with one exponent into `out`, the powers vectorised
-/// (the same bits).
-pub fn gamma_function_slice(a: &[f64], p: f64, negative: NegativeNumbers, out: &mut [f64]) {
-    // The power of a ≤ 0 is not used by Preserve and Clamp: it is taken of 1 instead (no slow
-    // special cases).
-    let positive = |v: f64| if v <= 0.0 { 1.0 } else { v };
-    match negative {
-        NegativeNumbers::Mirror => fastmath::map_powf(a, p, out, f64::abs, mirror_signed),
-        NegativeNumbers::Indeterminate => fastmath::powf_slice(a, p, out),
-        NegativeNumbers::Preserve => fastmath::map_powf(a, p, out, positive, |v, o| keep_non_positive(v, o, v)),
-        NegativeNumbers::Clamp => fastmath::map_powf(a, p, out, positive, |v, o| keep_non_positive(v, o, 0.0)),
+fastmath::lanes_fn! {
+    /// `gamma_function` of every value of `a` with one exponent into `out`, four lanes at a time
+    /// in registers (the same bits).
+    pub fn gamma_function_slice(a: &[f64], p: f64, negative: NegativeNumbers, out: &mut [f64]) {
+        let scalar = |v| gamma_function(v, p, negative);
+        match negative {
+            NegativeNumbers::Indeterminate => fastmath::powf_slice(a, p, out),
+            // |a|^p with a's sign: a = 0 (whose |a| is not a normal number) is left to `scalar`.
+            NegativeNumbers::Mirror => fastmath::map_lanes(a, out, |x| {
+                let (power, ok) = x.abs().powf(p);
+                (power.copysign(x), ok)
+            }, scalar),
+            // The power of a ≤ 0 is not used: it is taken of 1 instead (no slow special cases).
+            NegativeNumbers::Preserve | NegativeNumbers::Clamp => fastmath::map_lanes(a, out, |x| {
+                let (zero, one) = (x.splat(0.0), x.splat(1.0));
+                let low = x.le(zero);
+                let (power, ok) = low.select(one, x).powf(p);
+                let kept = if negative == NegativeNumbers::Preserve { x } else { zero };
+                (low.select(kept, power), ok)
+            }, scalar),
+        }
     }
 }
 
@@ -524,22 +534,36 @@ fn bt709_of(x: f64, power_045: f64) -> f64 {
 /// BT.2100 PQ reference OOTF: scene linear E (0–1) → display light F_D in cd/m².
 #[inline]
 pub fn ootf_pq(e: f64) -> f64 {
-    let x = 59.5208 * e;
-    100.0 * fastmath::powf(non_negative(bt709_of(x, fastmath::powf(x, 0.45))), 2.4)
+    100.0 * fastmath::powf(pq_display_code(e), 2.4)
 }
 
-/// `ootf_pq` of every value into `out`, the powers vectorised (the same bits).
-pub fn ootf_pq_slice(e: &[f64], out: &mut [f64]) {
-    let mut v = [0.0f64; PQ_BLOCK];
-    for (es, os) in e.chunks(PQ_BLOCK).zip(out.chunks_mut(PQ_BLOCK)) {
-        let v = &mut v[..es.len()];
-        fastmath::map_powf(es, 0.45, v, |e| 59.5208 * e, |e, pw| non_negative(bt709_of(59.5208 * e, pw)));
-        fastmath::map_powf(v, 2.4, os, |v| v, |_, pw| 100.0 * pw);
+/// BT.709's OETF with negatives clipped, the first half of `ootf_pq`, of x = 59.5208·E.
+#[inline(always)]
+fn pq_display_code(e: f64) -> f64 {
+    let x = 59.5208 * e;
+    non_negative(bt709_of(x, fastmath::powf(x, 0.45)))
+}
+
+fastmath::lanes_fn! {
+    /// `ootf_pq` of every value into `out` (the same bits): block by block, each of its two
+    /// powers in one pass over the block with its arithmetic in registers. (Both powers in one
+    /// pass ran at 9 ns a value against 6.2: one value's chain of two powers is longer than the
+    /// out-of-order window, which then cannot overlap the next values'.)
+    pub fn ootf_pq_slice(e: &[f64], out: &mut [f64]) {
+        for (es, os) in e.chunks(fastmath::BLOCK).zip(out.chunks_mut(fastmath::BLOCK)) {
+            fastmath::map_lanes(es, os, |e| {
+                let x = e.splat(59.5208) * e;
+                let (power, ok) = x.powf(0.45);
+                let bt709 = x.lt(x.splat(0.018)).select(x.splat(4.5) * x, x.splat(1.099) * power - x.splat(0.099));
+                (bt709.lt(x.splat(0.0)).select(x.splat(0.0), bt709), ok)
+            }, pq_display_code);
+            fastmath::map_lanes_in_place(os, |v| {
+                let (power, ok) = v.powf(2.4);
+                (v.splat(100.0) * power, ok)
+            }, |v| 100.0 * fastmath::powf(v, 2.4));
+        }
     }
 }
-
-/// Values per block of the PQ OOTFs' two powers (the intermediate stays in cache).
-const PQ_BLOCK: usize = 1024;
 
 /// The inverse of `ootf_pq`.
 #[inline]
@@ -551,17 +575,31 @@ pub fn ootf_pq_inverse(f_d: f64) -> f64 {
 /// The scene value of BT.1886-decoded v, from ((v + 0.099)/1.099)^(1/0.45).
 #[inline(always)]
 fn pq_inverse_of(v: f64, power: f64) -> f64 {
-    let x = if v < 1.099 * 0.018f64.powf(0.45) - 0.099 { v / 4.5 } else { power };
+    let x = if v < pq_inverse_join() { v / 4.5 } else { power };
     x / 59.5208
 }
 
-/// `ootf_pq_inverse` of every value into `out`, the powers vectorised (the same bits).
-pub fn ootf_pq_inverse_slice(f_d: &[f64], out: &mut [f64]) {
-    let mut v = [0.0f64; PQ_BLOCK];
-    for (fs, os) in f_d.chunks(PQ_BLOCK).zip(out.chunks_mut(PQ_BLOCK)) {
-        let v = &mut v[..fs.len()];
-        fastmath::map_powf(fs, 1.0 / 2.4, v, |f| non_negative(f / 100.0), |_, pw| pw);
-        fastmath::map_powf(v, 1.0 / 0.45, os, |v| (v + 0.099) / 1.099, pq_inverse_of);
+/// BT.709's encoded value at its linear segment's end, 1.099·0.018^0.45 − 0.099.
+#[inline(always)]
+fn pq_inverse_join() -> f64 {
+    1.099 * 0.018f64.powf(0.45) - 0.099
+}
+
+fastmath::lanes_fn! {
+    /// `ootf_pq_inverse` of every value into `out` (the same bits), its two powers in two passes
+    /// a block as `ootf_pq_slice`.
+    pub fn ootf_pq_inverse_slice(f_d: &[f64], out: &mut [f64]) {
+        let join = pq_inverse_join();
+        for (fs, os) in f_d.chunks(fastmath::BLOCK).zip(out.chunks_mut(fastmath::BLOCK)) {
+            fastmath::map_lanes(fs, os, |f| {
+                let r = f / f.splat(100.0);
+                r.lt(f.splat(0.0)).select(f.splat(0.0), r).powf(1.0 / 2.4)
+            }, |f| fastmath::powf(non_negative(f / 100.0), 1.0 / 2.4));
+            fastmath::map_lanes_in_place(os, |v| {
+                let (power, ok) = ((v + v.splat(0.099)) / v.splat(1.099)).powf(1.0 / 0.45);
+                (v.lt(v.splat(join)).select(v / v.splat(4.5), power) / v.splat(59.5208), ok)
+            }, |v| pq_inverse_of(v, fastmath::powf((v + 0.099) / 1.099, 1.0 / 0.45)));
+        }
     }
 }
 
