@@ -53,7 +53,7 @@
 //! (pairs, then pairs of pairs): the vector kernels were limited by Horner's dependency chain,
 //! not by the issue width (four vectors a step gained nothing). ln 2.3 ns (Taylor, Horner) →
 //! 1.95 (Estrin) → 1.17 (fused, minimax, reduced in the bits); exp 2.4 → 1.7 → 1.17; the
-//! power 5.45 → 3.0. A
+//! power 5.45 → 3.0 → 2.4 (its logarithms and exponentials in two passes a block). A
 //! table-driven logarithm (glibc's design: 128 entries, three gathers a vector) took 2.05 ns:
 //! Zen 3's gathers cost more than the division and series they replace. Curves built on these
 //! run block by block (`map_ln`, 512 values, in the first-level cache) with their
@@ -64,7 +64,7 @@ use std::mem::MaybeUninit;
 
 mod lanes;
 pub(crate) use lanes::lanes_fn;
-pub use lanes::{map_lanes, map_lanes_in_place, Lanes, Mask};
+pub use lanes::{map_lanes_staged, map_lanes_staged_in_place, Lanes, Mask};
 
 /// Added to a third of the high word: ≈ (1023 − 1023/3)·2²⁰, lowered so that the estimate's
 /// relative error (≤ 3.2 %) is balanced over a binade.
@@ -644,41 +644,12 @@ mod avx2 {
         super::rows_loop(src, dst, f)
     }
 
-    /// `super::powf` of every value: e^(p·ln a) in one pass where a is normal, positive and
-    /// finite and |p·ln a| ≤ 708; the eight values of a step with any other lane take the
-    /// scalar `powf` (the same bits).
+    /// `super::powf` of every value: p·ln a for a block, then its exponentials (two passes,
+    /// `map_lanes_staged`: 2.4 ns a value against 3.0 in one); the eight values of a step with
+    /// a lane outside the kernels' ranges take the scalar `powf` (the same bits).
     #[target_feature(enable = "avx2,fma")]
     pub(super) fn powf_slice(a: &[f64], p: f64, out: &mut [f64]) {
-        let n = out.len().min(a.len());
-        let (lo, hi) = (_mm256_set1_pd(f64::MIN_POSITIVE), _mm256_set1_pd(f64::INFINITY));
-        let (limit, sign, pv) = (_mm256_set1_pd(super::EXP_LIMIT), _mm256_set1_pd(-0.0), _mm256_set1_pd(p));
-        let lanes = |x: __m256d, t: __m256d| {
-            let normal = _mm256_and_pd(_mm256_cmp_pd::<_CMP_GE_OQ>(x, lo), _mm256_cmp_pd::<_CMP_LT_OQ>(x, hi));
-            let in_range = _mm256_cmp_pd::<_CMP_LE_OQ>(_mm256_andnot_pd(sign, t), limit);
-            _mm256_movemask_pd(_mm256_and_pd(normal, in_range))
-        };
-        let mut i = 0;
-        // Two vectors a step: more than that spills the kernels' constants.
-        while i + 8 <= n {
-            // SAFETY: i + 8 ≤ n ≤ both lengths.
-            let (x0, x1) = unsafe { (_mm256_loadu_pd(a.as_ptr().add(i)), _mm256_loadu_pd(a.as_ptr().add(i + 4))) };
-            let (t0, t1) = (_mm256_mul_pd(pv, ln4(x0)), _mm256_mul_pd(pv, ln4(x1)));
-            let (r0, r1) = (exp4(t0), exp4(t1));
-            // SAFETY: as above.
-            unsafe {
-                _mm256_storeu_pd(out.as_mut_ptr().add(i), r0);
-                _mm256_storeu_pd(out.as_mut_ptr().add(i + 4), r1);
-            }
-            if (lanes(x0, t0) & lanes(x1, t1)) != 0b1111 {
-                for k in i..i + 8 {
-                    out[k] = super::powf(a[k], p);
-                }
-            }
-            i += 8;
-        }
-        for k in i..n {
-            out[k] = super::powf(a[k], p);
-        }
+        super::map_lanes_staged(a, out, |x| x.ln_times(p), |_, t| t.exp(), |v| super::powf(v, p));
     }
 
     /// `super::exp_portable`'s formula, fused, on four lanes with |x| ≤ 708 (others fixed up by
@@ -994,19 +965,18 @@ mod tests {
         }
         // A kernel in lanes: the scalar formula's operations; steps of eight with a lane the
         // power does not handle (v ≤ 0, NaN, ±∞, the subnormal) are recomputed by the formula.
+        // Out of place and in place, blocks of 512 and a ragged end.
         let scalar = |v: f64| if v <= 0.05 { v * 0.5 } else { powf(v * 1.7, 2.4) + v };
-        map_lanes(
-            &x,
-            &mut out,
-            |v| {
-                let low = v.le(v.splat(0.05));
-                let (power, ok) = (v * v.splat(1.7)).powf(2.4);
-                (low.select(v * v.splat(0.5), power + v), ok)
-            },
-            scalar,
-        );
-        for (&v, &r) in x.iter().zip(&out) {
-            assert!(same(r, scalar(v)), "lanes at {v}: {r}");
+        let first = |v: Lanes| (v * v.splat(1.7)).ln_times(2.4);
+        let second = |v: Lanes, t: Lanes| {
+            let (power, ok) = t.exp();
+            (v.le(v.splat(0.05)).select(v * v.splat(0.5), power + v), ok)
+        };
+        map_lanes_staged(&x, &mut out, first, second, scalar);
+        let mut in_place = x.clone();
+        map_lanes_staged_in_place(&mut in_place, first, second, scalar);
+        for ((&v, &r), &q) in x.iter().zip(&out).zip(&in_place) {
+            assert!(same(r, scalar(v)) && same(q, r), "lanes at {v}: {r}, in place {q}");
         }
         let mut rows = vec![MaybeUninit::new(0.0); 2 * x.len()];
         map_rows_into::<1, 2>(&x, &mut rows, &|[v]| [1e6 / v, v * 0.5 + 1.0]);

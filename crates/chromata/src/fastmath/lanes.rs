@@ -1,15 +1,15 @@
 //! Vector kernels written as plain arithmetic on four lanes: a curve whose scalar formula
 //! chains powers with a little arithmetic (the BT.2100 PQ OOTF, the gamma function's negative
-//! handling) runs entirely in registers, rather than block by block through memory with its
-//! glue in separate passes (`map_powf`'s design, which spent a fifth of a gamma call moving
-//! values between passes).
+//! handling, the power itself) runs with its arithmetic in registers, rather than through
+//! separate passes over memory for its glue (`map_powf`'s former design, which spent a fifth of
+//! a gamma call moving values between passes).
 //!
-//! A [`Lanes`] value exists only inside [`map_lanes`] on a CPU with AVX2 and FMA, so every
-//! operation on it has its instructions available: the type is the proof. The arithmetic
-//! operators round as the scalar ones do (never fused), and [`Lanes::powf`] is the vector
-//! kernel whose first lane is the scalar `fastmath::powf`: a kernel written with its scalar
-//! formula's operations, in the same order, gives the scalar formula's bits (each user tests
-//! this against its scalar function).
+//! A [`Lanes`] value exists only inside [`map_lanes_staged`] on a CPU with AVX2 and FMA, so
+//! every operation on it has its instructions available: the type is the proof. The arithmetic
+//! operators round as the scalar ones do (never fused), and [`Lanes::ln_times`] then
+//! [`Lanes::exp`] are the vector kernels whose first lanes are the scalar `fastmath::powf`'s
+//! halves: a kernel written with its scalar formula's operations, in the same order, gives the
+//! scalar formula's bits (each user tests this against its scalar function).
 
 #[cfg(target_arch = "x86_64")]
 use std::arch::x86_64::*;
@@ -85,23 +85,31 @@ impl Lanes {
         }
     }
 
-    /// `fastmath::powf(self, p)` lane by lane, and where it is the kernel's value: `self`
-    /// normal, positive and finite, and |p·ln self| within the exponential's range. Elsewhere
-    /// the value is not `powf`'s and the caller recomputes it.
+    /// p·ln(self), the first half of `powf`, and where it is the kernel's value: `self` normal,
+    /// positive and finite.
     #[inline(always)]
-    pub fn powf(self, p: f64) -> (Lanes, Mask) {
-        // SAFETY: as for the operators (the kernels need AVX2 and FMA).
+    pub fn ln_times(self, p: f64) -> (Lanes, Mask) {
+        // SAFETY: as for the operators (the kernel needs AVX2 and FMA).
         unsafe {
-            let t = _mm256_mul_pd(_mm256_set1_pd(p), super::avx2::ln4(self.0));
             let normal = _mm256_and_pd(
                 _mm256_cmp_pd::<_CMP_GE_OQ>(self.0, _mm256_set1_pd(f64::MIN_POSITIVE)),
                 _mm256_cmp_pd::<_CMP_LT_OQ>(self.0, _mm256_set1_pd(f64::INFINITY)),
             );
+            (Lanes(_mm256_mul_pd(_mm256_set1_pd(p), super::avx2::ln4(self.0))), Mask(normal))
+        }
+    }
+
+    /// e^self, the second half of `powf` (`fastmath::exp`), and where it is the kernel's value:
+    /// |self| within the exponential's own range.
+    #[inline(always)]
+    pub fn exp(self) -> (Lanes, Mask) {
+        // SAFETY: as for the operators (the kernel needs AVX2 and FMA).
+        unsafe {
             let in_range = _mm256_cmp_pd::<_CMP_LE_OQ>(
-                _mm256_andnot_pd(_mm256_set1_pd(-0.0), t),
+                _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0),
                 _mm256_set1_pd(super::EXP_LIMIT),
             );
-            (Lanes(super::avx2::exp4(t)), Mask(_mm256_and_pd(normal, in_range)))
+            (Lanes(super::avx2::exp4(self.0)), Mask(in_range))
         }
     }
 }
@@ -130,8 +138,8 @@ impl Mask {
     }
 }
 
-/// Defines a function whose body calls [`map_lanes`]: the body compiled for AVX2 and FMA where the
-/// CPU has them, else as written (where `map_lanes` runs the scalar formula). The kernel's
+/// Defines a function whose body calls [`map_lanes_staged`]: the body compiled for AVX2 and FMA where the
+/// CPU has them, else as written (where the maps run the scalar formula). The kernel's
 /// operations on [`Lanes`] become vector instructions only in a closure written inside such a
 /// function (closures take their function's target features; written elsewhere, every
 /// operation is a call: ten times slower). Arguments are plain names with their types; no return
@@ -155,81 +163,124 @@ macro_rules! lanes_fn {
 }
 pub(crate) use lanes_fn;
 
-/// `out[i] = scalar(x[i])`, where `kernel` computes the same four lanes at a time and marks the
-/// lanes it has the value for: eight values a step through `kernel` where the CPU has AVX2 and
-/// FMA, a step with any unmarked lane recomputed by `scalar`, as are the last values and every
-/// value on other CPUs. Called from a function defined by [`lanes_fn!`].
-pub fn map_lanes(x: &[f64], out: &mut [f64], kernel: impl Fn(Lanes) -> (Lanes, Mask), scalar: impl Fn(f64) -> f64) {
+/// Values per block of `map_lanes_staged`: its intermediates (4 KiB) stay in the first-level
+/// cache, and the block's steps of eight fit the 64 bits that mark those to recompute.
+const STAGE_BLOCK: usize = 512;
+
+/// `out[i] = scalar(x[i])`, where `first` then `second` compute the same four lanes at a time,
+/// each marking the lanes it has the value for: block by block, `first` of every step of eight
+/// values into a buffer, then `second` of each step's values and their intermediates. A step
+/// with any lane unmarked in either stage is recomputed by `scalar`, as are the last values of
+/// a block and every value on CPUs without AVX2 and FMA. `out` may be `x` (see
+/// `map_lanes_staged_in_place`). Called from a function defined by [`lanes_fn!`].
+///
+/// Two passes rather than one: a chain as long as a logarithm then an exponential fills the
+/// out-of-order window with one step, so the next step's work cannot overlap it. Split, each
+/// pass's steps are independent and short: the power a^p runs at 2.4 ns a value against 3.0
+/// in one pass (one thread, in cache), the PQ OOTF's chain of two powers at 5.6 against 9.0.
+pub fn map_lanes_staged(
+    x: &[f64],
+    out: &mut [f64],
+    first: impl Fn(Lanes) -> (Lanes, Mask),
+    second: impl Fn(Lanes, Lanes) -> (Lanes, Mask),
+    scalar: impl Fn(f64) -> f64,
+) {
     let n = out.len().min(x.len());
     #[cfg(target_arch = "x86_64")]
     if super::vector_kernels() {
         // SAFETY: the CPU has AVX2 and FMA (checked just above); both slices hold n values and
         // do not overlap (a shared and an exclusive borrow).
-        unsafe { lanes_avx2(x.as_ptr(), out.as_mut_ptr(), n, kernel, scalar) };
+        unsafe { staged_avx2(x.as_ptr(), out.as_mut_ptr(), n, first, second, scalar) };
         return;
     }
     #[cfg(not(target_arch = "x86_64"))]
-    let _ = &kernel;
+    let _ = (&first, &second);
     for (o, &v) in out[..n].iter_mut().zip(x) {
         *o = scalar(v);
     }
 }
 
-/// `map_lanes` with `values` as both input and output.
-pub fn map_lanes_in_place(values: &mut [f64], kernel: impl Fn(Lanes) -> (Lanes, Mask), scalar: impl Fn(f64) -> f64) {
+/// `map_lanes_staged` with `values` as both input and output.
+pub fn map_lanes_staged_in_place(
+    values: &mut [f64],
+    first: impl Fn(Lanes) -> (Lanes, Mask),
+    second: impl Fn(Lanes, Lanes) -> (Lanes, Mask),
+    scalar: impl Fn(f64) -> f64,
+) {
     #[cfg(target_arch = "x86_64")]
     if super::vector_kernels() {
         // SAFETY: the CPU has AVX2 and FMA (checked just above); the slice holds its length
         // (one pointer for reading and writing, derived once).
         let p = values.as_mut_ptr();
-        unsafe { lanes_avx2(p, p, values.len(), kernel, scalar) };
+        unsafe { staged_avx2(p, p, values.len(), first, second, scalar) };
         return;
     }
     #[cfg(not(target_arch = "x86_64"))]
-    let _ = &kernel;
+    let _ = (&first, &second);
     for v in values {
         *v = scalar(*v);
     }
 }
 
-/// The vector loop of both maps: `dst[i] = scalar(src[i])` for i < n, through `kernel` eight at
-/// a time. Each step reads its eight values before it writes any, so `dst` may be `src`.
+/// The vector loop of the staged maps: `dst[i] = scalar(src[i])` for i < n. The second pass
+/// reads each step's values before it writes them, so `dst` may be `src`.
 ///
 /// # Safety
 /// The CPU has AVX2 and FMA; `src` is readable and `dst` writable for n values; the two are
 /// either the same pointer or do not overlap.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn lanes_avx2(
+unsafe fn staged_avx2(
     src: *const f64,
     dst: *mut f64,
     n: usize,
-    kernel: impl Fn(Lanes) -> (Lanes, Mask),
+    first: impl Fn(Lanes) -> (Lanes, Mask),
+    second: impl Fn(Lanes, Lanes) -> (Lanes, Mask),
     scalar: impl Fn(f64) -> f64,
 ) {
-    let mut i = 0;
-    // Two vectors a step: their chains overlap in the out-of-order core.
-    while i + 8 <= n {
-        // SAFETY: i + 8 ≤ n (unaligned loads and stores; the caller's bounds).
+    let mut between = [0.0f64; STAGE_BLOCK];
+    let t = between.as_mut_ptr();
+    let mut start = 0;
+    while start < n {
+        let len = STAGE_BLOCK.min(n - start);
+        let steps = len / 8;
+        // SAFETY (both passes): every index is below start + len ≤ n, or below len ≤ the
+        // buffer's length; unaligned loads and stores.
         unsafe {
-            let (x0, x1) = (Lanes(_mm256_loadu_pd(src.add(i))), Lanes(_mm256_loadu_pd(src.add(i + 4))));
-            let ((r0, ok0), (r1, ok1)) = (kernel(x0), kernel(x1));
-            if ok0.and(ok1).all() {
-                _mm256_storeu_pd(dst.add(i), r0.0);
-                _mm256_storeu_pd(dst.add(i + 4), r1.0);
-            } else {
-                // The step's values, read before any is written.
-                let values: [f64; 8] = std::array::from_fn(|k| *src.add(i + k));
-                for (k, v) in values.into_iter().enumerate() {
-                    *dst.add(i + k) = scalar(v);
+            let (src, dst) = (src.add(start), dst.add(start));
+            // Bit k: step k has a lane `first` does not handle.
+            let mut redo: u64 = 0;
+            for k in 0..steps {
+                let i = 8 * k;
+                let ((t0, ok0), (t1, ok1)) =
+                    (first(Lanes(_mm256_loadu_pd(src.add(i)))), first(Lanes(_mm256_loadu_pd(src.add(i + 4)))));
+                _mm256_storeu_pd(t.add(i), t0.0);
+                _mm256_storeu_pd(t.add(i + 4), t1.0);
+                if !ok0.and(ok1).all() {
+                    redo |= 1 << k;
                 }
             }
+            for k in 0..steps {
+                let i = 8 * k;
+                let (x0, x1) = (Lanes(_mm256_loadu_pd(src.add(i))), Lanes(_mm256_loadu_pd(src.add(i + 4))));
+                let (t0, t1) = (Lanes(_mm256_loadu_pd(t.add(i))), Lanes(_mm256_loadu_pd(t.add(i + 4))));
+                let ((r0, ok0), (r1, ok1)) = (second(x0, t0), second(x1, t1));
+                if redo & (1 << k) == 0 && ok0.and(ok1).all() {
+                    _mm256_storeu_pd(dst.add(i), r0.0);
+                    _mm256_storeu_pd(dst.add(i + 4), r1.0);
+                } else {
+                    // The step's values, read before any is written.
+                    let values: [f64; 8] = std::array::from_fn(|j| *src.add(i + j));
+                    for (j, v) in values.into_iter().enumerate() {
+                        *dst.add(i + j) = scalar(v);
+                    }
+                }
+            }
+            for i in 8 * steps..len {
+                *dst.add(i) = scalar(*src.add(i));
+            }
         }
-        i += 8;
-    }
-    for k in i..n {
-        // SAFETY: k < n; the value is read before it is written.
-        unsafe { *dst.add(k) = scalar(*src.add(k)) };
+        start += len;
     }
 }
 
@@ -250,7 +301,10 @@ impl Lanes {
     pub fn copysign(self, _: Lanes) -> Lanes {
         match self.0 {}
     }
-    pub fn powf(self, _: f64) -> (Lanes, Mask) {
+    pub fn ln_times(self, _: f64) -> (Lanes, Mask) {
+        match self.0 {}
+    }
+    pub fn exp(self) -> (Lanes, Mask) {
         match self.0 {}
     }
 }

@@ -488,24 +488,24 @@ fn keep_non_positive(a: f64, power: f64, low: f64) -> f64 {
 }
 
 fastmath::lanes_fn! {
-    /// `gamma_function` of every value of `a` with one exponent into `out`, four lanes at a time
-    /// in registers (the same bits).
+    /// `gamma_function` of every value of `a` with one exponent into `out`, in registers four
+    /// lanes at a time (the same bits).
     pub fn gamma_function_slice(a: &[f64], p: f64, negative: NegativeNumbers, out: &mut [f64]) {
         let scalar = |v| gamma_function(v, p, negative);
         match negative {
             NegativeNumbers::Indeterminate => fastmath::powf_slice(a, p, out),
             // |a|^p with a's sign: a = 0 (whose |a| is not a normal number) is left to `scalar`.
-            NegativeNumbers::Mirror => fastmath::map_lanes(a, out, |x| {
-                let (power, ok) = x.abs().powf(p);
+            NegativeNumbers::Mirror => fastmath::map_lanes_staged(a, out, |x| x.abs().ln_times(p), |x, t| {
+                let (power, ok) = t.exp();
                 (power.copysign(x), ok)
             }, scalar),
             // The power of a ≤ 0 is not used: it is taken of 1 instead (no slow special cases).
-            NegativeNumbers::Preserve | NegativeNumbers::Clamp => fastmath::map_lanes(a, out, |x| {
-                let (zero, one) = (x.splat(0.0), x.splat(1.0));
-                let low = x.le(zero);
-                let (power, ok) = low.select(one, x).powf(p);
-                let kept = if negative == NegativeNumbers::Preserve { x } else { zero };
-                (low.select(kept, power), ok)
+            NegativeNumbers::Preserve | NegativeNumbers::Clamp => fastmath::map_lanes_staged(a, out, |x| {
+                x.le(x.splat(0.0)).select(x.splat(1.0), x).ln_times(p)
+            }, |x, t| {
+                let (power, ok) = t.exp();
+                let kept = if negative == NegativeNumbers::Preserve { x } else { x.splat(0.0) };
+                (x.le(x.splat(0.0)).select(kept, power), ok)
             }, scalar),
         }
     }
@@ -545,23 +545,19 @@ fn pq_display_code(e: f64) -> f64 {
 }
 
 fastmath::lanes_fn! {
-    /// `ootf_pq` of every value into `out` (the same bits): block by block, each of its two
-    /// powers in one pass over the block with its arithmetic in registers. (Both powers in one
-    /// pass ran at 9 ns a value against 6.2: one value's chain of two powers is longer than the
-    /// out-of-order window, which then cannot overlap the next values'.)
+    /// `ootf_pq` of every value into `out` (the same bits): the first power with the BT.709
+    /// arithmetic, then the second in place, each in registers four lanes at a time.
     pub fn ootf_pq_slice(e: &[f64], out: &mut [f64]) {
-        for (es, os) in e.chunks(fastmath::BLOCK).zip(out.chunks_mut(fastmath::BLOCK)) {
-            fastmath::map_lanes(es, os, |e| {
-                let x = e.splat(59.5208) * e;
-                let (power, ok) = x.powf(0.45);
-                let bt709 = x.lt(x.splat(0.018)).select(x.splat(4.5) * x, x.splat(1.099) * power - x.splat(0.099));
-                (bt709.lt(x.splat(0.0)).select(x.splat(0.0), bt709), ok)
-            }, pq_display_code);
-            fastmath::map_lanes_in_place(os, |v| {
-                let (power, ok) = v.powf(2.4);
-                (v.splat(100.0) * power, ok)
-            }, |v| 100.0 * fastmath::powf(v, 2.4));
-        }
+        fastmath::map_lanes_staged(e, out, |e| (e.splat(59.5208) * e).ln_times(0.45), |e, t| {
+            let x = e.splat(59.5208) * e;
+            let (power, ok) = t.exp();
+            let bt709 = x.lt(x.splat(0.018)).select(x.splat(4.5) * x, x.splat(1.099) * power - x.splat(0.099));
+            (bt709.lt(x.splat(0.0)).select(x.splat(0.0), bt709), ok)
+        }, pq_display_code);
+        fastmath::map_lanes_staged_in_place(out, |v| v.ln_times(2.4), |v, t| {
+            let (power, ok) = t.exp();
+            (v.splat(100.0) * power, ok)
+        }, |v| 100.0 * fastmath::powf(v, 2.4));
     }
 }
 
@@ -586,20 +582,18 @@ fn pq_inverse_join() -> f64 {
 }
 
 fastmath::lanes_fn! {
-    /// `ootf_pq_inverse` of every value into `out` (the same bits), its two powers in two passes
-    /// a block as `ootf_pq_slice`.
+    /// `ootf_pq_inverse` of every value into `out` (the same bits), its two powers one after
+    /// the other as `ootf_pq_slice`.
     pub fn ootf_pq_inverse_slice(f_d: &[f64], out: &mut [f64]) {
         let join = pq_inverse_join();
-        for (fs, os) in f_d.chunks(fastmath::BLOCK).zip(out.chunks_mut(fastmath::BLOCK)) {
-            fastmath::map_lanes(fs, os, |f| {
-                let r = f / f.splat(100.0);
-                r.lt(f.splat(0.0)).select(f.splat(0.0), r).powf(1.0 / 2.4)
-            }, |f| fastmath::powf(non_negative(f / 100.0), 1.0 / 2.4));
-            fastmath::map_lanes_in_place(os, |v| {
-                let (power, ok) = ((v + v.splat(0.099)) / v.splat(1.099)).powf(1.0 / 0.45);
-                (v.lt(v.splat(join)).select(v / v.splat(4.5), power) / v.splat(59.5208), ok)
-            }, |v| pq_inverse_of(v, fastmath::powf((v + 0.099) / 1.099, 1.0 / 0.45)));
-        }
+        fastmath::map_lanes_staged(f_d, out, |f| {
+            let r = f / f.splat(100.0);
+            r.lt(f.splat(0.0)).select(f.splat(0.0), r).ln_times(1.0 / 2.4)
+        }, |_, t| t.exp(), |f| fastmath::powf(non_negative(f / 100.0), 1.0 / 2.4));
+        fastmath::map_lanes_staged_in_place(out, |v| ((v + v.splat(0.099)) / v.splat(1.099)).ln_times(1.0 / 0.45), |v, t| {
+            let (power, ok) = t.exp();
+            (v.lt(v.splat(join)).select(v / v.splat(4.5), power) / v.splat(59.5208), ok)
+        }, |v| pq_inverse_of(v, fastmath::powf((v + 0.099) / 1.099, 1.0 / 0.45)));
     }
 }
 
