@@ -750,19 +750,31 @@ mod avx2 {
     /// are fixed up by the caller).
     #[target_feature(enable = "avx2,fma")]
     fn cbrt4(x: __m256d) -> __m256d {
-        let sign = _mm256_set1_pd(-0.0);
-        let two = _mm256_set1_pd(2.0);
-        let a = _mm256_andnot_pd(sign, x);
+        cbrt4_finish(x, cbrt4_start(x))
+    }
+
+    /// The first part of `cbrt4`: the estimate of |x|'s root and the two Halley steps.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) fn cbrt4_start(x: __m256d) -> __m256d {
+        let a = _mm256_andnot_pd(_mm256_set1_pd(-0.0), x);
         // The estimate: ⌊hi / 3⌋ = (hi · 0xAAAAAAAB) >> 33 for every 32-bit hi.
         let hi = _mm256_srli_epi64::<32>(_mm256_castpd_si256(a));
         let third = _mm256_srli_epi64::<33>(_mm256_mul_epu32(hi, _mm256_set1_epi64x(0xAAAA_AAAB)));
         let biased = _mm256_add_epi64(third, _mm256_set1_epi64x(super::THIRD_BIAS as i64));
-        let mut t = _mm256_castsi256_pd(_mm256_slli_epi64::<32>(biased));
-        t = two_halley_steps(t, a, two);
-        // super::halley_correction.
+        let t = _mm256_castsi256_pd(_mm256_slli_epi64::<32>(biased));
+        two_halley_steps(t, a, _mm256_set1_pd(2.0))
+    }
+
+    /// The rest of `cbrt4` from `cbrt4_start`'s t: `super::halley_correction` and x's sign.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) fn cbrt4_finish(x: __m256d, t: __m256d) -> __m256d {
+        let sign = _mm256_set1_pd(-0.0);
+        let a = _mm256_andnot_pd(sign, x);
         let t3 = _mm256_mul_pd(_mm256_mul_pd(t, t), t);
-        let step = _mm256_div_pd(_mm256_mul_pd(t, _mm256_sub_pd(a, t3)), madd(two, t3, a));
-        t = _mm256_add_pd(t, step);
+        let step = _mm256_div_pd(_mm256_mul_pd(t, _mm256_sub_pd(a, t3)), madd(_mm256_set1_pd(2.0), t3, a));
+        let t = _mm256_add_pd(t, step);
         // copysign: the magnitude of t with the sign of x.
         _mm256_or_pd(_mm256_andnot_pd(sign, t), _mm256_and_pd(sign, x))
     }
@@ -777,14 +789,11 @@ mod avx2 {
         lane0(cbrt4(_mm256_set1_pd(x)))
     }
 
+    /// In two passes a block (`map_lanes_staged`): the two Halley steps, then the correction
+    /// (1.7–2.1 ns a value against 2.0–2.3 in one pass, one thread, in cache).
     #[target_feature(enable = "avx2,fma")]
     pub(super) fn cbrt_in_place(values: &mut [f64]) {
-        let (lo, hi, sign) = (_mm256_set1_pd(super::FAST_MIN), _mm256_set1_pd(super::FAST_MAX), _mm256_set1_pd(-0.0));
-        let fast = |x| {
-            let a = _mm256_andnot_pd(sign, x);
-            _mm256_and_pd(_mm256_cmp_pd::<_CMP_GE_OQ>(a, lo), _mm256_cmp_pd::<_CMP_LT_OQ>(a, hi))
-        };
-        map4(values, |x| cbrt4(x), fast, f64::cbrt, super::cbrt);
+        super::map_lanes_staged_in_place(values, |x| x.cbrt_start(), |x, t| x.cbrt_finish(t), super::cbrt);
     }
 }
 

@@ -61,6 +61,32 @@ impl Lanes {
         Mask(unsafe { _mm256_cmp_pd::<_CMP_LT_OQ>(self.0, other.0) })
     }
 
+    /// The first part of `fastmath::cbrt(self)` (its estimate and two Halley steps), and where
+    /// the root is the kernel's: |self| within its fast range. `cbrt_finish` completes it.
+    #[inline(always)]
+    pub fn cbrt_start(self) -> (Lanes, Mask) {
+        // SAFETY: as for the operators (the kernel needs AVX2 and FMA).
+        unsafe {
+            let a = _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0);
+            let fast = _mm256_and_pd(
+                _mm256_cmp_pd::<_CMP_GE_OQ>(a, _mm256_set1_pd(super::FAST_MIN)),
+                _mm256_cmp_pd::<_CMP_LT_OQ>(a, _mm256_set1_pd(super::FAST_MAX)),
+            );
+            (Lanes(super::avx2::cbrt4_start(self.0)), Mask(fast))
+        }
+    }
+
+    /// `fastmath::cbrt(self)` from `cbrt_start`'s first part `t` (marked everywhere: the range
+    /// was `cbrt_start`'s to mark).
+    #[inline(always)]
+    pub fn cbrt_finish(self, t: Lanes) -> (Lanes, Mask) {
+        // SAFETY: as for the operators (the kernel needs AVX2 and FMA).
+        unsafe {
+            let everywhere = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+            (Lanes(super::avx2::cbrt4_finish(self.0, t.0)), Mask(everywhere))
+        }
+    }
+
     /// Where `self <= other` (false where either is NaN).
     #[inline(always)]
     pub fn le(self, other: Lanes) -> Mask {
@@ -302,6 +328,12 @@ impl Lanes {
         match self.0 {}
     }
     pub fn ln_times(self, _: f64) -> (Lanes, Mask) {
+        match self.0 {}
+    }
+    pub fn cbrt_start(self) -> (Lanes, Mask) {
+        match self.0 {}
+    }
+    pub fn cbrt_finish(self, _: Lanes) -> (Lanes, Mask) {
         match self.0 {}
     }
     pub fn exp(self) -> (Lanes, Mask) {
