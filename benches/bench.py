@@ -579,7 +579,8 @@ def bench_models(n: int = 100_000) -> None:
     pair("XYZ_to_Luv 10⁵", lambda: ch.XYZ_to_Luv(XYZ, white=white), lambda: colour.XYZ_to_Luv(XYZ, white))
     Luv = colour.XYZ_to_Luv(XYZ, white)
     pair("Luv_to_XYZ 10⁵", lambda: ch.Luv_to_XYZ(Luv, white=white), lambda: colour.Luv_to_XYZ(Luv, white))
-    pair("XYZ_to_UVW 10⁵", lambda: ch.XYZ_to_UVW(XYZ, white=white), lambda: colour.XYZ_to_UVW(XYZ * 100, white))
+    XYZ100 = XYZ * 100  # colour's scale, made before timing
+    pair("XYZ_to_UVW 10⁵", lambda: ch.XYZ_to_UVW(XYZ, white=white), lambda: colour.XYZ_to_UVW(XYZ100, white))
     Lab = colour.XYZ_to_Lab(XYZ)
     pair("Lab_to_LCHab 10⁵", lambda: ch.Lab_to_LCHab(Lab), lambda: colour.Lab_to_LCHab(Lab))
     locus = colour.XYZ_to_xy(colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"].values)
@@ -594,19 +595,20 @@ def bench_models(n: int = 100_000) -> None:
     A = colour.adaptation
     w = np.array([1.09850, 1.0, 0.35585])
     pair("chromatic_adaptation_CIE1994 10⁵", lambda: ch.chromatic_adaptation_CIE1994(XYZ, ch.XYZ_to_xy(w), white, 0.2, 1000, 1000),
-         lambda: A.chromatic_adaptation_CIE1994(XYZ * 100, colour.XYZ_to_xy(w), white, 20, 1000, 1000) / 100)
+         lambda: A.chromatic_adaptation_CIE1994(XYZ100, colour.XYZ_to_xy(w), white, 20, 1000, 1000) / 100)
     pair("chromatic_adaptation_CMCCAT2000 10⁵", lambda: ch.chromatic_adaptation_CMCCAT2000(XYZ, w, wX, 200, 100),
-         lambda: A.chromatic_adaptation_CMCCAT2000(XYZ * 100, w * 100, wX * 100, 200, 100) / 100)
+         lambda: A.chromatic_adaptation_CMCCAT2000(XYZ100, w * 100, wX * 100, 200, 100) / 100)
     pair("chromatic_adaptation_vK20 10⁵", lambda: ch.chromatic_adaptation_vK20(XYZ, wX, wr), lambda: A.chromatic_adaptation_vK20(XYZ, wX, wr))
     pair("chromatic_adaptation_Zhai2018 10⁵", lambda: ch.chromatic_adaptation_Zhai2018(XYZ, w, wX),
-         lambda: A.chromatic_adaptation_Zhai2018(XYZ * 100, w * 100, wX * 100) / 100)
+         lambda: A.chromatic_adaptation_Zhai2018(XYZ100, w * 100, wX * 100) / 100)
     pair("chromatic_adaptation_Li2025 10⁵", lambda: ch.chromatic_adaptation_Li2025(XYZ, w, wX, 318.31, 1.0),
-         lambda: A.chromatic_adaptation_Li2025(XYZ * 100, w * 100, wX * 100, 318.31, 1.0) / 100)
+         lambda: A.chromatic_adaptation_Li2025(XYZ100, w * 100, wX * 100, 318.31, 1.0) / 100)
     x = rng.uniform(-0.05, 1.2, n)
     M = colour.models
     for name, ce in (("S-Log3", M.log_encoding_SLog3), ("S-Log2", M.log_encoding_SLog2), ("ARRI LogC3", M.log_encoding_ARRILogC3), ("ACEScc", M.log_encoding_ACEScc)):
         pair(f"log_encoding {name} 10⁵", lambda name=name: ch.log_encoding(x, name), lambda ce=ce: ce(x), atol=1e-12)
-    pair("ootf_BT2100_PQ 10⁵", lambda: ch.ootf_BT2100_PQ(np.abs(x)), lambda: M.ootf_BT2100_PQ(np.abs(x)), rtol=1e-12)
+    E = np.abs(x)  # (made before timing: the rows time the functions alone)
+    pair("ootf_BT2100_PQ 10⁵", lambda: ch.ootf_BT2100_PQ(E), lambda: M.ootf_BT2100_PQ(E), rtol=1e-12)
     rgb = np.abs(XYZ)
     pair("ootf_BT2100_HLG 10⁵ RGB", lambda: ch.ootf_BT2100_HLG(rgb), lambda: M.ootf_BT2100_HLG(rgb), rtol=1e-12)
     pair("gamma_function Preserve 10⁵", lambda: ch.gamma_function(x, 2.2, "Preserve"), lambda: M.gamma_function(x, 2.2, "Preserve"))
