@@ -81,6 +81,13 @@ def test_percent_scaled_xyz_is_warned_about():
         c.XYZ_to_Lab(np.r_[np.random.default_rng(0).uniform(0, 1, (100, 3)), [[3.0, 3.0, 3.0]]])
         c.XYZ_to_Lab([95.047, 100.0, 108.883], white=[95.047, 100.0, 108.883])
         c.XYZ_to_RGB(np.random.default_rng(1).uniform(0, 1.2, (1000, 3)), "sRGB")
+        c.XYZ_to_Lab(np.full((10, 3), np.nan))  # no finite Y: nothing to judge
+    # Only finite Y are counted: 0–100 data with NaN rows between them still warns, also when
+    # the sample is strided (10⁵ colours, 1024 sampled).
+    bad = np.full((100_000, 3), np.nan)
+    bad[::2] = 50.0
+    with pytest.warns(c.ChromataWarning, match="median Y = 50"):
+        c.XYZ_to_Lab(bad)
 
 
 def test_chromatic_adaptation_takes_colour_keywords():

@@ -108,18 +108,22 @@ def resolve_name(name: Any, known: Sequence[str], kind: str) -> str:
 
 def warn_if_percent_scale(XYZ: NDArray[Any], white_Y: float, func: str) -> None:
     """Warns when XYZ looks like colour-science's 0–100 scale where chromata's 0–1 is expected:
-    the median Y of (a strided sample of at most 4096) colours above 1.5 × the white's Y, which
-    photographs and colour charts (median near 0.2) never reach. The result is still computed."""
+    more than half of (a strided sample of at most 1024) colours with a finite Y have Y above
+    1.5 × the white's Y (their median above it), which photographs and colour charts (median
+    near 0.2) never reach. The result is still computed. A count, not a sort: on 10⁵ colours the
+    median of 4096 was an eighth of an XYZ → L*u*v* call."""
     import warnings
 
     flat = XYZ.reshape(-1, XYZ.shape[-1]) if XYZ.ndim and XYZ.shape[-1] == 3 else None
     if flat is None or len(flat) == 0:
         return
-    sample = flat[:: max(1, len(flat) // 4096), 1]
-    sample = sample[np.isfinite(sample)]
-    if len(sample) and float(np.median(sample)) > 1.5 * white_Y:
+    sample = flat[:: max(1, -(-len(flat) // 1024)), 1]
+    finite = np.isfinite(sample)
+    # (NaN compares false; +∞ is above but not finite.)
+    if 2 * np.count_nonzero(finite & (sample > 1.5 * white_Y)) > np.count_nonzero(finite):
+        median = float(np.median(sample[finite]))
         warnings.warn(
-            f"{func}: XYZ looks 0–100-scaled (median Y = {float(np.median(sample)):.4g}, white Y = {white_Y:g}); "
+            f"{func}: XYZ looks 0–100-scaled (median Y = {median:.4g}, white Y = {white_Y:g}); "
             "chromata's XYZ is on a 0–1 scale (the white has Y = 1): divide colour-science's XYZ by 100",
             ChromataWarning,
             stacklevel=3,
