@@ -64,7 +64,9 @@ use std::mem::MaybeUninit;
 
 mod lanes;
 pub(crate) use lanes::lanes_fn;
-pub use lanes::{map_lanes_staged, map_lanes_staged_in_place, Lanes, Mask};
+#[cfg(test)]
+use lanes::Lanes;
+pub(crate) use lanes::{map_lanes_staged, map_lanes_staged_in_place};
 
 /// Added to a third of the high word: ≈ (1023 − 1023/3)·2²⁰, lowered so that the estimate's
 /// relative error (≤ 3.2 %) is balanced over a binade.

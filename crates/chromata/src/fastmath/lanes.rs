@@ -198,7 +198,7 @@ const STAGE_BLOCK: usize = 512;
 /// values into a buffer, then `second` of each step's values and their intermediates. A step
 /// with any lane unmarked in either stage is recomputed by `scalar`, as are the last values of
 /// a block and every value on CPUs without AVX2 and FMA. `out` may be `x` (see
-/// `map_lanes_staged_in_place`). Called from a function defined by [`lanes_fn!`].
+/// `map_lanes_staged_in_place`). Called from a function defined by `lanes_fn!` (crate-internal).
 ///
 /// Two passes rather than one: a chain as long as a logarithm then an exponential fills the
 /// out-of-order window with one step, so the next step's work cannot overlap it. Split, each
