@@ -106,8 +106,9 @@ pub fn map_owned<T: Send, R: Send, F: Fn(T) -> R + Sync + Send>(items: Vec<T>, f
 }
 
 /// `map_owned` on this thread and `helpers` tasks of the pool, each taking the next item until
-/// none is left: this thread starts at once, rather than waiting for a sleeping worker to wake up
-/// (on a 10⁵-value call the wake-up was as long as half the work).
+/// none is left: this thread starts at once, rather than handing the whole call to the pool and
+/// waiting for its workers to wake and split it (`CCT_to_mired` of 10⁵ values, best of many: 35 µs
+/// that way on two threads against 38 on one; 22.7 µs this way).
 #[cfg(feature = "parallel")]
 fn map_with_helpers<T: Send, R: Send, F: Fn(T) -> R + Sync>(
     pool: &rayon::ThreadPool,

@@ -192,6 +192,7 @@ pub(crate) use lanes_fn;
 /// Values per block of `map_lanes_staged`: its intermediates (4 KiB) stay in the first-level
 /// cache, and the block's steps of eight fit the 64 bits that mark those to recompute.
 const STAGE_BLOCK: usize = 512;
+const _: () = assert!(STAGE_BLOCK / 8 <= u64::BITS as usize);
 
 /// `out[i] = scalar(x[i])`, where `first` then `second` compute the same four lanes at a time,
 /// each marking the lanes it has the value for: block by block, `first` of every step of eight
