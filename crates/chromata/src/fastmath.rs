@@ -127,17 +127,13 @@ fn cbrt_portable(x: f64) -> f64 {
     halley_correction(two_halley_steps(estimate(a), a), a).copysign(x)
 }
 
-/// Every value replaced by its real cube root (`cbrt`, the same bits), four at a time where the
-/// CPU has AVX2.
-pub fn cbrt_in_place(values: &mut [f64]) {
-    #[cfg(target_arch = "x86_64")]
-    if vector_kernels() {
-        // SAFETY: the CPU has AVX2 and FMA (checked just above).
-        unsafe { avx2::cbrt_in_place(values) };
-        return;
-    }
-    for v in values {
-        *v = cbrt_portable(*v);
+lanes_fn! {
+    /// Every value replaced by its real cube root (`cbrt`, the same bits), four at a time where
+    /// the CPU has AVX2 and FMA, in two passes a block (`map_lanes_staged`): the two Halley steps,
+    /// then the correction (2.05–2.19 ns a value against 2.28–2.41 in one pass beside it, one
+    /// thread, in cache).
+    pub fn cbrt_in_place(values: &mut [f64]) {
+        map_lanes_staged_in_place(values, |x| x.cbrt_start(), |x, t| x.cbrt_finish(t), cbrt);
     }
 }
 
@@ -415,17 +411,13 @@ pub fn powf(a: f64, p: f64) -> f64 {
     exp(p * ln(a))
 }
 
-/// `out[i] = powf(a[i], p)` (the same bits), the logarithm and exponential fused in one AVX2
-/// kernel where the CPU has AVX2 and FMA.
-pub fn powf_slice(a: &[f64], p: f64, out: &mut [f64]) {
-    #[cfg(target_arch = "x86_64")]
-    if vector_kernels() {
-        // SAFETY: the CPU has AVX2 and FMA (checked just above).
-        unsafe { avx2::powf_slice(a, p, out) };
-        return;
-    }
-    for (o, &a) in out.iter_mut().zip(a) {
-        *o = powf(a, p);
+lanes_fn! {
+    /// `out[i] = powf(a[i], p)` (the same bits), four at a time where the CPU has AVX2 and FMA:
+    /// p·ln a for a block, then its exponentials (two passes, `map_lanes_staged`: 2.4 ns a value
+    /// against 3.0 in one); a step of eight with a lane outside the kernels' ranges takes the
+    /// scalar `powf`.
+    pub fn powf_slice(a: &[f64], p: f64, out: &mut [f64]) {
+        map_lanes_staged(a, out, |x| x.ln_times(p), |_, t| t.exp(), |v| powf(v, p));
     }
 }
 
@@ -646,14 +638,6 @@ mod avx2 {
         super::rows_loop(src, dst, f)
     }
 
-    /// `super::powf` of every value: p·ln a for a block, then its exponentials (two passes,
-    /// `map_lanes_staged`: 2.4 ns a value against 3.0 in one); the eight values of a step with
-    /// a lane outside the kernels' ranges take the scalar `powf` (the same bits).
-    #[target_feature(enable = "avx2,fma")]
-    pub(super) fn powf_slice(a: &[f64], p: f64, out: &mut [f64]) {
-        super::map_lanes_staged(a, out, |x| x.ln_times(p), |_, t| t.exp(), |v| super::powf(v, p));
-    }
-
     /// `super::exp_portable`'s formula, fused, on four lanes with |x| ≤ 708 (others fixed up by
     /// the caller).
     #[target_feature(enable = "avx2,fma")]
@@ -789,13 +773,6 @@ mod avx2 {
             return x.cbrt();
         }
         lane0(cbrt4(_mm256_set1_pd(x)))
-    }
-
-    /// In two passes a block (`map_lanes_staged`): the two Halley steps, then the correction
-    /// (1.7–2.1 ns a value against 2.0–2.3 in one pass, one thread, in cache).
-    #[target_feature(enable = "avx2,fma")]
-    pub(super) fn cbrt_in_place(values: &mut [f64]) {
-        super::map_lanes_staged_in_place(values, |x| x.cbrt_start(), |x, t| x.cbrt_finish(t), super::cbrt);
     }
 }
 
