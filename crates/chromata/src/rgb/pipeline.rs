@@ -831,18 +831,26 @@ mod int_avx2 {
         let scale = _mm256_set1_ps(1.0 / (1u32 << 24) as f32);
         let mut clipped = 0usize;
         let mut j = 0;
-        let mut codes = [0i32; 24];
+        let mut cached_key: (Option<u32>, u32) = (None, 0);
         while j + 24 <= n {
             let px = first + (j / 3) as u64;
             let base = px * 4;
             // The vector dither needs one high word across the 24 samples (all but a block
             // straddling sample 2³²); otherwise fall back to the scalar loop below.
             let key = match seed {
-                Some(s) if (base >> 32) == ((base + 31) >> 32) => Some(dither_key(s, (base >> 32) as u32)),
+                Some(s) if (base >> 32) == ((base + 31) >> 32) => {
+                    // The key changes with the high word only (never, below 2³⁰ pixels).
+                    let hi = (base >> 32) as u32;
+                    if cached_key.0 != Some(hi) {
+                        cached_key = (Some(hi), dither_key(s, hi));
+                    }
+                    Some(cached_key.1)
+                }
                 Some(_) => break,
                 None => None,
             };
             let mut mask = 0u32;
+            let mut codes = [_mm256_setzero_si256(); 3];
             for v in 0..3 {
                 let x = _mm256_loadu_ps(enc.as_ptr().add(j + 8 * v));
                 // Outside [0, 1] or NaN: not (0 ≤ x ≤ 1), with ordered compares false on NaN.
@@ -863,14 +871,13 @@ mod int_avx2 {
                 }
                 // max(y, 0) gives 0 for NaN (the second operand), as the scalar clamp + cast.
                 let y = _mm256_add_ps(_mm256_min_ps(_mm256_max_ps(y, zero), vmax), half);
-                _mm256_storeu_si256(codes.as_mut_ptr().add(8 * v) as *mut __m256i, _mm256_cvttps_epi32(y));
+                codes[v] = _mm256_cvttps_epi32(y);
             }
             // A pixel is clipped if any of its three bits is set.
             let any = (mask | (mask >> 1) | (mask >> 2)) & 0o11111111;
             clipped += any.count_ones() as usize;
-            for (d, &c) in dst[j..j + 24].iter_mut().zip(&codes) {
-                *d = T::from_u32(c as u32);
-            }
+            // SAFETY: j + 24 ≤ n ≤ dst.len(); T is u8 or u16 (the sealed IntSample).
+            store_codes::<T>(codes, dst.as_mut_ptr().add(j));
             j += 24;
         }
         // The tail (and a block straddling sample 2³²), value by value.
@@ -888,6 +895,31 @@ mod int_avx2 {
             p += 3;
         }
         clipped
+    }
+
+    /// Stores 24 codes (three vectors of eight, each in [0, `T::MAX`]) as `T` at `dst`, in
+    /// order: unsigned saturating packs (exact, as every code is in range) and a lane
+    /// permute, where a store per value would cost as much as the rest of the quantisation.
+    ///
+    /// # Safety
+    /// `dst` is valid for 24 writes of `T`; `T` is u8 or u16; the CPU has AVX2.
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn store_codes<T: IntSample>(codes: [__m256i; 3], dst: *mut T) {
+        // packus works within 128-bit lanes: packing a with b gives a0–3 b0–3 | a4–7 b4–7.
+        let ab = _mm256_packus_epi32(codes[0], codes[1]);
+        let cc = _mm256_packus_epi32(codes[2], codes[2]);
+        if T::MAX == 65535 {
+            let ab = _mm256_permute4x64_epi64::<0b11_01_10_00>(ab);
+            let c = _mm256_castsi256_si128(_mm256_permute4x64_epi64::<0b11_01_10_00>(cc));
+            _mm256_storeu_si256(dst as *mut __m256i, ab);
+            _mm_storeu_si128(dst.add(16) as *mut __m128i, c);
+        } else {
+            // Bytes as 32-bit groups: a0–3 b0–3 c0–3 c0–3 | a4–7 b4–7 c4–7 c4–7.
+            let bytes = _mm256_packus_epi16(ab, cc);
+            let ordered = _mm256_permutevar8x32_epi32(bytes, _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7));
+            _mm_storeu_si128(dst as *mut __m128i, _mm256_castsi256_si128(ordered));
+            _mm_storel_epi64(dst.add(16) as *mut __m128i, _mm256_extracti128_si256::<1>(ordered));
+        }
     }
 }
 
