@@ -341,15 +341,19 @@ impl SegmentTable for CodeLut {
         t: std::arch::x86_64::__m256,
     ) -> Option<std::arch::x86_64::__m256> {
         use std::arch::x86_64::*;
-        let pairs = self.pairs.as_ptr() as *const i64;
+        let pairs = self.pairs.as_ptr() as *const f64;
         // SAFETY (caller): every index is a segment of the table; the CPU has AVX2.
         unsafe {
-            // Segments 0, 1, 4, 5 to the first gather and 2, 3, 6, 7 to the second, so that the
-            // two shuffles give the eight starts and the eight rises in order.
-            let ordered = _mm256_permutevar8x32_epi32(seg, _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7));
-            let first = _mm256_castsi256_ps(_mm256_i32gather_epi64::<8>(pairs, _mm256_castsi256_si128(ordered)));
-            let second =
-                _mm256_castsi256_ps(_mm256_i32gather_epi64::<8>(pairs, _mm256_extracti128_si256::<1>(ordered)));
+            // Eight scalar 64-bit loads, not two gather instructions: on Zen 3 the loads take
+            // half the time of the gathers (0.51–0.65 against 1.03–1.17 ns a value for this
+            // encode alone, the same bits). Segments 0, 1, 4, 5 to the first vector and 2, 3, 6,
+            // 7 to the second, so that the two shuffles give the eight starts and the eight
+            // rises in order.
+            let mut s = [0u32; 8];
+            _mm256_storeu_si256(s.as_mut_ptr() as *mut __m256i, seg);
+            let at = |k: usize| *pairs.add(s[k] as usize);
+            let first = _mm256_castpd_ps(_mm256_setr_pd(at(0), at(1), at(4), at(5)));
+            let second = _mm256_castpd_ps(_mm256_setr_pd(at(2), at(3), at(6), at(7)));
             let start = _mm256_shuffle_ps::<0b10_00_10_00>(first, second);
             if _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_UNORD_Q>(start, start)) != 0 {
                 return None;
