@@ -21,11 +21,10 @@ const LUT_SHIFT: u32 = 14; // 23 − 9 mantissa bits kept: 512 segments per octa
 /// A fast float32 evaluation of one transfer direction.
 #[derive(Clone, Debug)]
 pub struct FloatLut {
-    /// Per segment, f(t) ≈ c0 + t·(c1 + t·c2) for t ∈ [0, 1) across the segment; c0 is NaN where
-    /// the segment must use the exact function. Kept as three arrays for vector gathers.
-    c0: Vec<f32>,
-    c1: Vec<f32>,
-    c2: Vec<f32>,
+    /// Per segment [c0, c1, c2, 0]: f(t) ≈ c0 + t·(c1 + t·c2) for t ∈ [0, 1) across the
+    /// segment; c0 is NaN where the segment must use the exact function. One 16-byte row a
+    /// segment, so that a lane's three coefficients are one aligned load.
+    coeffs: Vec<[f32; 4]>,
     /// f(+0): photographs are full of black pixels, which would otherwise each take the exact
     /// function (and make their whole vector of eight take it).
     zero: f32,
@@ -46,7 +45,7 @@ impl FloatLut {
     /// The table of one transfer curve: its encoding when `encode`, else its decoding.
     pub fn new(transfer: Transfer, encode: bool) -> Self {
         let f = |x: f64| if encode { transfer.encode(x) } else { transfer.decode(x) };
-        let (mut c0, mut c1, mut c2) = (Vec::new(), Vec::new(), Vec::new());
+        let mut coeffs = Vec::new();
         for (x0, x1) in segment_ends() {
             let (a, m, b) = (f(x0), f(0.5 * (x0 + x1)), f(x1));
             // The parabola through t = 0, ½, 1.
@@ -59,11 +58,9 @@ impl FloatLut {
                 let p = a + t * (q1 + t * q2);
                 (p - f(x0 + t * (x1 - x0))).abs() > 2e-8 * p.abs().max(1.0)
             });
-            c0.push(if off { f32::NAN } else { a as f32 });
-            c1.push(q1 as f32);
-            c2.push(q2 as f32);
+            coeffs.push([if off { f32::NAN } else { a as f32 }, q1 as f32, q2 as f32, 0.0]);
         }
-        FloatLut { c0, c1, c2, zero: f(0.0) as f32, transfer, encode, mirror: FloatLut::is_odd(transfer) }
+        FloatLut { coeffs, zero: f(0.0) as f32, transfer, encode, mirror: FloatLut::is_odd(transfer) }
     }
 
     /// Whether f(−x) = −f(x) for the curve (the power laws), so negatives use the tables too.
@@ -96,7 +93,7 @@ impl FloatLut {
 
 impl SegmentTable for FloatLut {
     fn segments(&self) -> usize {
-        self.c0.len()
+        self.coeffs.len()
     }
     fn mirror(&self) -> bool {
         self.mirror
@@ -109,8 +106,8 @@ impl SegmentTable for FloatLut {
     }
     #[inline(always)]
     fn at(&self, seg: usize, t: f32) -> Option<f32> {
-        let a = self.c0[seg];
-        (!a.is_nan()).then(|| a + t * (self.c1[seg] + t * self.c2[seg]))
+        let [a, c1, c2, _] = self.coeffs[seg];
+        (!a.is_nan()).then(|| a + t * (c1 + t * c2))
     }
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
@@ -120,14 +117,30 @@ impl SegmentTable for FloatLut {
         t: std::arch::x86_64::__m256,
     ) -> Option<std::arch::x86_64::__m256> {
         use std::arch::x86_64::*;
+        let rows = self.coeffs.as_ptr() as *const f32;
         // SAFETY (caller): every index is a segment of the table; the CPU has AVX2 and FMA.
         unsafe {
-            let c0 = _mm256_i32gather_ps::<4>(self.c0.as_ptr(), seg);
+            // Each lane's row by one 16-byte load (lanes k and k + 4 in one register), then a
+            // 4×4 transpose within the halves: 8 loads and 7 shuffles, where three 32-bit
+            // gathers took several times as long on Zen 3.
+            let mut s = [0u32; 8];
+            _mm256_storeu_si256(s.as_mut_ptr() as *mut __m256i, seg);
+            let row = |k: usize| {
+                _mm256_insertf128_ps::<1>(
+                    _mm256_castps128_ps256(_mm_loadu_ps(rows.add(4 * s[k] as usize))),
+                    _mm_loadu_ps(rows.add(4 * s[k + 4] as usize)),
+                )
+            };
+            let (r0, r1, r2, r3) = (row(0), row(1), row(2), row(3));
+            // (c0, c0′, c1, c1′) and (c2, c2′, 0, 0) of lanes 0 and 1, and of 2 and 3.
+            let (lo01, hi01) = (_mm256_unpacklo_ps(r0, r1), _mm256_unpackhi_ps(r0, r1));
+            let (lo23, hi23) = (_mm256_unpacklo_ps(r2, r3), _mm256_unpackhi_ps(r2, r3));
+            let c0 = _mm256_shuffle_ps::<0b01_00_01_00>(lo01, lo23);
             if _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_UNORD_Q>(c0, c0)) != 0 {
                 return None;
             }
-            let c1 = _mm256_i32gather_ps::<4>(self.c1.as_ptr(), seg);
-            let c2 = _mm256_i32gather_ps::<4>(self.c2.as_ptr(), seg);
+            let c1 = _mm256_shuffle_ps::<0b11_10_11_10>(lo01, lo23);
+            let c2 = _mm256_shuffle_ps::<0b01_00_01_00>(hi01, hi23);
             Some(_mm256_fmadd_ps(t, _mm256_fmadd_ps(t, c2, c1), c0))
         }
     }
