@@ -682,18 +682,9 @@ impl Pipeline {
         let (gamut, identity, highlights) = (self.gamut, self.identity, self.highlights);
         // Separate loops per case keep the plain matrix loop branch-free (vectorisable).
         // An identity matrix is skipped, so one channel's NaN or ∞ stays its own.
-        let mix = |p: &mut [f32]| {
-            let (r, g, b) = (p[0], p[1], p[2]);
-            p[0] = m[0][0] * r + m[0][1] * g + m[0][2] * b;
-            p[1] = m[1][0] * r + m[1][1] * g + m[1][2] * b;
-            p[2] = m[2][0] * r + m[2][1] * g + m[2][2] * b;
-            [r, g, b]
-        };
         match (identity, highlights) {
             (true, _) => {}
-            (false, None) => lin.chunks_exact_mut(3).for_each(|p| {
-                mix(p);
-            }),
+            (false, None) => mix_pixels(lin, m),
             (false, Some(h)) => {
                 // The plain matrix loop (which vectorises) over the block, then the blend for
                 // the few pixels above the knee, from a copy of the inputs: the same values as
@@ -701,9 +692,7 @@ impl Pipeline {
                 let mut inputs = [0.0f32; 3 * BLOCK];
                 let inputs = &mut inputs[..lin.len()];
                 inputs.copy_from_slice(lin);
-                lin.chunks_exact_mut(3).for_each(|p| {
-                    mix(p);
-                });
+                mix_pixels(lin, m);
                 for (p, i) in lin.chunks_exact_mut(3).zip(inputs.chunks_exact(3)) {
                     if i[0].min(i[1]).min(i[2]) > h.knee {
                         p.copy_from_slice(&h.apply([i[0], i[1], i[2]], [p[0], p[1], p[2]]));
@@ -727,6 +716,20 @@ impl Pipeline {
     /// The encoding table for integer outputs, None for a linear target.
     fn code_encode(&self) -> Option<&CodeLut> {
         self.code_encode.get_or_init(|| (self.encode != Transfer::Linear).then(|| CodeLut::new(self.encode))).as_ref()
+    }
+}
+
+crate::fastmath::avx2_twin! {
+    /// The 3×3 matrix `m` on interleaved RGB pixels, in place: a plain loop, which LLVM
+    /// vectorises with shuffles; compiled for AVX2 where the CPU has it (eight lanes, not four;
+    /// no fused multiply-adds, so the same roundings).
+    fn mix_pixels(lin: &mut [f32], m: &[[f32; 3]; 3]) {
+        for p in lin.chunks_exact_mut(3) {
+            let (r, g, b) = (p[0], p[1], p[2]);
+            p[0] = m[0][0] * r + m[0][1] * g + m[0][2] * b;
+            p[1] = m[1][0] * r + m[1][1] * g + m[1][2] * b;
+            p[2] = m[2][0] * r + m[2][1] * g + m[2][2] * b;
+        }
     }
 }
 
