@@ -35,8 +35,9 @@
 //! degree 9 for (e^r − 1 − r)/r², times 2^k put into the exponent bits. Within 1 ulp of libm's
 //! `exp` for |x| ≤ 708; beyond, and for infinities and NaN, the standard library's value.
 //!
-//! The power a^p for a scalar exponent p: e^(p·ln a) for normal positive a, the standard
-//! library's `powf` for every other a (zero, negatives, subnormals, infinities, NaN). Its
+//! The power a^p for a scalar exponent p: e^(p·ln a) for normal positive a; NaN for a finite
+//! negative a and a finite exponent that is not an integer; the standard library's `powf` for
+//! every other a (zero, negatives, subnormals, infinities, NaN) and for an infinite or NaN p. Its
 //! relative error grows with |p·ln a| (the logarithm's error and the rounding of p·ln a are
 //! multiplied by it): within 2 + 3|p·ln a| ulp of libm's `powf` (tested; for a ≥ 10⁻⁶ and
 //! p ≤ 2.4 that is ≤ 102 ulp, 2·10⁻¹⁴ relative, far below any code value).
@@ -402,22 +403,45 @@ pub fn exp_in_place(values: &mut [f64]) {
 }
 
 /// a^p for a scalar exponent p (see the module's notes on its accuracy): e^(p·ln a) for normal
-/// positive a, the standard library's `powf` for every other a.
+/// positive a; NaN for finite negative a and a finite exponent that is not an integer (as IEEE 754's
+/// pow, but always the one NaN, `f64::NAN`, which the vector kernel gives too); the standard
+/// library's `powf` for every other a, and for an infinite or NaN exponent.
 #[inline]
 pub fn powf(a: f64, p: f64) -> f64 {
-    if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&a) {
+    // An infinite or NaN exponent to the standard library too: e^(p·ln a) would make 1^∞ NaN
+    // (∞·0), where IEEE 754 gives 1.
+    if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&a) || !p.is_finite() {
+        if a < 0.0 && a.is_finite() && not_an_integer(p) {
+            return f64::NAN;
+        }
         return a.powf(p);
     }
     exp(p * ln(a))
+}
+
+/// Whether p is finite and not an integer: a negative base has no real power then.
+#[inline]
+fn not_an_integer(p: f64) -> bool {
+    p.is_finite() && p.fract() != 0.0
 }
 
 lanes_fn! {
     /// `out[i] = powf(a[i], p)` (the same bits), four at a time where the CPU has AVX2 and FMA:
     /// p·ln a for a block, then its exponentials (two passes, `map_lanes_staged`: 2.4 ns a value
     /// against 3.0 in one); a step of eight with a lane outside the kernels' ranges takes the
-    /// scalar `powf`.
+    /// scalar `powf`. With an exponent that is not an integer, negative values are NaN in their
+    /// lanes (|a| goes through the kernels, its result dropped): as the scalar path would give,
+    /// without sending every step with a negative value to it (a few % of negatives sent over a
+    /// quarter of the steps to the scalar loop, 3.4× the time of all-positive input).
     pub fn powf_slice(a: &[f64], p: f64, out: &mut [f64]) {
-        map_lanes_staged(a, out, |x| x.ln_times(p), |_, t| t.exp(), |v| powf(v, p));
+        if not_an_integer(p) {
+            map_lanes_staged(a, out, |x| x.abs().ln_times(p), |x, t| {
+                let (power, ok) = t.exp();
+                (x.lt(x.splat(0.0)).select(x.splat(f64::NAN), power), ok)
+            }, |v| powf(v, p));
+        } else {
+            map_lanes_staged(a, out, |x| x.ln_times(p), |_, t| t.exp(), |v| powf(v, p));
+        }
     }
 }
 
@@ -918,13 +942,23 @@ mod tests {
     fn powf_error_bound_and_the_vector_kernel_gives_the_scalar_bits() {
         let mut a: Vec<f64> = (0..200_001).map(|i| 10f64.powf(i as f64 / 20_000.0 - 6.0)).collect();
         a.extend([0.0, -0.0, -0.25, -2.0, 1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e-310]);
-        for p in [2.2, 1.0 / 2.2, 2.4, 1.0 / 2.4, 0.45, 0.159_301_757_812_5, 78.84375, -1.5, 0.0, 2.0] {
+        // Negatives among positives, in the vector steps (one in five, and subnormal and huge ones).
+        a.extend((1..4000).map(|i| if i % 5 == 0 { -(i as f64) / 3000.0 } else { i as f64 / 3000.0 }));
+        a.extend([-1e-310, -1e300, -f64::MIN_POSITIVE, 0.5, 0.5, 0.5, 0.5, 0.5]);
+        for p in
+            [2.2, 1.0 / 2.2, 2.4, 1.0 / 2.4, 0.45, 0.159_301_757_812_5, 78.84375, -1.5, 0.0, 2.0, 3.0, f64::INFINITY]
+        {
             let mut out = vec![0.0; a.len()];
             powf_slice(&a, p, &mut out);
             for (&x, &r) in a.iter().zip(&out) {
                 let (s, want) = (powf(x, p), x.powf(p));
                 assert!(r.to_bits() == s.to_bits() || (r.is_nan() && s.is_nan()), "{x}^{p}: {r} vs {s}");
-                if x.is_normal() && x > 0.0 && want.is_normal() {
+                if x < 0.0 && x.is_finite() && p.is_finite() && p.fract() != 0.0 {
+                    // No real power: NaN, as IEEE 754 (and libm) give, and always f64::NAN's bits.
+                    assert!(want.is_nan() && r.to_bits() == f64::NAN.to_bits(), "{x}^{p}: {r}");
+                    continue;
+                }
+                if x.is_normal() && x > 0.0 && want.is_normal() && p.is_finite() {
                     let bound = 2.0 + 3.0 * (p * x.ln()).abs();
                     assert!(ulps(s, want) as f64 <= bound, "{x}^{p}: {s} vs {want}");
                     let portable = exp_portable(p * ln_portable(x));
