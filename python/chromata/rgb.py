@@ -387,7 +387,9 @@ class Transform:
             return np.asarray(self._pipe.apply_image(np.ascontiguousarray(codes)))
         top = float(np.iinfo(codes.dtype).max)
         out = self.apply(codes.astype(np.float64) / top)
-        return np.clip(np.round(out * top), 0, top).astype(codes.dtype)
+        # Typed on its own line: mypy 2.5 with numpy 2.4's stubs types the chain as Any.
+        coded: NDArray[Any] = np.clip(np.round(out * top), 0, top).astype(codes.dtype)
+        return coded
 
     def __reduce__(self) -> Any:
         return (Transform, (self.source, self.target, self.cat, self.decode, self.encode, self.gamut, self.degree))
