@@ -23,7 +23,7 @@ const LUT_SHIFT: u32 = 14; // 23 − 9 mantissa bits kept: 512 segments per octa
 pub struct FloatLut {
     /// Per segment [c0, c1, c2, 0]: f(t) ≈ c0 + t·(c1 + t·c2) for t ∈ [0, 1) across the
     /// segment; c0 is NaN where the segment must use the exact function. One 16-byte row a
-    /// segment, so that a lane's three coefficients are one aligned load.
+    /// segment, so that a lane's three coefficients are one load.
     coeffs: Vec<[f32; 4]>,
     /// f(+0): photographs are full of black pixels, which would otherwise each take the exact
     /// function (and make their whole vector of eight take it).
@@ -121,8 +121,9 @@ impl SegmentTable for FloatLut {
         // SAFETY (caller): every index is a segment of the table; the CPU has AVX2 and FMA.
         unsafe {
             // Each lane's row by one 16-byte load (lanes k and k + 4 in one register), then a
-            // 4×4 transpose within the halves: 8 loads and 7 shuffles, where three 32-bit
-            // gathers took several times as long on Zen 3.
+            // 4×4 transpose within the halves: 8 loads, 4 inserts and 7 shuffles instead of
+            // three 32-bit gathers, which are slow on Zen 3 (the float32 sRGB → Rec.2020 kernel
+            // went from 3.8–4.2 to 2.26–2.42 ns a value).
             let mut s = [0u32; 8];
             _mm256_storeu_si256(s.as_mut_ptr() as *mut __m256i, seg);
             let row = |k: usize| {
