@@ -797,32 +797,27 @@ fn dither(i: u64, seed: u64) -> f32 {
     (h >> 8) as f32 * (1.0 / (1u32 << 24) as f32) - 0.5
 }
 
-/// AVX2 kernels for RGB (3-channel) blocks of the integer path: the decode-table gather and
-/// the quantisation with the clip count and the dither. They compute exactly what the scalar
-/// loops in `int_run` do (the same float operations), eight values at a time.
+/// AVX2 kernels for RGB (3-channel) blocks of the integer path: the decode-table lookup, and
+/// the quantisation with the clip count and the dither eight values at a time. They compute
+/// exactly what the scalar loops in `int_run` do (the same float operations).
 #[cfg(target_arch = "x86_64")]
 mod int_avx2 {
     use super::{dither, dither_key, IntSample};
     use std::arch::x86_64::*;
 
-    /// `lin[j] = table[codes[j]]` for every value.
+    /// `lin[j] = table[codes[j]]` for every value, by scalar loads in a loop compiled for AVX2:
+    /// on Zen 3 as fast as `vgatherdps` for random 16-bit codes (whose 256 KiB table misses the
+    /// L1 cache either way), and the whole kernel 7 % faster where the table stays in L1 (codes
+    /// below 256: 1.80–1.97 against 1.95–2.19 ns a value, in cache, one thread). The same loop
+    /// with bounds checks, outside this function, was 10 % slower than the gather.
     #[target_feature(enable = "avx2,fma")]
     pub unsafe fn decode<T: IntSample>(codes: &[T], table: &[f32], lin: &mut [f32]) {
+        debug_assert!(table.len() > T::MAX as usize);
         let n = codes.len().min(lin.len());
-        let mut j = 0;
-        while j + 8 <= n {
-            // SAFETY: T is u8 or u16 (the sealed IntSample), j + 8 ≤ n; every code ≤ MAX indexes the
-            // table of MAX + 1 entries.
-            let idx = if T::MAX == 65535 {
-                _mm256_cvtepu16_epi32(_mm_loadu_si128(codes.as_ptr().add(j) as *const __m128i))
-            } else {
-                _mm256_cvtepu8_epi32(_mm_loadl_epi64(codes.as_ptr().add(j) as *const __m128i))
-            };
-            _mm256_storeu_ps(lin.as_mut_ptr().add(j), _mm256_i32gather_ps::<4>(table.as_ptr(), idx));
-            j += 8;
-        }
-        for k in j..n {
-            lin[k] = table[codes[k].to_u32() as usize];
+        for (l, c) in lin[..n].iter_mut().zip(&codes[..n]) {
+            // SAFETY: T is u8 or u16 (the sealed IntSample); every code ≤ MAX indexes the table
+            // of MAX + 1 entries.
+            *l = unsafe { *table.get_unchecked(c.to_u32() as usize) };
         }
     }
 
