@@ -581,14 +581,15 @@ mod avx2 {
             for k in (0..5).rev() {
                 p = _mm256_add_pd(_mm256_mul_pd(p, z), _mm256_set1_pd(super::ATAN_SERIES[k]));
             }
-            let idx = _mm256_cvttpd_epi32(j);
-            // SAFETY: j is in 0…8 (t in [0, 1]), the tables have 9 entries.
-            let (hi, lo) = unsafe {
-                (
-                    _mm256_i32gather_pd::<8>(super::ATAN_EIGHTHS_HI.as_ptr(), idx),
-                    _mm256_i32gather_pd::<8>(super::ATAN_EIGHTHS_LO.as_ptr(), idx),
-                )
-            };
+            // Scalar loads rather than two `vgatherdpd` (slow on Zen 3).
+            let mut idx = [0i32; 4];
+            // SAFETY: a 16-byte store into the 16-byte array.
+            unsafe { _mm_storeu_si128(idx.as_mut_ptr() as *mut __m128i, _mm256_cvttpd_epi32(j)) };
+            // j is in 0…8 (t in [0, 1]), the tables have 9 entries.
+            let (h, l) = (&super::ATAN_EIGHTHS_HI, &super::ATAN_EIGHTHS_LO);
+            let at = |k: usize| idx[k] as usize;
+            let hi = _mm256_setr_pd(h[at(0)], h[at(1)], h[at(2)], h[at(3)]);
+            let lo = _mm256_setr_pd(l[at(0)], l[at(1)], l[at(2)], l[at(3)]);
             let series = _mm256_add_pd(u, _mm256_mul_pd(_mm256_mul_pd(u, z), p));
             let mut theta = _mm256_add_pd(hi, _mm256_add_pd(lo, series));
             let swapped = _mm256_add_pd(
