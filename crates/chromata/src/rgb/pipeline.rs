@@ -107,7 +107,7 @@ impl SegmentTable for FloatLut {
     #[inline(always)]
     fn at(&self, seg: usize, t: f32) -> Option<f32> {
         let [a, c1, c2, _] = self.coeffs[seg];
-        (!a.is_nan()).then(|| a + t * (c1 + t * c2))
+        (!a.is_nan()).then_some(a + t * (c1 + t * c2))
     }
     #[cfg(target_arch = "x86_64")]
     #[inline(always)]
@@ -833,9 +833,9 @@ mod int_avx2 {
         o
     };
 
-    /// Quantises encoded RGB values `enc` (3 per pixel) into `dst`: clamp(v·max + noise, 0, max)
-    /// + ½, truncated (NaN → 0), noise the dither of sample (`first` + p) × 4 + k when `seed` is
-    /// given.
+    /// Quantises encoded RGB values `enc` (3 per pixel) into `dst`:
+    /// clamp(v·max + noise, 0, max) + ½, truncated (NaN → 0), noise the dither of sample
+    /// (`first` + p) × 4 + k when `seed` is given.
     ///
     /// Returns how many pixels had a value outside [0, 1] or NaN.
     #[target_feature(enable = "avx2,fma")]
