@@ -358,11 +358,11 @@ impl SegmentTable for CodeLut {
         let pairs = self.pairs.as_ptr() as *const f64;
         // SAFETY (caller): every index is a segment of the table; the CPU has AVX2.
         unsafe {
-            // Eight scalar 64-bit loads, not two gather instructions: on Zen 3 the loads take
-            // half the time of the gathers (0.51–0.65 against 1.03–1.17 ns a value for this
-            // encode alone, the same bits). Segments 0, 1, 4, 5 to the first vector and 2, 3, 6,
-            // 7 to the second, so that the two shuffles give the eight starts and the eight
-            // rises in order.
+            // Eight scalar 64-bit loads, not two gather instructions, which are slow on Zen 3:
+            // the encode (`eval_slice`, one thread, in cache) went from 1.03–1.17 to 0.79–1.13
+            // ns a value (most runs 0.79–0.92), the same bits. Segments 0, 1, 4, 5 to the first
+            // vector and 2, 3, 6, 7 to the second, so that the two shuffles give the eight
+            // starts and the eight rises in order.
             let mut s = [0u32; 8];
             _mm256_storeu_si256(s.as_mut_ptr() as *mut __m256i, seg);
             let at = |k: usize| *pairs.add(s[k] as usize);
