@@ -124,8 +124,7 @@ impl SegmentTable for FloatLut {
             // 4×4 transpose within the halves: 8 loads, 4 inserts and 7 shuffles instead of
             // three 32-bit gathers, which are slow on Zen 3 (the float32 sRGB → Rec.2020 kernel
             // went from 3.8–4.2 to 2.26–2.42 ns a value).
-            let mut s = [0u32; 8];
-            _mm256_storeu_si256(s.as_mut_ptr() as *mut __m256i, seg);
+            let s = segment_indices(seg);
             let row = |k: usize| {
                 _mm256_insertf128_ps::<1>(
                     _mm256_castps128_ps256(_mm_loadu_ps(rows.add(4 * s[k] as usize))),
@@ -145,6 +144,20 @@ impl SegmentTable for FloatLut {
             Some(_mm256_fmadd_ps(t, _mm256_fmadd_ps(t, c2, c1), c0))
         }
     }
+}
+
+/// The eight segment indices of a vector, for scalar loads of the table rows they name (on Zen 3
+/// faster than a gather instruction; see `FloatLut` and `CodeLut`'s `at8`).
+///
+/// # Safety
+/// The CPU has AVX (the callers run inside the AVX2 table lookup).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn segment_indices(seg: std::arch::x86_64::__m256i) -> [u32; 8] {
+    let mut s = [0u32; 8];
+    // SAFETY: a 32-byte unaligned store into the 32-byte array; AVX by the caller's promise.
+    unsafe { std::arch::x86_64::_mm256_storeu_si256(s.as_mut_ptr() as *mut std::arch::x86_64::__m256i, seg) };
+    s
 }
 
 /// A curve tabulated on the segments of the float's exponent and top mantissa bits (512 an
@@ -363,8 +376,7 @@ impl SegmentTable for CodeLut {
             // ns a value (most runs 0.79–0.92), the same bits. Segments 0, 1, 4, 5 to the first
             // vector and 2, 3, 6, 7 to the second, so that the two shuffles give the eight
             // starts and the eight rises in order.
-            let mut s = [0u32; 8];
-            _mm256_storeu_si256(s.as_mut_ptr() as *mut __m256i, seg);
+            let s = segment_indices(seg);
             let at = |k: usize| *pairs.add(s[k] as usize);
             let first = _mm256_castpd_ps(_mm256_setr_pd(at(0), at(1), at(4), at(5)));
             let second = _mm256_castpd_ps(_mm256_setr_pd(at(2), at(3), at(6), at(7)));
