@@ -6,7 +6,10 @@
 //! forked child inherits the parent's pool object but none of its threads, so the pool records
 //! the process id that built it and a child builds a fresh one on its first parallel call (the
 //! parent's is leaked in the child, as its threads and locks do not exist there).
-
+//!
+//! A parallel call runs on the calling thread and on helpers of the pool that join it if they
+//! start in time (`helpers`): the call never waits for a helper that has not started, nor sleeps
+//! on a lock for one that has.
 //!
 //! Without the `parallel` feature everything runs on the calling thread, with the same results.
 
@@ -91,8 +94,8 @@ pub fn num_threads() -> usize {
     1
 }
 
-/// Calls `f` on every item and collects the results in order: on chromata's pool with the
-/// `parallel` feature (one task per item), else on this thread.
+/// Calls `f` on every item and collects the results in order: with the `parallel` feature on
+/// this thread and chromata's pool (`map_with_helpers`), else on this thread.
 pub fn map_owned<T: Send, R: Send, F: Fn(T) -> R + Sync + Send>(items: Vec<T>, f: F) -> Vec<R> {
     #[cfg(feature = "parallel")]
     if items.len() > 1 {
@@ -105,10 +108,11 @@ pub fn map_owned<T: Send, R: Send, F: Fn(T) -> R + Sync + Send>(items: Vec<T>, f
     items.into_iter().map(f).collect()
 }
 
-/// `map_owned` on this thread and `helpers` tasks of the pool, each taking the next item until
-/// none is left: this thread starts at once, rather than handing the whole call to the pool and
-/// waiting for its workers to wake and split it (`CCT_to_mired` of 10⁵ values, best of many: 35 µs
-/// that way on two threads against 38 on one; 22.7 µs this way).
+/// `map_owned` on this thread and up to `helpers` threads of the pool, each taking the next item
+/// until none is left (`helpers::run_with_helpers`). This thread starts at once, rather than
+/// handing the whole call to the pool and waiting for its workers to wake and split it
+/// (`CCT_to_mired` of 10⁵ values on two threads, best of many: 35 µs that way, 38 on one thread,
+/// 22.7 µs with this thread working).
 #[cfg(feature = "parallel")]
 fn map_with_helpers<T: Send, R: Send, F: Fn(T) -> R + Sync>(
     pool: &rayon::ThreadPool,
@@ -125,17 +129,14 @@ fn map_with_helpers<T: Send, R: Send, F: Fn(T) -> R + Sync>(
         let result = f(item);
         done.lock().unwrap_or_else(|e| e.into_inner()).push((k, result));
     };
-    let work = &work;
-    pool.in_place_scope(|s| {
-        for _ in 0..helpers {
-            s.spawn(move |_| work());
-        }
-        work();
-    });
+    helpers::run_with_helpers(pool, helpers, &work);
     let mut done = done.into_inner().unwrap_or_else(|e| e.into_inner());
     done.sort_unstable_by_key(|&(k, _)| k);
     done.into_iter().map(|(_, r)| r).collect()
 }
+
+#[cfg(feature = "parallel")]
+mod helpers;
 
 /// Rows per parallel task: large enough that scheduling is negligible.
 pub fn rows_per_task(rows: usize) -> usize {
