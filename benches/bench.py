@@ -30,13 +30,27 @@ except ImportError:  # pragma: no cover
     raise SystemExit("colour-science is needed: pip install '.[bench]'") from None
 
 
+# Seconds to wait before each timing (see `best_of`): longer than OpenBLAS's spin.
+SETTLE = 0.2
+# At most this many rounds: for a call of tens of µs, 200 rounds were 5 ms, short against
+# the host's slow spells.
+ROUNDS = 1000
+
+
 def best_of(fn: Callable[[], Any], repeat: int = 5, min_time: float = 0.2) -> float:
     """Best wall-clock time of `fn` over at least `repeat` rounds, and for a fast `fn` more
-    (up to 200) until the rounds add up to `min_time` (as timeit does); a slow `fn` stops early
-    once the rounds add up to 10 × `min_time`."""
+    (up to `ROUNDS`) until the rounds add up to `min_time` (as timeit does); a slow `fn` stops early
+    once the rounds add up to 10 × `min_time`.
+
+    First it waits for the threads of the previous timing to settle: numpy's OpenBLAS threads
+    busy-wait for about 0.1 s (2²⁸ cycles) after each matrix product of the peer's, and on a
+    two-core machine one of them takes a core from whatever is timed next (chromata's second
+    thread: `CCT_to_mired` 10⁵ 45.6 µs right after colour's call, 22.3 µs with OpenBLAS on one
+    thread, in two runs of the models group on 2026-12-24)."""
+    time.sleep(SETTLE)
     fn()  # warm up (tables, caches, thread pool)
     times: list[float] = []
-    while len(times) < 200:
+    while len(times) < ROUNDS:
         t0 = time.perf_counter()
         fn()
         times.append(time.perf_counter() - t0)
