@@ -203,7 +203,7 @@ fn ln_portable(x: f64) -> f64 {
     // exponent field is e + 1023 and its mantissa field, shifted back, is m's.
     let shifted = x.to_bits() + REDUCTION_SHIFT;
     let m = f64::from_bits((shifted & 0x000F_FFFF_FFFF_FFFF) + SQRT_HALF_BITS);
-    let e = (f64::from_bits(TWO_52.to_bits() | (shifted >> 52)) - TWO_52) - 1023.0;
+    let e = f64::from_bits(TWO_52.to_bits() | (shifted >> 52)) - (TWO_52 + 1023.0);
     let s = (m - 1.0) / (m + 1.0);
     let z = s * s;
     let p = atanh_series(z);
@@ -671,8 +671,8 @@ mod avx2 {
         let shifted = madd(x, _mm256_set1_pd(std::f64::consts::LOG2_E), rounder);
         let k = _mm256_sub_pd(shifted, rounder);
         // x − k·LN2_HI is exact (k·LN2_HI is, and the two are close); then k·LN2_LO fused.
-        let minus_k = _mm256_sub_pd(_mm256_setzero_pd(), k);
-        let r = madd(minus_k, _mm256_set1_pd(super::LN2_LO), madd(minus_k, _mm256_set1_pd(super::LN2_HI), x));
+        // −k·c + v in one rounding (`fnmadd`): the same as (−k)·c + v, k being an integer.
+        let r = _mm256_fnmadd_pd(k, _mm256_set1_pd(super::LN2_LO), _mm256_fnmadd_pd(k, _mm256_set1_pd(super::LN2_HI), x));
         // super::exp_series, operation for operation.
         let c = |k: usize| _mm256_set1_pd(super::EXP_SERIES[k]);
         let r2 = _mm256_mul_pd(r, r);
@@ -682,8 +682,9 @@ mod avx2 {
         let (b0, b1) = (madd(a[1], r2, a[0]), madd(a[3], r2, a[2]));
         let p = madd(a[4], r8, madd(b1, r4, b0));
         let er = _mm256_add_pd(_mm256_set1_pd(1.0), madd(r2, p, r));
-        let ki = _mm256_sub_epi64(_mm256_castpd_si256(shifted), _mm256_castpd_si256(rounder));
-        let scale = _mm256_slli_epi64::<52>(_mm256_add_epi64(ki, _mm256_set1_epi64x(1023)));
+        // (k + 1023) << 52 from the bits of k + ROUNDER, in one wrapping add.
+        let bias = 1023u64.wrapping_sub(super::ROUNDER.to_bits()) as i64;
+        let scale = _mm256_slli_epi64::<52>(_mm256_add_epi64(_mm256_castpd_si256(shifted), _mm256_set1_epi64x(bias)));
         _mm256_mul_pd(er, _mm256_castsi256_pd(scale))
     }
 
@@ -714,7 +715,8 @@ mod avx2 {
         let mantissa = _mm256_and_si256(shifted, _mm256_set1_epi64x(0x000F_FFFF_FFFF_FFFF));
         let m = _mm256_castsi256_pd(_mm256_add_epi64(mantissa, _mm256_set1_epi64x(super::SQRT_HALF_BITS as i64)));
         let exponent = _mm256_or_si256(_mm256_castpd_si256(two_52), _mm256_srli_epi64::<52>(shifted));
-        let e = _mm256_sub_pd(_mm256_sub_pd(_mm256_castsi256_pd(exponent), two_52), _mm256_set1_pd(1023.0));
+        // (2⁵² + field) − (2⁵² + 1023): one exact subtraction (integers below 2⁵³).
+        let e = _mm256_sub_pd(_mm256_castsi256_pd(exponent), _mm256_set1_pd(super::TWO_52 + 1023.0));
         let s = _mm256_div_pd(_mm256_sub_pd(m, one), _mm256_add_pd(m, one));
         let z = _mm256_mul_pd(s, s);
         // super::atanh_series, operation for operation.
