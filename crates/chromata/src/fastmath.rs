@@ -672,7 +672,8 @@ mod avx2 {
         let k = _mm256_sub_pd(shifted, rounder);
         // x − k·LN2_HI is exact (k·LN2_HI is, and the two are close); then k·LN2_LO fused.
         // −k·c + v in one rounding (`fnmadd`): the same as (−k)·c + v, k being an integer.
-        let r = _mm256_fnmadd_pd(k, _mm256_set1_pd(super::LN2_LO), _mm256_fnmadd_pd(k, _mm256_set1_pd(super::LN2_HI), x));
+        let r =
+            _mm256_fnmadd_pd(k, _mm256_set1_pd(super::LN2_LO), _mm256_fnmadd_pd(k, _mm256_set1_pd(super::LN2_HI), x));
         // super::exp_series, operation for operation.
         let c = |k: usize| _mm256_set1_pd(super::EXP_SERIES[k]);
         let r2 = _mm256_mul_pd(r, r);
