@@ -64,8 +64,11 @@ ROWS: list[tuple[str, str, float, float, str]] = []
 
 
 def duration(seconds: float) -> str:
-    """A time in ms, or in µs below 0.1 ms (so a per-colour solve does not print as 0.00 ms)."""
-    return f"{seconds * 1e6:.2f} µs" if seconds < 1e-4 else f"{seconds * 1e3:.2f} ms"
+    """A time in ms, in µs below 0.1 ms (so a per-colour solve does not print as 0.00 ms), and
+    in s from 10 s (colour's scaled Kang 2002 inversion)."""
+    if seconds < 1e-4:
+        return f"{seconds * 1e6:.2f} µs"
+    return f"{seconds * 1e3:.2f} ms" if seconds < 10 else f"{seconds:.1f} s"
 
 
 def record(workload: str, peer: str, t_ours: float, t_peer: float, note: str = "") -> None:
