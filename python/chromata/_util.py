@@ -19,6 +19,11 @@ class ChromataWarning(UserWarning):
     (e.g. a daylight CCT outside 4000–25000 K, or |Duv| > 0.05 for a CCT)."""
 
 
+# numpy's dtypes of native float64 and float32 (singletons: `is` compares them in nanoseconds;
+# a byte-swapped array has another dtype object and takes the converting path).
+_FLOAT64 = np.dtype(np.float64)
+_FLOAT32 = np.dtype(np.float32)
+
 _NOT_NUMBERS = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "bytes", "O": "Python objects", "V": "records", "M": "dates", "m": "time spans"}
 
 
@@ -27,6 +32,9 @@ def as_float64(a: Any, what: str = "input") -> NDArray[np.float64]:
     native side copies non-C-contiguous arrays into C order). Integers and floats of any size
     and byte order are converted; booleans, complex numbers, strings and objects are refused
     (converting them would silently drop an imaginary part or read text as numbers)."""
+    if type(a) is np.ndarray and a.dtype is _FLOAT64:
+        # Already one (native byte order: numpy's singleton dtype): 0.25 against 0.66 µs.
+        return a
     try:
         arr = np.asarray(a)
     except (TypeError, ValueError) as e:
@@ -43,6 +51,8 @@ def as_float64(a: Any, what: str = "input") -> NDArray[np.float64]:
 
 def as_float(a: Any, what: str = "input") -> NDArray[Any]:
     """`a` as a float32 or float64 array (float32 stays float32, everything else float64)."""
+    if type(a) is np.ndarray and (a.dtype is _FLOAT64 or a.dtype is _FLOAT32):
+        return a
     arr = np.asarray(a)
     if arr.dtype == np.float32 or arr.dtype == np.float64:
         return arr.astype(arr.dtype.newbyteorder("="), copy=False)
