@@ -90,6 +90,37 @@ def test_percent_scaled_xyz_is_warned_about():
         c.XYZ_to_Lab(bad)
 
 
+def test_percent_scale_check_of_a_few_colours_decides_as_the_vectorised_one():
+    # Up to 64 colours are counted in plain Python, more with numpy: the same rows tiled 16
+    # times (≤ 1024 rows, every row sampled, the same proportions) must give the same verdict.
+    from chromata._util import warn_if_percent_scale
+
+    def warned(XYZ):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            warn_if_percent_scale(XYZ, 1.0, "test")
+        return any(issubclass(w.category, c.ChromataWarning) for w in caught)
+
+    rng = np.random.default_rng(5)
+    specials = np.array([np.nan, np.inf, -np.inf, 1.5, np.nextafter(1.5, 2.0), 0.0, 100.0])
+    verdicts = set()
+    for _ in range(400):
+        n = int(rng.integers(1, 65))
+        XYZ = rng.uniform(0, 3, (n, 3))
+        pick = rng.random(n) < 0.3
+        XYZ[pick, 1] = rng.choice(specials, pick.sum())
+        small = warned(XYZ)
+        assert small == warned(np.tile(XYZ, (16, 1))), XYZ[:, 1]
+        verdicts.add(small)
+    assert verdicts == {True, False}  # both verdicts were exercised
+    # At the edges: Y exactly 1.5 × the white's is not above it, a tie is not a majority, and
+    # only finite Y count.
+    for ys, verdict in (([1.5, 1.5, 0.1], False), ([1.6, 0.1], False), ([1.6, 1.6, 0.1], True),
+                        ([np.nan, np.nan, 2.0], True), ([np.inf, 0.1, 0.1], False), ([np.nan], False)):
+        XYZ = np.column_stack([np.zeros(len(ys)), ys, np.zeros(len(ys))])
+        assert warned(XYZ) == verdict == warned(np.tile(XYZ, (16, 1))), ys
+
+
 def test_chromatic_adaptation_takes_colour_keywords():
     rng = np.random.default_rng(3)
     XYZ = rng.uniform(0.05, 0.9, (50, 3))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import math
 import os
 from typing import Any, Sequence
 
@@ -127,10 +128,17 @@ def warn_if_percent_scale(XYZ: NDArray[Any], white_Y: float, func: str) -> None:
     flat = XYZ.reshape(-1, XYZ.shape[-1]) if XYZ.ndim and XYZ.shape[-1] == 3 else None
     if flat is None or len(flat) == 0:
         return
+    limit = 1.5 * white_Y
+    if len(flat) <= 64:
+        # A few colours: counted in plain Python (the same decision; numpy's calls cost 6 µs of
+        # a one-colour XYZ → L*a*b* that otherwise takes 5).
+        ys = [y for y in flat[:, 1].tolist() if math.isfinite(y)]
+        if 2 * sum(y > limit for y in ys) <= len(ys):
+            return
     sample = flat[:: max(1, -(-len(flat) // 1024)), 1]
     finite = np.isfinite(sample)
     # (NaN compares false; +∞ is above but not finite.)
-    if 2 * np.count_nonzero(finite & (sample > 1.5 * white_Y)) > np.count_nonzero(finite):
+    if 2 * np.count_nonzero(finite & (sample > limit)) > np.count_nonzero(finite):
         median = float(np.median(sample[finite]))
         warnings.warn(
             f"{func}: XYZ looks 0–100-scaled (median Y = {median:.4g}, white Y = {white_Y:g}); "
