@@ -69,11 +69,12 @@ impl Ticket {
             Err(_) => {}
         }
         let start = Instant::now();
-        let mut spins = 0u32;
         while self.state.load(Ordering::Acquire) != FINISHED {
-            spins = spins.wrapping_add(1);
-            if spins % 64 != 0 || start.elapsed() < SPIN {
-                std::hint::spin_loop();
+            if start.elapsed() < SPIN {
+                // (The clock read once every 64 spins.)
+                for _ in 0..64 {
+                    std::hint::spin_loop();
+                }
             } else {
                 // The helper unparks this thread when it finishes (a token: no lost wake-up).
                 std::thread::park_timeout(Duration::from_millis(1));
