@@ -43,3 +43,29 @@ FILE_FREE = ["whitepoint", "cct", "locus", "spectrum 0.8", "quality FL2", "quali
 def test_the_examples_that_need_no_file_run(line, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     assert main(shlex.split(line)[1:] + ["-q"]) == 0, line
+
+
+@pytest.mark.parametrize(
+    "args, expected",
+    [
+        # A mistyped command or subcommand: argparse's list of every choice gives way to the one meant.
+        (["whitebalance", "x.tif"], "invalid choice: 'whitebalance'; did you mean \"white-balance\"? (see 'chromata --help')"),
+        (["plot", "chromatisity"], "invalid choice: 'chromatisity'; did you mean \"chromaticity\"? (see 'chromata plot --help')"),
+        # A mistyped option, reported by the command it was given to, with that command's option.
+        (["cct", "0.3", "0.3", "--metod", "exact"], "unrecognized arguments: --metod exact; did you mean \"--method\"? (see 'chromata cct --help')"),
+        (["cct", "0.3", "0.3", "--metod=exact"], "unrecognized arguments: --metod=exact; did you mean \"--method\"?"),
+        (["white-balance", "a.tif", "-o", "b.tif", "--frm", "3200K"], "did you mean \"--from\"? (see 'chromata white-balance --help')"),
+        # Nothing close (cct has no --force): no guess.
+        (["cct", "0.3", "0.3", "--forse"], "unrecognized arguments: --forse (see 'chromata cct --help')"),
+        # Half a name: the method and observer names it starts or ends.
+        (["cct", "0.44", "0.40", "--method", "ohno"], 'unknown CCT method "ohno"; did you mean "Ohno 2013"?'),
+        (["whitepoint", "D50", "--observer", "10"], 'did you mean "CIE 1964 10" or "CIE 2015 10"?'),
+    ],
+)
+def test_typos_get_one_line_with_the_closest_name(args, expected, capsys):
+    try:
+        code = main(args)  # a name refused by the command itself: its exit code
+    except SystemExit as stop:  # refused by the parser
+        code = stop.code
+    err = capsys.readouterr().err
+    assert code == 2 and expected in err and err.count("\n") == 1, err

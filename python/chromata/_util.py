@@ -109,12 +109,14 @@ def resolve_name(name: Any, known: Sequence[str], kind: str) -> str:
         for entry in known:
             if canon(entry) == wanted:
                 return entry
-    import difflib
+    raise ValueError(f"unknown {kind} {name!r}{suggestion(str(name), known)} (known: {', '.join(known)})")
 
-    by_canon = {canon(k): k for k in known}
-    close = difflib.get_close_matches(canon(str(name)), list(by_canon), n=1, cutoff=0.6)
-    hint = f'; did you mean "{by_canon[close[0]]}"?' if close else ""
-    raise ValueError(f"unknown {kind} {name!r}{hint} (known: {', '.join(known)})")
+
+def suggestion(name: str, known: Sequence[str]) -> str:
+    """'; did you mean "A" or "B"?' for the entries of `known` closest to `name` (the core's
+    rule, `names::suggest`), or "" when none is close."""
+    close = _core.suggest_names(name, list(known))
+    return "; did you mean " + " or ".join(f'"{c}"' for c in close) + "?" if close else ""
 
 
 def warn_if_percent_scale(XYZ: NDArray[Any], white_Y: float, func: str) -> None:

@@ -30,6 +30,7 @@ import json
 import math
 import os
 import pathlib
+import re
 import sys
 import threading
 import warnings
@@ -39,7 +40,7 @@ import numpy as np
 
 from . import colorimetry as cm
 from . import temperature as tm
-from ._util import ChromataWarning, write_atomic
+from ._util import ChromataWarning, suggestion, write_atomic
 from .rgb import color_space
 from .spectral import Spectrum
 
@@ -51,11 +52,37 @@ class CliError(Exception):
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse with usage errors on one line (exit 2) and a pointer to --help."""
+    """argparse with usage errors on one line (exit 2), the closest name for a mistyped command,
+    choice or option, and a pointer to --help."""
 
     def error(self, message: str) -> NoReturn:
+        choice = re.match(r"(.*invalid choice: '(.*?)') \(choose from (.*)\)$", message)
+        if choice:
+            # argparse lists every choice; keep the line short when one of them was meant.
+            hint = suggestion(choice[2], re.findall(r"'([^']*)'", choice[3]))
+            message = choice[1] + hint if hint else message
         print(f"chromata: error: {message} (see '{self.prog} --help')", file=sys.stderr)
         raise SystemExit(2)
+
+    def parse_args(self, args: Sequence[str] | None = None, namespace: Any = None) -> Any:  # type: ignore[override]
+        parsed, extras = self.parse_known_args(args, namespace)
+        if extras:
+            # Reported by the (sub)command that was chosen, with the closest of its options.
+            command = self._chosen(parsed)
+            options = [o for a in command._actions for o in a.option_strings if o.startswith("--")]
+            hints = [suggestion(x.split("=", 1)[0], options) for x in extras if x.startswith("-")]
+            command.error(f"unrecognized arguments: {' '.join(extras)}" + next((h for h in hints if h), ""))
+        return parsed
+
+    def _chosen(self, parsed: argparse.Namespace) -> argparse.ArgumentParser:
+        """The deepest parser of the subcommands named in `parsed`."""
+        parser: argparse.ArgumentParser = self
+        while True:
+            subs = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+            name = getattr(parsed, subs[0].dest, None) if subs else None
+            if name is None or name not in subs[0].choices:
+                return parser
+            parser = subs[0].choices[name]
 
 
 class _Warnings(threading.local):

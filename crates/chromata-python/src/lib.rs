@@ -48,12 +48,21 @@ fn get_max_decoded_bytes() -> u64 {
     chromata::image::max_decoded_bytes()
 }
 
+/// The names of `known` closest to `name` (the core's rule: edit distance on canonical forms,
+/// else a name that starts or ends with it), closest first, at most three.
+#[pyfunction]
+fn suggest_names(name: &str, known: Vec<String>) -> Vec<String> {
+    let known: Vec<&str> = known.iter().map(String::as_str).collect();
+    chromata::names::suggest(name, &known)
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(set_num_threads, m)?)?;
     m.add_function(wrap_pyfunction!(set_max_decoded_bytes, m)?)?;
     m.add_function(wrap_pyfunction!(get_max_decoded_bytes, m)?)?;
     m.add_function(wrap_pyfunction!(get_num_threads, m)?)?;
+    m.add_function(wrap_pyfunction!(suggest_names, m)?)?;
     colorimetry::register(m)?;
     spectral::register(m)?;
     temperature::register(m)?;

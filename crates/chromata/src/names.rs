@@ -65,7 +65,22 @@ pub fn suggest(name: &str, known: &[&str]) -> Vec<String> {
         .collect();
     scored.sort_by_key(|(d, dotted_apart, _)| (*d, *dotted_apart));
     let best = scored.first().map(|(d, _, _)| *d);
-    scored.into_iter().filter(|(d, _, _)| Some(*d) == best).take(3).map(|(_, _, k)| k.to_string()).collect()
+    let close: Vec<String> =
+        scored.into_iter().filter(|(d, _, _)| Some(*d) == best).take(3).map(|(_, _, k)| k.to_string()).collect();
+    if !close.is_empty() || key.chars().count() < 2 {
+        return close;
+    }
+    // A part of a name, its start or its end ("ohno" → "Ohno 2013", "10" → the 10° observers):
+    // too far by edit distance, but what a user types who remembers half the name.
+    known
+        .iter()
+        .filter(|k| {
+            let c = canonical(k);
+            c.starts_with(&key) || c.ends_with(&key)
+        })
+        .take(3)
+        .map(|k| k.to_string())
+        .collect()
 }
 
 #[cfg(test)]
@@ -108,6 +123,12 @@ mod tests {
         // D56 is one edit from D50, D55 and D65 (a swap counts once): all three are offered.
         assert_eq!(suggest("D56", &["D50", "D55", "D65", "A"]), vec!["D50", "D55", "D65"]);
         assert!(suggest("completely different", &["sRGB"]).is_empty());
+        // The start or the end of a longer name, when no name is within the edit distance.
+        assert_eq!(suggest("ohno", &["exact", "Ohno 2013", "Robertson 1968"]), vec!["Ohno 2013"]);
+        let observers = ["CIE 1931 2", "CIE 1964 10", "CIE 2015 2", "CIE 2015 10"];
+        assert_eq!(suggest("10", &observers), vec!["CIE 1964 10", "CIE 2015 10"]);
+        assert!(suggest("2", &observers).is_empty()); // one character names nothing
+        assert!(suggest("obs", &observers).is_empty());
         let msg = lookup("method", "Sprauge", &[("Sprague", 1)], &["Sprague"]).unwrap_err().to_string();
         assert!(msg.contains("did you mean \"Sprague\"?"), "{msg}");
     }
