@@ -5,6 +5,7 @@ never a crash, a hang, a silent wrong answer or a mixed file."""
 
 import multiprocessing
 import os
+import pathlib
 import struct
 import subprocess
 import sys
@@ -133,6 +134,27 @@ def test_jpeg_truncated_or_lying_is_an_error(tmp_path):
     result, rss = peak_rss_mb_of_read(lying)
     assert result.startswith("ValueError"), result
     assert rss < baseline_rss_mb() + 64
+
+
+def test_cmyk_jpeg_is_refused_not_misread(tmp_path):
+    """A CMYK JPEG (a print file, here with a printer profile: sRGB's with class 'prtr' and
+    colour space 'CMYK' in the ICC header, ICC.1:2022 7.2.5-7.2.6) is refused by name, as CMYK
+    TIFFs are. Decoding it to RGB by the naive formula would keep a CMYK profile on RGB pixels,
+    and the white-balanced JPEG written from it embedded that profile (seen before this test)."""
+    from PIL import Image
+
+    profile = bytearray(open(pathlib.Path(__file__).parents[1] / "fuzz/seeds/icc/sRGB.icc", "rb").read())
+    profile[12:20] = b"prtrCMYK"
+    rgb = np.random.default_rng(2).integers(0, 256, (32, 48, 3), dtype=np.uint8)
+    for name, icc in (("plain.jpg", None), ("profiled.jpg", bytes(profile))):
+        path = tmp_path / name
+        Image.fromarray(rgb).convert("CMYK").save(path, **({"icc_profile": icc} if icc else {}))
+        assert Image.open(path).mode == "CMYK"
+        with pytest.raises(ValueError, match=f"{name}: CMYK JPEGs are not supported; grey and RGB"):
+            c.read_image(path)
+    # The same pixels as an RGB JPEG read as before.
+    Image.fromarray(rgb).save(tmp_path / "rgb.jpg")
+    assert c.read_image(tmp_path / "rgb.jpg")[0].shape == (32, 48, 3)
 
 
 def test_csv_of_100_MB_on_one_line_is_refused_in_bounded_memory(tmp_path):

@@ -116,6 +116,19 @@ def test_grey_card_under_3200K_comes_back_neutral():
     assert c.white_balance(img.astype(np.float16), "3200K").dtype == np.float16
 
 
+def test_grey_images_are_refused_as_grey(tmp_path, capsys):
+    """A grey (or grey + alpha) image has no colour to balance: said so, from Python and from the
+    CLI (one line naming the file), instead of a bare shape complaint."""
+    for channels in (1, 2):
+        with pytest.raises(ValueError, match=r"a grey image \(shape \(4, 5, %d\)\) has no colour to balance" % channels):
+            c.white_balance(np.zeros((4, 5, channels), np.uint8), source="A")
+    c.write_image(tmp_path / "grey.png", np.zeros((4, 5, 1), np.uint8))
+    assert main(["white-balance", str(tmp_path / "grey.png"), "-o", str(tmp_path / "o.png"), "--from", "A", "-q"]) == 1
+    err = capsys.readouterr().err
+    assert "grey.png: a grey image" in err and "white balance needs RGB" in err, err
+    assert not (tmp_path / "o.png").exists()
+
+
 def test_white_balance_sources():
     rng = np.random.default_rng(2)
     img = rng.integers(0, 256, (20, 30, 3)).astype(np.uint8)
@@ -282,6 +295,66 @@ def test_white_balance_command(tmp_path):
             assert r.returncode != 0 and "not writable" in r.stderr
     finally:
         ro.chmod(0o700)
+
+
+def test_half_float_tiff_round_trips_and_tifffile_reads_it(tmp_path):
+    """float16 data is written to TIFF as half floats (SampleFormat 3, BitsPerSample 16: Adobe's
+    TIFF Technical Note 3), bit for bit, and tifffile (an independent reader) reads the same."""
+    import tifffile
+
+    bits = np.array([0x3C00, 0xBC00, 0x0001, 0x7BFF, 0x7C00, 0x0000, 0x3555, 0x8000, 0x4000], np.uint16)
+    for shape in ((3, 4, 3), (3, 4, 1), (3, 4, 4)):
+        half = np.resize(bits, shape).view(np.float16)
+        path = tmp_path / f"h{shape[-1]}.tif"
+        c.write_image(path, half)
+        back, info = c.read_image(path)
+        assert back.dtype == np.float16 and info["sample"] == "float" and info["bit_depth"] == 16
+        np.testing.assert_array_equal(back.view(np.uint16), half.view(np.uint16))
+        theirs = tifffile.imread(path)
+        assert theirs.dtype == np.float16
+        np.testing.assert_array_equal(theirs.reshape(shape).view(np.uint16), half.view(np.uint16))
+    # PNG and JPEG cannot hold half floats: refused with the way out; bit_depth is checked.
+    with pytest.raises(ValueError, match="half-float data can only be written to OpenEXR .* or TIFF .*; pass bit_depth=16 or 8"):
+        c.write_image(tmp_path / "h.png", np.zeros((2, 2, 3), np.float16))
+    c.write_image(tmp_path / "h16.png", np.full((2, 2, 3), 0.5, np.float16), bit_depth=16)
+    assert c.read_image(tmp_path / "h16.png")[0].max() == 32768
+    for bad in (12, 0, "16"):
+        with pytest.raises(ValueError, match="bit_depth must be 8, 16 or 32"):
+            c.write_image(tmp_path / "x.tif", np.zeros((2, 2, 3), np.float32), bit_depth=bad)
+    with pytest.raises(ValueError, match="32 for float data only"):
+        c.write_image(tmp_path / "x.tif", np.zeros((2, 2, 3), np.uint8), bit_depth=32)
+
+
+def test_white_balance_bit_depth_option(tmp_path, capsys):
+    """`--bit-depth`: an output format that cannot hold the samples is refused before the work,
+    naming the option; with it, the samples are converted, float data clipped and counted so,
+    and linear light in integers warned about. The report records the option."""
+    rng = np.random.default_rng(5)
+    c.write_image(tmp_path / "i16.tif", (rng.uniform(0.2, 0.8, (6, 8, 3)) * 65535).astype(np.uint16))
+    c.write_image(tmp_path / "f.tif", rng.uniform(0, 1.2, (6, 8, 3)).astype(np.float16))
+    wb = lambda src, dst, *more: main(["white-balance", str(tmp_path / src), "-o", str(tmp_path / dst), "--from", "A", *more])
+    cases = [
+        ("i16.tif", "a.jpg", "JPEG holds 8-bit samples and the output would have 16-bit integer samples; pass --bit-depth 8"),
+        ("f.tif", "b.png", "PNG holds 8- or 16-bit integer samples and the output would have half-float samples; pass --bit-depth 16 or 8"),
+        ("i16.tif", "c.exr", "OpenEXR holds float samples and the output would have 16-bit integer samples; write .tif or .png"),
+    ]
+    for src, dst, message in cases:
+        assert wb(src, dst) == 1
+        err = capsys.readouterr().err
+        assert message in err and not (tmp_path / dst).exists(), err
+    assert wb("i16.tif", "a.jpg", "--bit-depth", "8", "-q") == 0
+    assert c.read_image(tmp_path / "a.jpg")[0].dtype == np.uint8
+    assert wb("f.tif", "b.png", "--bit-depth", "16", "--json", str(tmp_path / "r.json")) == 0
+    err = capsys.readouterr().err
+    assert "linear light written as 16-bit integers" in err, err
+    record = json.loads((tmp_path / "r.json").read_text())["files"][0]
+    assert record["options"]["bit_depth"] == 16
+    out = c.read_image(tmp_path / "b.png")[0]
+    assert out.dtype == np.uint16
+    assert record["clipped_pixels"] == int(np.count_nonzero(((out == 0) | (out == 65535)).any(-1))) > 0
+    # Half-float TIFF in, half-float TIFF out; --bit-depth 32 makes it float32.
+    assert wb("f.tif", "h.tif", "-q") == 0 and c.read_image(tmp_path / "h.tif")[0].dtype == np.float16
+    assert wb("f.tif", "s.tif", "--bit-depth", "32", "-q") == 0 and c.read_image(tmp_path / "s.tif")[0].dtype == np.float32
 
 
 @pytest.mark.parametrize("space", ["sRGB", "Display P3", "Rec.2020", "Adobe RGB (1998)", "ProPhoto RGB"])

@@ -464,10 +464,14 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
     out, to_dir = _output_target(args.output, inputs)
     settings = {
         "source": args.source, "auto": args.auto, "patch": patch, "target_xy": target_xy, "cat": args.cat, "space": args.space,
-        "encoded": args.encoded, "highlights": args.highlights, "to_space": args.to_space, "force": args.force,
+        "encoded": args.encoded, "highlights": args.highlights, "to_space": args.to_space, "force": args.force, "bit_depth": args.bit_depth,
     }
     work = _white_balance_work(settings)
-    options = {"cat": args.cat, "target": args.target, "options": {"highlights": args.highlights, "space": args.space, "to_space": args.to_space, "encoded": args.encoded}}
+    options = {
+        "cat": args.cat,
+        "target": args.target,
+        "options": {"highlights": args.highlights, "space": args.space, "to_space": args.to_space, "encoded": args.encoded, "bit_depth": args.bit_depth},
+    }
     return _run_batch(args, inputs, lambda p: out / p.name if to_dir else out, work, options)
 
 
@@ -489,6 +493,20 @@ def _output_target(output: str, inputs: list[pathlib.Path]) -> tuple[pathlib.Pat
     return out, to_dir
 
 
+def _check_output_samples(dest: pathlib.Path, dtype: np.dtype[Any], bit_depth: int | None) -> None:
+    """Refuses, before the work, an output format that cannot hold the samples the output would
+    have (the input's, or `bit_depth`), naming the option or format that can."""
+    ext = dest.suffix.lower()
+    has = {"uint8": "8-bit integer", "uint16": "16-bit integer", "float16": "half-float", "float32": "32-bit float"}.get(dtype.name, dtype.name)
+    integer = dtype.kind == "u"
+    if ext in (".jpg", ".jpeg") and bit_depth != 8 and not (bit_depth is None and dtype == np.uint8):
+        raise CliError(f"JPEG holds 8-bit samples and the output would have {has if bit_depth is None else f'{bit_depth}-bit'} samples; pass --bit-depth 8 (or write .png or .tif)")
+    if ext == ".png" and (bit_depth == 32 or (bit_depth is None and not integer)):
+        raise CliError(f"PNG holds 8- or 16-bit integer samples and the output would have {has if bit_depth is None else '32-bit float'} samples; pass --bit-depth 16 or 8 (or write .tif or .exr)")
+    if ext == ".exr" and (bit_depth == 8 or integer):
+        raise CliError(f"OpenEXR holds float samples and the output would have {has if bit_depth != 8 else '8-bit integer'} samples; write .tif or .png")
+
+
 def _white_balance_work(settings: dict[str, Any]) -> Any:
     """The white balance of one file, filling its report record: shared by `chromata
     white-balance` and `chromata.dask.white_balance_files`, so both report alike. `settings`:
@@ -497,6 +515,7 @@ def _white_balance_work(settings: dict[str, Any]) -> Any:
 
     def work(path: pathlib.Path, dest: pathlib.Path, record: dict[str, Any]) -> None:
         image, info = images.read_image(path)
+        _check_output_samples(dest, image.dtype, settings.get("bit_depth"))
         # Float data (EXR, float TIFF) is scene-linear unless told otherwise; integer data is
         # encoded. The space is the one the file identifies unless --space says otherwise.
         encoded = settings["encoded"] if settings["encoded"] is not None else info["sample"] != "float"
@@ -518,10 +537,19 @@ def _white_balance_work(settings: dict[str, Any]) -> Any:
         balanced, details = images._white_balance(
             image, src, settings["target_xy"], settings["cat"], space, 1.0, settings["patch"], None, encoded, True, settings["highlights"], settings["to_space"], into
         )
+        # Float data written as integers (--bit-depth 8 or 16 into PNG, TIFF or JPEG) is clipped
+        # to [0, 1] there; float outputs keep what lies outside.
+        quantised = info["sample"] == "float" and settings.get("bit_depth") in (8, 16) and dest.suffix.lower() != ".exr"
         if info["sample"] == "float" and details["clipped_pixels"] is None:
             rgb = balanced[..., :3]
-            details["out_of_range_pixels"] = int(np.count_nonzero(((rgb < 0) | (rgb > 1)).any(-1)))
-        images.write_image(dest, balanced, overwrite=settings["force"], metadata=info, color_space=settings["to_space"])
+            outside = int(np.count_nonzero(((rgb < 0) | (rgb > 1)).any(-1)))
+            details["clipped_pixels" if quantised else "out_of_range_pixels"] = outside
+        if quantised and not encoded:
+            warnings.warn(
+                f"linear light written as {settings['bit_depth']}-bit integers: viewers take integer files as encoded and will show it dark",
+                ChromataWarning,
+            )
+        images.write_image(dest, balanced, settings.get("bit_depth"), overwrite=settings["force"], metadata=info, color_space=settings["to_space"])
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             cct = tm.xy_to_CCT([details["source_xy"], details["target_xy"]])
@@ -1090,6 +1118,13 @@ def build_parser() -> argparse.ArgumentParser:
     enc = wb.add_mutually_exclusive_group()
     enc.add_argument("--linear", dest="encoded", action="store_false", default=None, help="the samples are linear light (default for EXR and float TIFF)")
     enc.add_argument("--encoded", dest="encoded", action="store_true", help="the samples carry the space's transfer function (default for 8/16-bit images)")
+    wb.add_argument(
+        "--bit-depth",
+        type=int,
+        choices=[8, 16, 32],
+        help="output samples: 8 or 16-bit integers (float data in [0, 1] scaled and rounded), or 32-bit float "
+        "(default: the input's, as the output format holds it; 16 for OpenEXR is half float)",
+    )
     wb.add_argument("-j", "--jobs", type=int, default=1, help="files processed at once")
     wb.add_argument("--force", action="store_true", help="replace existing outputs (and an input, if it is the output)")
     wb.add_argument("--json", nargs="?", const="-", metavar="PATH", help="a JSON report of what was applied to each file (to stdout, or to PATH)")

@@ -117,6 +117,7 @@ def white_balance_files(
     encoded: bool | None = None,
     highlights: str | None = None,
     to_space: str | None = None,
+    bit_depth: int | None = None,
     overwrite: bool = False,
     threads: int | None = 1,
     npartitions: int | None = None,
@@ -127,7 +128,8 @@ def white_balance_files(
     source and target white, CCT/Duv, what was clipped, warnings, ok or error). `.compute()`
     runs it (on a `dask.distributed` client if one is active). As the CLI: one of `source`,
     `auto` or `patch`; the space is the file's own unless `space=`; `threads` is chromata's
-    thread count in each worker. Names are checked here, before any file is read.
+    thread count in each worker; `bit_depth` as `write_image`'s (the CLI's `--bit-depth`). Names
+    are checked here, before any file is read.
 
     Examples
     --------
@@ -156,12 +158,18 @@ def white_balance_files(
             color_space(name)
     if source is not None:
         light_xy(source)
+    if bit_depth not in (None, 8, 16, 32):
+        raise ValueError(f"bit_depth must be 8, 16 or 32, got {bit_depth!r}")
     settings = {
         "source": source, "auto": auto, "patch": None if patch is None else tuple(int(v) for v in patch),
         "target_xy": None if target is None else light_xy(target), "cat": cat, "space": space, "encoded": encoded,
-        "highlights": highlights, "to_space": to_space, "force": overwrite,
+        "highlights": highlights, "to_space": to_space, "force": overwrite, "bit_depth": bit_depth,
     }
-    options = {"cat": cat, "target": _jsonable(target), "options": {"highlights": highlights, "space": space, "to_space": to_space, "encoded": encoded}}
+    options = {
+        "cat": cat,
+        "target": _jsonable(target),
+        "options": {"highlights": highlights, "space": space, "to_space": to_space, "encoded": encoded, "bit_depth": bit_depth},
+    }
     os.makedirs(output_dir, exist_ok=True)
     files = [os.fspath(p) for p in paths]
     bag = db.from_sequence(files, npartitions=npartitions or max(1, min(len(files), 64)))  # type: ignore[no-untyped-call]

@@ -111,9 +111,9 @@ def write_image(
     metadata: dict[str, Any] | None = None,
 ) -> None:
     """Writes `(H, W)` or `(H, W, C)` samples (C = 1–4; 2 and 4 carry alpha) by the file's
-    extension. uint8/uint16 are written as they are; float32 as 32-bit float (TIFF, EXR) unless
-    `bit_depth` asks otherwise: 16 → half float in EXR, uint16 in PNG/TIFF (values in [0, 1]
-    scaled, rounded); 8 → uint8. `color_space` records the space's chromaticities and white in
+    extension. uint8/uint16 are written as they are; float32 as 32-bit float and float16 as half
+    float (TIFF, EXR) unless `bit_depth` asks otherwise: 16 → half float in EXR, uint16 in
+    PNG/TIFF (values in [0, 1] scaled, rounded); 8 → uint8; 32 → 32-bit float. `color_space` records the space's chromaticities and white in
     EXR, or embeds the space's standard ICC profile in PNG, TIFF and JPEG (sRGB, Display P3,
     DCI-P3, Rec.2020, Rec.2100 PQ/HLG, Adobe RGB, ProPhoto RGB, ACES2065-1, ACEScg).
     `metadata` (the info dict of `read_image`) writes the source file's ICC profile, EXIF, XMP,
@@ -131,19 +131,20 @@ def write_image(
     """
     a = image_array(image)
     ext = os.path.splitext(os.fspath(path))[1].lower()
+    if bit_depth not in (None, 8, 16, 32) or (bit_depth == 32 and a.dtype.kind != "f"):
+        raise ValueError(f"bit_depth must be 8, 16 or 32 (32 for float data only), got {bit_depth!r}")
     if not overwrite and os.path.lexists(path):
         raise FileExistsError(f"{os.fspath(path)}: file exists; pass overwrite=True to replace it")
     half = False
-    if a.dtype == np.float16:
-        a, half = a.view(np.uint16), True
-        if ext != ".exr":
-            raise ValueError("half-float data can only be written to OpenEXR (.exr)")
-    elif a.dtype.kind == "f":
+    if a.dtype.kind == "f":
         if bit_depth in (8, 16) and not (bit_depth == 16 and ext == ".exr"):
             scale = 255.0 if bit_depth == 8 else 65535.0
             a = np.clip(np.nan_to_num(a.astype(np.float32)) * scale + 0.5, 0, scale).astype(np.uint8 if bit_depth == 8 else np.uint16)
-        elif bit_depth == 16:
-            a, half = a.astype(np.float16).view(np.uint16), True
+        elif bit_depth == 16 or (bit_depth is None and a.dtype == np.float16):
+            # Half floats as they are: EXR, or TIFF (SampleFormat 3, 16 bits).
+            if ext not in (".exr", ".tif", ".tiff"):
+                raise ValueError(f"half-float data can only be written to OpenEXR (.exr) or TIFF (.tif); pass bit_depth=16 or 8 to write integer {ext or 'samples'}")
+            a, half = a.astype(np.float16, copy=False).view(np.uint16), True
         else:
             a = a.astype(np.float32, copy=False)
     else:
@@ -352,6 +353,8 @@ def _white_balance(
 ) -> tuple[NDArray[Any], dict[str, Any]]:
     """`white_balance` and what decided its result (the CLI's report)."""
     a = image_array(image)
+    if a.ndim == 3 and a.shape[-1] in (1, 2):
+        raise ValueError(f"a grey image (shape {a.shape}) has no colour to balance; white balance needs RGB (C ≥ 3)")
     if a.ndim != 3 or a.shape[-1] < 3:
         raise ValueError(f"an image must have shape (H, W, C) with C ≥ 3, got {a.shape}")
     cs = _space(space)

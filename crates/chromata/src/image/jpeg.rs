@@ -1,7 +1,7 @@
 //! JPEG (ITU-T T.81) through `zune-jpeg` in strict mode: a truncated or corrupt file is an
 //! error (the lenient mode would fill the missing part with grey). Grey files decode to one
-//! channel, all others to RGB; the APP2 ICC profile, the APP1 EXIF and XMP segments and the JFIF
-//! density are kept. Written by the `image` crate's encoder (quality 95), with the metadata
+//! channel, YCbCr and RGB ones to RGB; CMYK and YCCK files are refused. The APP2 ICC profile,
+//! the APP1 EXIF and XMP segments and the JFIF density are kept. Written by the `image` crate's encoder (quality 95), with the metadata
 //! segments spliced in after its JFIF header.
 
 use super::limits::{check_claim, zeroed, Expansion};
@@ -20,7 +20,16 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(mut reader: R, path: &
     let mut decoder = zune_jpeg::JpegDecoder::new_with_options(reader, options);
     decoder.decode_headers().map_err(bad)?;
     let info = decoder.info().ok_or_else(|| Error::file(path, "no JPEG header"))?;
-    let grey = decoder.input_colorspace() == Some(ColorSpace::Luma);
+    let input = decoder.input_colorspace();
+    if matches!(input, Some(ColorSpace::CMYK | ColorSpace::YCCK)) {
+        // zune-jpeg would turn the inks into RGB by the naive formula, and the file's ICC
+        // profile (a printer's CMYK profile) would then describe pixels it does not fit.
+        return Err(Error::file(
+            path,
+            "CMYK JPEGs are not supported; grey and RGB (YCbCr) JPEGs are (convert it to RGB with its CMYK profile first)",
+        ));
+    }
+    let grey = input == Some(ColorSpace::Luma);
     let out = if grey { ColorSpace::Luma } else { ColorSpace::RGB };
     decoder.set_options(options.jpeg_set_out_colorspace(out));
     let channels = if grey { 1 } else { 3 };

@@ -298,9 +298,9 @@ fn check_encodable(image: &View<'_>, format: &Format) -> Result<()> {
         (Format::Jpeg, _) if c == 2 || c == 4 => {
             Err(invalid!("JPEG has no alpha channel; drop it or write PNG/TIFF/EXR"))
         }
-        (Format::Png | Format::Tiff, Samples::F16(_)) => {
-            Err(invalid!("half-float samples can only be written to OpenEXR (.exr)"))
-        }
+        (Format::Png, Samples::F16(_)) => Err(invalid!(
+            "PNG holds 8- or 16-bit integer samples; write half floats to TIFF or EXR, or pass bit_depth=16"
+        )),
         _ => Ok(()),
     }
 }
@@ -323,6 +323,17 @@ mod tests {
             ("b.png", sample(Pixels::U8((0..5 * 3 * 4).map(|i| (i * 7 % 256) as u8).collect()), 4)),
             ("c.tif", sample(Pixels::U16((0..n).map(|i| (i * 997 % 65536) as u16).collect()), 3)),
             ("d.tif", sample(Pixels::F32((0..n).map(|i| i as f32 * 0.123 - 1.0).collect()), 3)),
+            // Half floats, with a negative, a subnormal, the largest finite and ∞ among them.
+            (
+                "g.tif",
+                sample(
+                    Pixels::F16(
+                        (0..n).map(|i| [0x3c00 + i * 3, 0xbc00, 0x0001, 0x7bff, 0x7c00][i % 5] as u16).collect(),
+                    ),
+                    3,
+                ),
+            ),
+            ("h.tif", sample(Pixels::F16((0..5 * 3 * 2).map(|i| (0x3800 + i * 5) as u16).collect()), 2)),
             ("e.exr", sample(Pixels::F16((0..n).map(|i| (0x3c00 + i * 3) as u16).collect()), 3)),
             ("f.exr", sample(Pixels::F32((0..5 * 3 * 4).map(|i| i as f32 * 1e-3 + 0.5).collect()), 4)),
         ];

@@ -267,9 +267,32 @@ pub(super) fn encode<W: std::io::Write + std::io::Seek>(image: &View<'_>, out: W
         Samples::U8(v) => write!(colortype::Gray8, colortype::RGB8, v),
         Samples::U16(v) => write!(colortype::Gray16, colortype::RGB16, v),
         Samples::F32(v) => write!(colortype::Gray32Float, colortype::RGB32Float, v),
-        Samples::F16(_) => Err(crate::invalid!("half-float samples can only be written to OpenEXR (.exr)")),
+        Samples::F16(v) => write!(Gray16Float, Rgb16Float, v),
     }
 }
+
+/// Half-float samples (IEEE 754 binary16 bits), which the `tiff` crate's colour types lack:
+/// SampleFormat 3 (IEEE floating point) with BitsPerSample 16, as the TIFF Technical Note 3
+/// (Adobe, 2005) extends baseline TIFF 6.0's SampleFormat; Photoshop, libtiff and tifffile
+/// read and write such files. No predictor is written for them, so none is ever applied.
+macro_rules! half_float_type {
+    ($name:ident, $photometric:ident, $n:literal) => {
+        struct $name;
+        impl ::tiff::encoder::colortype::ColorType for $name {
+            type Inner = u16;
+            const TIFF_VALUE: ::tiff::tags::PhotometricInterpretation =
+                ::tiff::tags::PhotometricInterpretation::$photometric;
+            const BITS_PER_SAMPLE: &'static [u16] = &[16; $n];
+            const SAMPLE_FORMAT: &'static [::tiff::tags::SampleFormat] = &[::tiff::tags::SampleFormat::IEEEFP; $n];
+            fn horizontal_predict(row: &[u16], result: &mut Vec<u16>) {
+                // Never called: the encoder is not given a predictor. Unpredicted rows if it were.
+                result.extend_from_slice(row);
+            }
+        }
+    };
+}
+half_float_type!(Gray16Float, BlackIsZero, 1);
+half_float_type!(Rgb16Float, RGB, 3);
 
 fn gcd(a: u32, b: u32) -> u32 {
     if b == 0 {
