@@ -276,3 +276,11 @@ def test_bad_input():
         c.sd_to_RGB(np.ones(95))
     with pytest.raises(ValueError, match="full, pbrt"):
         c.RGB_to_sd([0.5, 0.5, 0.5], kind="emission", emission="mitsuba")
+
+
+def test_a_table_that_is_not_a_table_is_a_type_error():
+    # Found by a sweep of every public function with odd arguments: table="sRGB" was an
+    # AttributeError from inside the function.
+    for bad in ("sRGB", 1.0, np.zeros(3), object()):
+        with pytest.raises(TypeError, match="table must be a Jakob2019Table"):
+            c.RGB_to_sd([0.5, 0.5, 0.5], table=bad)

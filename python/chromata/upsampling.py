@@ -340,6 +340,8 @@ def RGB_to_sd(
             )
     native_table = None
     if name == "Jakob 2019":
+        if table is not None and not isinstance(table, Jakob2019Table):
+            raise TypeError(f"table must be a Jakob2019Table (from Jakob2019Table.build or .load), got {type(table).__name__}")
         t = table if table is not None else _default_table(cs)
         if t.color_space != cs and table is not None:
             raise ValueError(f"the table is for {t.color_space.name}, not {cs.name}")
