@@ -407,3 +407,52 @@ def test_estimate_illuminant_of_codes_equals_the_definitions(dtype, encoded):
         # The float path (the image as float64 values) gives the same light.
         floats = c.estimate_illuminant(img.astype(np.float64) / top, method, "Display P3", encoded, p=3.5)
         np.testing.assert_allclose(got["xy"], floats["xy"], atol=1e-12, err_msg=method)
+
+
+def _png_with_chunks(path, rgb, gama=None, chrm=None):
+    """An 8-bit RGB PNG built chunk by chunk (PNG 3rd edition 5.3, 11.2.1, 11.3.2.1-2), so
+    the gAMA and cHRM values are the test's, not a writer's."""
+    import struct
+    import zlib
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+
+    h, w, _ = rgb.shape
+    raw = b"".join(b"\0" + rgb[y].tobytes() for y in range(h))
+    body = chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+    if gama is not None:
+        body += chunk(b"gAMA", struct.pack(">I", gama))
+    if chrm is not None:
+        body += chunk(b"cHRM", struct.pack(">8I", *chrm))
+    body += chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b"")
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" + body)
+
+
+def test_png_gama_and_chrm_are_read_and_decide_linear(tmp_path, capsys):
+    """gAMA and cHRM are read (they were lost on reading before: png 0.18 fills other fields);
+    a PNG whose gAMA is 1.0 is linear light for white-balance, and keeps its gAMA; another
+    power law is warned about. Pillow, an independent reader, agrees on the chunks."""
+    from PIL import Image
+
+    rgb = np.random.default_rng(6).integers(20, 230, (4, 6, 3), dtype=np.uint8)
+    rec2020 = [31270, 32900, 70800, 29200, 17000, 79700, 13100, 4600]  # white, red, green, blue ×10⁵ (ITU-R BT.2020)
+    _png_with_chunks(tmp_path / "lin.png", rgb, gama=100000, chrm=rec2020)
+    _png_with_chunks(tmp_path / "g18.png", rgb, gama=55556)
+    _png_with_chunks(tmp_path / "g22.png", rgb, gama=45455)
+    img, info = c.read_image(tmp_path / "lin.png")
+    assert info["gamma"] == 1.0 == Image.open(tmp_path / "lin.png").info["gamma"]
+    np.testing.assert_allclose(info["chromaticities"], [[0.708, 0.292], [0.17, 0.797], [0.131, 0.046], [0.3127, 0.329]])
+    assert info["color_space"] == "Rec.2020"
+    report = tmp_path / "r.json"
+    assert main(["white-balance", str(tmp_path / "lin.png"), "-o", str(tmp_path / "o.png"), "--from", "A", "--json", str(report), "-q"]) == 0
+    record = json.loads(report.read_text())["files"][0]
+    assert record["encoded"] is False and record["space"] == "Rec.2020"
+    assert record["highlights"] == "clip"  # the default for linear data
+    expected = c.white_balance(img, "A", space="Rec.2020", encoded=False, cat="CAT16", highlights="clip")
+    np.testing.assert_array_equal(c.read_image(tmp_path / "o.png")[0], expected)
+    assert Image.open(tmp_path / "o.png").info["gamma"] == 1.0
+    assert main(["white-balance", str(tmp_path / "g18.png"), "-o", str(tmp_path / "o18.png"), "--from", "A"]) == 0
+    assert "gAMA says gamma 1.80" in capsys.readouterr().err
+    assert main(["white-balance", str(tmp_path / "g22.png"), "-o", str(tmp_path / "o22.png"), "--from", "A"]) == 0
+    assert "gAMA" not in capsys.readouterr().err

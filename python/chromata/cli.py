@@ -518,7 +518,17 @@ def _white_balance_work(settings: dict[str, Any]) -> Any:
         _check_output_samples(dest, image.dtype, settings.get("bit_depth"))
         # Float data (EXR, float TIFF) is scene-linear unless told otherwise; integer data is
         # encoded. The space is the one the file identifies unless --space says otherwise.
-        encoded = settings["encoded"] if settings["encoded"] is not None else info["sample"] != "float"
+        # A PNG's gAMA counts where no ICC profile or sRGB chunk overrides it (PNG 3rd edition
+        # 11.3.2): gamma 1.0 is linear light; 1/2.2 (0.45455) is what the sRGB transfer
+        # approximates; another value is a power law the space does not have, so it is told.
+        file_gamma = info.get("gamma") if info.get("icc_profile") is None and info.get("srgb_intent") is None else None
+        linear_png = file_gamma is not None and abs(file_gamma - 1.0) < 0.01
+        encoded = settings["encoded"] if settings["encoded"] is not None else info["sample"] != "float" and not linear_png
+        if file_gamma is not None and settings["encoded"] is None and not linear_png and abs(file_gamma - 1 / 2.2) > 0.005:
+            warnings.warn(
+                f"the file's gAMA says gamma {1 / file_gamma:.2f}; processed with its space's transfer function instead (give --linear if the samples are linear)",
+                ChromataWarning,
+            )
         detected = info["color_space"]
         space = settings["space"] or detected or ("sRGB" if info["sample"] != "float" else "Rec.709")
         record.update(detected_space=detected, space=color_space(space).name, encoded=encoded)
@@ -1116,7 +1126,7 @@ def build_parser() -> argparse.ArgumentParser:
         f"chromaticities; else sRGB for integer images, Rec.709 primaries for float images; one of: {spaces})",
     )
     enc = wb.add_mutually_exclusive_group()
-    enc.add_argument("--linear", dest="encoded", action="store_false", default=None, help="the samples are linear light (default for EXR and float TIFF)")
+    enc.add_argument("--linear", dest="encoded", action="store_false", default=None, help="the samples are linear light (default for EXR, float TIFF and a PNG whose gAMA is 1.0)")
     enc.add_argument("--encoded", dest="encoded", action="store_true", help="the samples carry the space's transfer function (default for 8/16-bit images)")
     wb.add_argument(
         "--bit-depth",

@@ -344,6 +344,12 @@ mod tests {
                 img.meta.chromaticities = Some([[0.64, 0.33], [0.3, 0.6], [0.15, 0.06], [0.3127, 0.329]]);
                 img.meta.adopted_neutral = Some([0.3127, 0.329]);
             }
+            if name.ends_with(".png") {
+                // cHRM and gAMA (PNG 3rd edition 11.3.2.1-2): ProPhoto's primaries, linear light.
+                img.meta.chromaticities =
+                    Some([[0.7347, 0.2653], [0.1596, 0.8404], [0.0366, 0.0001], [0.3457, 0.3585]]);
+                img.meta.gamma = Some(1.0);
+            }
             write_image(&path, &img, false).unwrap();
             assert!(write_image(&path, &img, false).is_err(), "refuses to overwrite");
             let back = read_image(&path).unwrap();
@@ -352,6 +358,11 @@ mod tests {
             if name.ends_with(".exr") {
                 let c = back.meta.chromaticities.unwrap();
                 assert!((c[3][0] - 0.3127).abs() < 1e-6 && back.meta.adopted_neutral.is_some());
+            }
+            if name.ends_with(".png") {
+                // Read back as written (the chunks store 1/100000 units).
+                assert_eq!(back.meta.chromaticities, img.meta.chromaticities, "{name}");
+                assert_eq!(back.meta.gamma, Some(1.0), "{name}");
             }
         }
         std::fs::write(dir.join("bad.png"), b"\x89PNG\r\n\x1a\n garbage").unwrap();

@@ -62,14 +62,16 @@ fn metadata(info: &::png::Info<'_>) -> Metadata {
         .map(String::into_bytes);
     Metadata {
         icc_profile: info.icc_profile.as_ref().map(|c| c.to_vec()),
-        chromaticities: info.source_chromaticities.map(|c| [pair(c.red), pair(c.green), pair(c.blue), pair(c.white)]),
+        // The chunks as the file has them (png 0.18's decoder fills `gama_chunk`/`chrm_chunk`;
+        // its `source_*` fields are the encoder's, and stay None on reading).
+        chromaticities: info.chrm_chunk.map(|c| [pair(c.red), pair(c.green), pair(c.blue), pair(c.white)]),
         exif: info.exif_metadata.as_ref().map(|c| c.to_vec()),
         xmp,
         dpi: info
             .pixel_dims
             .filter(|d| d.unit == ::png::Unit::Meter)
             .map(|d| [d.xppu as f64 * 0.0254, d.yppu as f64 * 0.0254]),
-        gamma: info.source_gamma.map(scaled),
+        gamma: info.gama_chunk.map(scaled),
         srgb_intent: info.srgb.map(|i| i as u8),
         adopted_neutral: None,
     }
