@@ -456,3 +456,31 @@ def test_png_gama_and_chrm_are_read_and_decide_linear(tmp_path, capsys):
     assert "gAMA says gamma 1.80" in capsys.readouterr().err
     assert main(["white-balance", str(tmp_path / "g22.png"), "-o", str(tmp_path / "o22.png"), "--from", "A"]) == 0
     assert "gAMA" not in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("dtype", [np.uint8, np.uint16, np.float16, np.float32])
+@pytest.mark.parametrize("shape", [(37, 53), (32, 53), (37, 48), (17, 16), (5, 3)])
+def test_tiled_tiffs_with_separate_planes_read_as_tifffile_reads_them(tmp_path, dtype, shape):
+    """Tiled TIFFs with PlanarConfiguration 2 (TIFF 6.0 sections 15 and 8): before, every one
+    whose height was not a multiple of the tile length failed as "corrupt" (the tiff crate's
+    image-rs/image-tiff#403); they are now read tile by tile. tifffile wrote them and is the
+    reference; chunky tiled and planar striped files are the same pixels."""
+    import tifffile
+
+    rng = np.random.default_rng(7)
+    planes = (rng.random((3, *shape)) * 200).astype(dtype)
+    rgb = np.moveaxis(planes, 0, -1)
+    for name, kw in {
+        "planar_tiled": dict(planarconfig="separate", tile=(16, 16)),
+        "chunky_tiled": dict(tile=(16, 16)),
+        "planar_strips": dict(planarconfig="separate", rowsperstrip=5),
+    }.items():
+        path = tmp_path / f"{name}.tif"
+        tifffile.imwrite(path, planes if "planar" in name else rgb, photometric="rgb", **kw)
+        img, _ = c.read_image(path)
+        assert img.dtype == dtype and img.shape == rgb.shape, name
+        np.testing.assert_array_equal(img, rgb, err_msg=name)
+    # Planar tiled RGBA (alpha as a fourth plane).
+    rgba = (rng.random((4, *shape)) * 200).astype(dtype)
+    tifffile.imwrite(tmp_path / "rgba.tif", rgba, photometric="rgb", planarconfig="separate", tile=(16, 16), extrasamples=["unassalpha"])
+    np.testing.assert_array_equal(c.read_image(tmp_path / "rgba.tif")[0], np.moveaxis(rgba, 0, -1))

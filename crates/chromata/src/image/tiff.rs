@@ -107,8 +107,14 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
             }
         }
     } else {
-        let mut result = DecodingResult::U8(Vec::new());
-        let layout = d.read_image_to_buffer(&mut result).map_err(err)?;
+        let tiled = d.get_chunk_type() == ::tiff::decoder::ChunkType::Tile;
+        let (result, planes) = if planar && tiled {
+            (planar_tiles(&mut d, w as usize, h as usize, channels, path)?, channels)
+        } else {
+            let mut result = DecodingResult::U8(Vec::new());
+            let layout = d.read_image_to_buffer(&mut result).map_err(err)?;
+            (result, layout.planes)
+        };
         let got = match &result {
             DecodingResult::U8(v) => v.len(),
             DecodingResult::U16(v) => v.len(),
@@ -117,7 +123,7 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
             DecodingResult::F64(v) => v.len(),
             _ => 0,
         };
-        if got < n || layout.planes != if planar { channels } else { 1 } {
+        if got < n || planes != if planar { channels } else { 1 } {
             return Err(Error::file(
                 path,
                 "the decoder returned fewer samples than the image has; the file is corrupt",
@@ -143,6 +149,65 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(reader: R, path: &Path
     };
     let meta = Metadata { icc_profile, xmp, dpi, exif, ..Default::default() };
     Ok(Image { width: w as usize, height: h as usize, channels, pixels, format: Format::Tiff, meta })
+}
+
+/// A tiled image with separate planes, tile by tile, as planes (all of channel 0, then all of
+/// channel 1, …). The crate's whole-image read panics on such files when the height is not a
+/// multiple of the tile length (image-rs/image-tiff#403: it takes the bottom tiles of the planes
+/// after the first for full tiles). A tile is stored full size, padding included (TIFF 6.0,
+/// section 15), so a tile decoded at full height holds the image's rows and then padding: each
+/// tile's rows are taken from what it decoded, whichever height the crate gave it.
+fn planar_tiles<R: std::io::Read + std::io::Seek>(
+    d: &mut Decoder<R>,
+    w: usize,
+    h: usize,
+    channels: usize,
+    path: &Path,
+) -> Result<DecodingResult> {
+    let (tw, tl) = d.chunk_dimensions();
+    let (tw, tl) = (tw as usize, tl as usize);
+    if tw == 0 || tl == 0 {
+        return Err(Error::file(path, "a tile size of zero; the file is corrupt"));
+    }
+    let (across, per_plane) = (w.div_ceil(tw), w.div_ceil(tw) * h.div_ceil(tl));
+    let plane_len = w * h;
+    let mut out: Option<DecodingResult> = None;
+    for plane in 0..channels {
+        for t in 0..per_plane {
+            let chunk = d.read_chunk((plane * per_plane + t) as u32).map_err(|e| tiff_error(path, e))?;
+            let (x0, y0) = ((t % across) * tw, (t / across) * tl);
+            let (cols, rows) = ((w - x0).min(tw), (h - y0).min(tl));
+            macro_rules! place {
+                ($variant:ident, $v:expr) => {{
+                    let v = $v;
+                    // The tile as decoded: `cols` samples a row (the crate crops the right edge
+                    // correctly), at least `rows` rows.
+                    if v.len() % cols != 0 || v.len() / cols < rows {
+                        return Err(Error::file(path, "a tile decoded to an unexpected size; the file is corrupt"));
+                    }
+                    if out.is_none() {
+                        out = Some(DecodingResult::$variant(super::limits::zeroed(path, plane_len * channels)?));
+                    }
+                    let Some(DecodingResult::$variant(dst)) = out.as_mut() else {
+                        return Err(Error::file(path, "tiles of different sample types; the file is corrupt"));
+                    };
+                    for (y, row) in v.chunks_exact(cols).take(rows).enumerate() {
+                        let at = plane * plane_len + (y0 + y) * w + x0;
+                        dst[at..at + cols].copy_from_slice(row);
+                    }
+                }};
+            }
+            match chunk {
+                DecodingResult::U8(v) => place!(U8, v),
+                DecodingResult::U16(v) => place!(U16, v),
+                DecodingResult::F16(v) => place!(F16, v),
+                DecodingResult::F32(v) => place!(F32, v),
+                DecodingResult::F64(v) => place!(F64, v),
+                _ => return Err(Error::file(path, "unsupported sample type")),
+            }
+        }
+    }
+    out.ok_or_else(|| Error::file(path, "an image with no tiles; the file is corrupt"))
 }
 
 /// Planes (all of channel 0, then all of channel 1, …) to interleaved pixels; a chunky buffer is
