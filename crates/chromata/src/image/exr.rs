@@ -1,5 +1,5 @@
-//! OpenEXR through the `exr` crate: half, float and uint channels of the first layer, as R, G,
-//! B (+A) or Y (+A); the `chromaticities` and `adoptedNeutral` attributes are kept. The header
+//! OpenEXR through the `exr` crate: half, float and uint channels of the first part, as R, G,
+//! B (+A) or Y (+A), or a layer's (`colour_channels`); the `chromaticities` and `adoptedNeutral` attributes are kept. The header
 //! is read and checked first (data window, channel sizes against the limits), because the exr
 //! crate zero-fills every channel's buffer before it reads any pixel.
 
@@ -23,22 +23,7 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(mut reader: R, path: &
         return Err(CError::file(path, format!("the data window is {w}×{h} pixels (empty or inverted)")));
     }
     let names: Vec<String> = header.channels.list.iter().map(|c| c.name.to_string()).collect();
-    let has = |n: &str| names.iter().any(|c| c == n);
-    let wanted: &[&str] = if has("R") && has("G") && has("B") {
-        if has("A") {
-            &["R", "G", "B", "A"]
-        } else {
-            &["R", "G", "B"]
-        }
-    } else if has("Y") {
-        if has("A") {
-            &["Y", "A"]
-        } else {
-            &["Y"]
-        }
-    } else {
-        return Err(CError::file(path, format!("no R, G, B or Y channels (the first layer has {})", names.join(", "))));
-    };
+    let wanted = colour_channels(&names).map_err(|problem| CError::file(path, problem))?;
     let bytes_per_pixel: usize = header.channels.list.iter().map(|c| c.sample_type.bytes_per_sample()).sum();
     let (wu, hu) = (w as u128, h as u128);
     let decoded = wu * hu * bytes_per_pixel as u128;
@@ -65,7 +50,7 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(mut reader: R, path: &
     let (w, h) = (layer.size.0, layer.size.1);
     let n = w * h;
     let mut order = Vec::new();
-    for name in wanted {
+    for name in &wanted {
         let c = layer.channel_data.list.iter().find(|c| c.name.to_string() == *name);
         order.push(c.ok_or_else(|| CError::file(path, format!("channel {name} is missing from the pixel data")))?);
     }
@@ -97,6 +82,99 @@ pub(super) fn decode<R: std::io::BufRead + std::io::Seek>(mut reader: R, path: &
     let adopted_neutral = layer.attributes.adopted_neutral.map(|p| [p.0 as f64, p.1 as f64]);
     let meta = Metadata { chromaticities, adopted_neutral, ..Default::default() };
     Ok(CImage { width: w, height: h, channels, pixels, format: Format::Exr, meta })
+}
+
+/// The channels that make the image, by name: R, G, B (+A), else Y (+A); else the R, G, B (+A)
+/// of a layer, the part of a channel name before its last "." (OpenEXR's "Technical
+/// Introduction", Layers: "diffuse.R"; Blender writes "ViewLayer.Combined.R"): the only layer
+/// with all three, or among several the one named Combined or beauty (Blender's and the
+/// production renderers' main pass). Otherwise an error naming what the file has.
+fn colour_channels(names: &[String]) -> std::result::Result<Vec<String>, String> {
+    let has = |n: &str| names.iter().any(|c| c == n);
+    let with_alpha = |prefix: &str, colour: &[&str]| {
+        let mut v: Vec<String> = colour.iter().map(|c| format!("{prefix}{c}")).collect();
+        if has(&format!("{prefix}A")) {
+            v.push(format!("{prefix}A"));
+        }
+        v
+    };
+    if has("R") && has("G") && has("B") {
+        return Ok(with_alpha("", &["R", "G", "B"]));
+    }
+    if has("Y") {
+        return Ok(with_alpha("", &["Y"]));
+    }
+    let mut layers: Vec<&str> = names
+        .iter()
+        .filter_map(|n| n.strip_suffix(".R"))
+        .filter(|p| has(&format!("{p}.G")) && has(&format!("{p}.B")))
+        .collect();
+    layers.sort_unstable();
+    layers.dedup();
+    let main = |p: &str| {
+        let last = p.rsplit('.').next().unwrap_or(p).to_ascii_lowercase();
+        last == "combined" || last == "beauty"
+    };
+    let chosen = match layers.as_slice() {
+        [one] => Some(*one),
+        _ => match layers.iter().copied().filter(|p| main(p)).collect::<Vec<_>>().as_slice() {
+            [one] => Some(*one),
+            _ => None,
+        },
+    };
+    match chosen {
+        Some(layer) => Ok(with_alpha(&format!("{layer}."), &["R", "G", "B"])),
+        None if layers.is_empty() => {
+            let mut shown: Vec<&str> = names.iter().map(String::as_str).take(12).collect();
+            if names.len() > 12 {
+                shown.push("…");
+            }
+            Err(format!("no R, G, B or Y channels, nor a layer with R, G, B (the channels are {})", shown.join(", ")))
+        }
+        None => Err(format!(
+            "several layers have R, G, B ({}) and none is named Combined or beauty; chromata reads one image",
+            layers.join(", ")
+        )),
+    }
+}
+
+#[cfg(test)]
+mod channel_tests {
+    use super::colour_channels;
+
+    fn pick(names: &[&str]) -> std::result::Result<Vec<String>, String> {
+        colour_channels(&names.iter().map(|s| s.to_string()).collect::<Vec<_>>())
+    }
+
+    #[test]
+    fn the_image_channels_are_found_by_name() {
+        assert_eq!(pick(&["B", "G", "R", "Z"]).unwrap(), ["R", "G", "B"]);
+        assert_eq!(pick(&["A", "B", "G", "R"]).unwrap(), ["R", "G", "B", "A"]);
+        assert_eq!(pick(&["Y", "A"]).unwrap(), ["Y", "A"]);
+        // A single layer, with or without alpha.
+        assert_eq!(pick(&["diffuse.B", "diffuse.G", "diffuse.R"]).unwrap(), ["diffuse.R", "diffuse.G", "diffuse.B"]);
+        // Blender's multilayer file: the Combined pass among others.
+        let blender = [
+            "ViewLayer.Combined.A",
+            "ViewLayer.Combined.B",
+            "ViewLayer.Combined.G",
+            "ViewLayer.Combined.R",
+            "ViewLayer.DiffCol.B",
+            "ViewLayer.DiffCol.G",
+            "ViewLayer.DiffCol.R",
+            "ViewLayer.Depth.Z",
+        ];
+        assert_eq!(
+            pick(&blender).unwrap(),
+            ["ViewLayer.Combined.R", "ViewLayer.Combined.G", "ViewLayer.Combined.B", "ViewLayer.Combined.A"]
+        );
+        // Several layers, none the main pass: refused, naming them.
+        let e = pick(&["a.R", "a.G", "a.B", "b.R", "b.G", "b.B"]).unwrap_err();
+        assert!(e.contains("several layers have R, G, B (a, b)"), "{e}");
+        // A layer missing a channel is no layer; nothing usable is refused, naming the channels.
+        let e = pick(&["x.R", "x.G", "Z"]).unwrap_err();
+        assert!(e.contains("the channels are x.R, x.G, Z"), "{e}");
+    }
 }
 
 pub(super) fn encode<W: std::io::Write + std::io::Seek>(image: &View<'_>, out: W, path: &Path) -> CResult<()> {
