@@ -69,3 +69,14 @@ def test_typos_get_one_line_with_the_closest_name(args, expected, capsys):
         code = stop.code
     err = capsys.readouterr().err
     assert code == 2 and expected in err and err.count("\n") == 1, err
+
+
+def test_a_warning_is_printed_once_per_run(tmp_path, capsys):
+    # A spectrum on 400-700 nm warns about CIE 224's 380-780 nm from Rf and again from TM-30:
+    # one line. Written the way a spreadsheet in a decimal-comma locale exports it.
+    wl = range(400, 701, 5)
+    rows = [f"{w};{str(round(0.2 + (w - 400) / 300, 4)).replace('.', ',')}" for w in wl]
+    (tmp_path / "lamp.csv").write_text("nm;W\n" + "\n".join(rows) + "\n")
+    assert main(["quality", str(tmp_path / "lamp.csv")]) == 0
+    err = capsys.readouterr().err
+    assert err.count("not CIE 224's 380–780 nm") == 1, err

@@ -94,6 +94,7 @@ class _Warnings(threading.local):
 
 _WARNINGS = _Warnings()
 _OPTIONS = {"quiet": False, "strict": False}
+_PRINTED: set[str] = set()
 
 
 def _show_warning(message: Any, category: type[Warning], filename: str, lineno: int, file: Any = None, line: Any = None) -> None:
@@ -105,7 +106,10 @@ def _show_warning(message: Any, category: type[Warning], filename: str, lineno: 
     if _WARNINGS.records is not None:
         if text not in _WARNINGS.records:
             _WARNINGS.records.append(text)
-    elif not _OPTIONS["quiet"]:
+    elif not _OPTIONS["quiet"] and text not in _PRINTED:
+        # Once per run: one cause can warn from several steps (a spectrum's span, for CIE 224
+        # and for TM-30).
+        _PRINTED.add(text)
         print(f"chromata: warning: {text}", file=sys.stderr)
 
 
@@ -1164,6 +1168,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    _PRINTED.clear()
     _OPTIONS["quiet"] = bool(getattr(args, "quiet", False))
     _OPTIONS["strict"] = bool(getattr(args, "strict", False))
     commands = {

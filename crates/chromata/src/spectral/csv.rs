@@ -24,15 +24,29 @@ impl SpectralTable {
     }
 }
 
-fn split_fields(line: &str) -> Vec<&str> {
-    let fields: Vec<&str> = if line.contains(',') {
-        line.split(',').collect()
-    } else if line.contains(';') {
-        line.split(';').collect()
+/// The fields of a line: separated by ";" or tabs, where a decimal comma is allowed ("0,25", as
+/// spreadsheets write numbers in many locales), else by ",", else by blanks.
+fn split_fields(line: &str) -> Vec<std::borrow::Cow<'_, str>> {
+    let (fields, decimal_comma): (Vec<&str>, bool) = if line.contains(';') {
+        (line.split(';').collect(), true)
+    } else if line.contains('\t') {
+        (line.split('\t').collect(), true)
+    } else if line.contains(',') {
+        (line.split(',').collect(), false)
     } else {
-        line.split_whitespace().collect()
+        (line.split_whitespace().collect(), false)
     };
-    fields.into_iter().map(|f| f.trim().trim_matches('"').trim()).collect()
+    fields
+        .into_iter()
+        .map(|f| {
+            let f = f.trim().trim_matches('"').trim();
+            if decimal_comma && f.matches(',').count() == 1 && !f.contains('.') {
+                f.replace(',', ".").into()
+            } else {
+                f.into()
+            }
+        })
+        .collect()
 }
 
 /// The rows of a small numeric table compiled into the crate (a header line, then `N`
@@ -120,11 +134,22 @@ pub fn parse_reader<R: std::io::BufRead>(mut reader: R, origin: &str) -> Result<
                 if !v.is_finite() {
                     return Err(err(lineno, format!("wavelength {v} is not finite")));
                 }
+                // Increasing, or decreasing throughout (as the first two rows say; reversed at
+                // the end).
                 if let Some(&prev) = wavelengths.last() {
-                    if v <= prev {
+                    let decreasing = wavelengths.len() >= 2 && wavelengths[1] < wavelengths[0];
+                    let ok = if wavelengths.len() == 1 {
+                        v != prev
+                    } else if decreasing {
+                        v < prev
+                    } else {
+                        v > prev
+                    };
+                    if !ok {
+                        let order = if decreasing { "decrease" } else { "increase" };
                         return Err(err(
                             lineno,
-                            format!("wavelength {v} does not increase (the row before has {prev})"),
+                            format!("wavelength {v} does not {order} (the row before has {prev})"),
                         ));
                     }
                 }
@@ -143,6 +168,11 @@ pub fn parse_reader<R: std::io::BufRead>(mut reader: R, origin: &str) -> Result<
     }
     let names = names.unwrap_or_else(|| (1..width).map(|i| format!("value{i}")).collect());
     let (n, cols) = (wavelengths.len(), width - 1);
+    if n >= 2 && wavelengths[1] < wavelengths[0] {
+        wavelengths.reverse();
+        let rows_reversed: Vec<f64> = rows.chunks_exact(cols).rev().flatten().copied().collect();
+        rows = rows_reversed;
+    }
     let mut values = Vec::new();
     values
         .try_reserve_exact(rows.len())
@@ -230,12 +260,36 @@ mod tests {
     }
 
     #[test]
+    fn spreadsheet_exports_and_descending_wavelengths() {
+        // Semicolons or tabs with decimal commas (a spreadsheet in a comma-decimal locale), or
+        // with decimal points; a header row; a byte-order mark and CRLF line ends.
+        let expected = SpectralTable {
+            names: vec!["a".into(), "b".into()],
+            wavelengths: vec![400.0, 410.5],
+            values: vec![0.25, 3.0, 1.5, 4.0],
+        };
+        for text in [
+            "\u{feff}nm;a;b\r\n400;0,25;1,5\r\n410,5;3;4\r\n",
+            "nm\ta\tb\n400\t0,25\t1,5\n410,5\t3\t4\n",
+            "nm;a;b\n400;0.25;1.5\n410.5;3;4\n",
+            "nm,a,b\n400,0.25,1.5\n410.5,3,4\n",
+        ] {
+            assert_eq!(parse(text, "s.csv").unwrap(), expected, "{text:?}");
+        }
+        // Wavelengths listed from long to short are the same table.
+        assert_eq!(parse("nm,a,b\n410.5,3,4\n400,0.25,1.5\n", "d.csv").unwrap(), expected);
+    }
+
+    #[test]
     fn malformed_files_name_line_and_problem() {
         let cases = [
             ("", "no data rows"),
             ("w,a\n", "no data rows"),
             ("400,1\n410,x\n", "line 2: column 2: \"x\" is not a number"),
             ("400,1\n400,2\n", "line 2: wavelength 400 does not increase"),
+            ("400,1\n410,2\n405,3\n", "line 3: wavelength 405 does not increase"),
+            ("410,1\n400,2\n405,3\n", "line 3: wavelength 405 does not decrease"),
+            ("400;1,5;2\n410;x;3\n", "line 2: column 2: \"x\" is not a number"),
             ("400,1,2\n410,2\n", "line 2: expected 3 fields"),
         ];
         for (text, expected) in cases {
