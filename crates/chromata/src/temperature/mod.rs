@@ -93,6 +93,8 @@ impl CctMethod {
             name,
             &[
                 ("exact", Exact),
+                // colour-science's name for the Planckian locus computed from Planck's law.
+                ("Planck 1900", Exact),
                 ("Ohno 2013", Ohno2013),
                 ("Ohno 2014", Ohno2013),
                 ("Robertson 1968", Robertson1968),
@@ -102,6 +104,8 @@ impl CctMethod {
                 ("Krystek 1985", Krystek1985),
                 ("Kang 2002", Kang2002),
                 ("CIE D series", CieDaylight),
+                // colour-science's name for the same method.
+                ("CIE Illuminant D Series", CieDaylight),
                 ("CIE D", CieDaylight),
                 ("daylight", CieDaylight),
             ],
@@ -603,6 +607,19 @@ pub fn cct_to_uv(cct_duv: &[f64], method: CctMethod, options: &CctOptions) -> Re
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn colour_science_method_names_are_accepted() {
+        // colour-science 0.4.7's CCT_METHODS keys, as its users write them.
+        assert_eq!(CctMethod::from_name("CIE Illuminant D Series"), Ok(CctMethod::CieDaylight));
+        assert_eq!(CctMethod::from_name("Planck 1900"), Ok(CctMethod::Exact));
+        assert_eq!(CctMethod::from_name("McCamy 1992"), Ok(CctMethod::McCamy1992));
+        assert_eq!(CctMethod::from_name("Ohno 2013"), Ok(CctMethod::Ohno2013));
+        assert_eq!(CctMethod::from_name("Robertson 1968"), Ok(CctMethod::Robertson1968));
+        assert_eq!(CctMethod::from_name("Hernandez 1999"), Ok(CctMethod::Hernandez1999));
+        assert_eq!(CctMethod::from_name("Krystek 1985"), Ok(CctMethod::Krystek1985));
+        assert_eq!(CctMethod::from_name("Kang 2002"), Ok(CctMethod::Kang2002));
+    }
 
     #[test]
     fn reference_values_exact() {
