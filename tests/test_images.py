@@ -321,8 +321,9 @@ def test_half_float_tiff_round_trips_and_tifffile_reads_it(tmp_path):
     for bad in (12, 0, "16"):
         with pytest.raises(ValueError, match="bit_depth must be 8, 16 or 32"):
             c.write_image(tmp_path / "x.tif", np.zeros((2, 2, 3), np.float32), bit_depth=bad)
-    with pytest.raises(ValueError, match="32 for float data only"):
-        c.write_image(tmp_path / "x.tif", np.zeros((2, 2, 3), np.uint8), bit_depth=32)
+    # Integer codes as 32-bit float: divided by their largest code.
+    c.write_image(tmp_path / "f.tif", np.array([[[0, 32768, 65535]]], np.uint16), bit_depth=32)
+    np.testing.assert_array_equal(c.read_image(tmp_path / "f.tif")[0], np.array([[[0, 32768 / 65535, 1]]], np.float32))
 
 
 def test_white_balance_bit_depth_option(tmp_path, capsys):
@@ -447,7 +448,7 @@ def test_png_gama_and_chrm_are_read_and_decide_linear(tmp_path, capsys):
     report = tmp_path / "r.json"
     assert main(["white-balance", str(tmp_path / "lin.png"), "-o", str(tmp_path / "o.png"), "--from", "A", "--json", str(report), "-q"]) == 0
     record = json.loads(report.read_text())["files"][0]
-    assert record["encoded"] is False and record["space"] == "Rec.2020"
+    assert record["encoded"] is False and record["space"] == "Rec.2020" and record["file_gamma"] == 1.0
     assert record["highlights"] == "clip"  # the default for linear data
     expected = c.white_balance(img, "A", space="Rec.2020", encoded=False, cat="CAT16", highlights="clip")
     np.testing.assert_array_equal(c.read_image(tmp_path / "o.png")[0], expected)

@@ -535,7 +535,7 @@ def _white_balance_work(settings: dict[str, Any]) -> Any:
             )
         detected = info["color_space"]
         space = settings["space"] or detected or ("sRGB" if info["sample"] != "float" else "Rec.709")
-        record.update(detected_space=detected, space=color_space(space).name, encoded=encoded)
+        record.update(detected_space=detected, space=color_space(space).name, encoded=encoded, file_gamma=file_gamma)
         if detected is None and settings["space"] is None and (info["icc_profile"] is not None or info["chromaticities"] is not None):
             warnings.warn(f"the file's colour space is not a built-in one; processed as {space} (give --space to say which)", ChromataWarning)
         if settings["auto"]:

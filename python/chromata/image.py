@@ -113,7 +113,8 @@ def write_image(
     """Writes `(H, W)` or `(H, W, C)` samples (C = 1–4; 2 and 4 carry alpha) by the file's
     extension. uint8/uint16 are written as they are; float32 as 32-bit float and float16 as half
     float (TIFF, EXR) unless `bit_depth` asks otherwise: 16 → half float in EXR, uint16 in
-    PNG/TIFF (values in [0, 1] scaled, rounded); 8 → uint8; 32 → 32-bit float. `color_space` records the space's chromaticities and white in
+    PNG/TIFF (values in [0, 1] scaled, rounded); 8 → uint8; 32 → 32-bit float (integer codes
+    divided by their largest, so in [0, 1]). `color_space` records the space's chromaticities and white in
     EXR, or embeds the space's standard ICC profile in PNG, TIFF and JPEG (sRGB, Display P3,
     DCI-P3, Rec.2020, Rec.2100 PQ/HLG, Adobe RGB, ProPhoto RGB, ACES2065-1, ACEScg).
     `metadata` (the info dict of `read_image`) writes the source file's ICC profile, EXIF, XMP,
@@ -131,8 +132,8 @@ def write_image(
     """
     a = image_array(image)
     ext = os.path.splitext(os.fspath(path))[1].lower()
-    if bit_depth not in (None, 8, 16, 32) or (bit_depth == 32 and a.dtype.kind != "f"):
-        raise ValueError(f"bit_depth must be 8, 16 or 32 (32 for float data only), got {bit_depth!r}")
+    if bit_depth not in (None, 8, 16, 32):
+        raise ValueError(f"bit_depth must be 8, 16 or 32, got {bit_depth!r}")
     if not overwrite and os.path.lexists(path):
         raise FileExistsError(f"{os.fspath(path)}: file exists; pass overwrite=True to replace it")
     half = False
@@ -147,6 +148,9 @@ def write_image(
             a, half = a.astype(np.float16, copy=False).view(np.uint16), True
         else:
             a = a.astype(np.float32, copy=False)
+    elif bit_depth == 32:
+        # Integer codes as float in [0, 1] (still encoded, as the codes were).
+        a = a.astype(np.float32) / np.float32(np.iinfo(a.dtype).max)
     else:
         if bit_depth == 8 and a.dtype == np.uint16:
             a = ((a.astype(np.uint32) * 255 + 32767) // 65535).astype(np.uint8)
