@@ -114,8 +114,8 @@ def write_image(
     extension. uint8/uint16 are written as they are; float32 as 32-bit float and float16 as half
     float (TIFF, EXR) unless `bit_depth` asks otherwise: 16 → half float in EXR, uint16 in
     PNG/TIFF (values in [0, 1] scaled, rounded); 8 → uint8; 32 → 32-bit float (integer codes
-    divided by their largest, so in [0, 1]). `color_space` records the space's chromaticities and white in
-    EXR, or embeds the space's standard ICC profile in PNG, TIFF and JPEG (sRGB, Display P3,
+    divided by their largest, so in [0, 1]). `color_space` records the space's chromaticities
+    and white in EXR, or embeds the space's standard ICC profile in PNG, TIFF and JPEG (sRGB, Display P3,
     DCI-P3, Rec.2020, Rec.2100 PQ/HLG, Adobe RGB, ProPhoto RGB, ACES2065-1, ACEScg).
     `metadata` (the info dict of `read_image`) writes the source file's ICC profile, EXIF, XMP,
     resolution and colour chunks back (those the format holds); `color_space` then replaces its
