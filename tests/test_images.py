@@ -343,6 +343,10 @@ def test_white_balance_bit_depth_option(tmp_path, capsys):
         assert wb(src, dst) == 1
         err = capsys.readouterr().err
         assert message in err and not (tmp_path / dst).exists(), err
+    # An extension that names no format is refused up front (exit 2), as develop does.
+    assert wb("i16.tif", "a.webp") == 2
+    err = capsys.readouterr().err
+    assert "a.webp: the output's extension decides its format: .tif, .png, .exr or .jpg" in err and err.count("\n") == 1, err
     assert wb("i16.tif", "a.jpg", "--bit-depth", "8", "-q") == 0
     assert c.read_image(tmp_path / "a.jpg")[0].dtype == np.uint8
     assert wb("f.tif", "b.png", "--bit-depth", "16", "--json", str(tmp_path / "r.json")) == 0

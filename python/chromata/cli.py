@@ -466,6 +466,7 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
 
     inputs = [pathlib.Path(p) for p in args.inputs]
     out, to_dir = _output_target(args.output, inputs)
+    _check_output_extension(out, to_dir)
     settings = {
         "source": args.source, "auto": args.auto, "patch": patch, "target_xy": target_xy, "cat": args.cat, "space": args.space,
         "encoded": args.encoded, "highlights": args.highlights, "to_space": args.to_space, "force": args.force, "bit_depth": args.bit_depth,
@@ -477,6 +478,12 @@ def _white_balance_files(args: argparse.Namespace) -> dict[str, Any]:
         "options": {"highlights": args.highlights, "space": args.space, "to_space": args.to_space, "encoded": args.encoded, "bit_depth": args.bit_depth},
     }
     return _run_batch(args, inputs, lambda p: out / p.name if to_dir else out, work, options)
+
+
+def _check_output_extension(out: pathlib.Path, to_dir: bool) -> None:
+    """Refuses, up front, an output file whose extension names no format chromata writes."""
+    if not to_dir and out.suffix.lower() not in _DEVELOP_FORMATS:
+        raise CliError(f"{out}: the output's extension decides its format: .tif, .png, .exr or .jpg")
 
 
 def _output_target(output: str, inputs: list[pathlib.Path]) -> tuple[pathlib.Path, bool]:
@@ -680,8 +687,7 @@ def _develop_files(args: argparse.Namespace) -> dict[str, Any]:
     _check_report_path(args.json, args.force)
     inputs = [pathlib.Path(p) for p in args.inputs]
     out, to_dir = _output_target(args.output, inputs)
-    if not to_dir and out.suffix.lower() not in _DEVELOP_FORMATS:
-        raise CliError(f"{out}: the output's extension decides its format: .tif, .png, .exr or .jpg")
+    _check_output_extension(out, to_dir)
 
     def work(path: pathlib.Path, dest: pathlib.Path, record: dict[str, Any]) -> None:
         kind = _DEVELOP_FORMATS[dest.suffix.lower()]
