@@ -138,7 +138,10 @@ def test_csv_round_trip(tmp_path):
         ("", "no data rows"),
         ("wavelength,value\n", "no data rows"),
         ("400,1\n410,abc\n", "line 2: column 2: \"abc\" is not a number"),
-        ("400,1\n390,2\n", "line 2: wavelength 390 does not increase"),
+        ("400,1\n410,2\n405,3\n", "line 3: wavelength 405 does not increase"),
+        # Long to short is read (reversed); a turn back is not.
+        ("400,1\n390,2\n395,3\n", "line 3: wavelength 395 does not decrease"),
+        ("400,1\n400,2\n", "line 2: wavelength 400 does not increase"),
         ("400,1,2\n410,2\n", "line 2: expected 3 fields"),
     ],
 )
@@ -148,6 +151,14 @@ def test_malformed_csv_names_file_line_and_problem(tmp_path, text, message):
     with pytest.raises(ValueError) as e:
         c.Spectrum.read_csv(path)
     assert str(path) in str(e.value) and message in str(e.value)
+
+
+def test_csv_from_long_to_short_wavelengths_is_the_same_spectrum(tmp_path):
+    (tmp_path / "up.csv").write_text("400,1\n410,2\n420,4\n")
+    (tmp_path / "down.csv").write_text("420,4\n410,2\n400,1\n")
+    up, down = c.Spectrum.read_csv(tmp_path / "up.csv"), c.Spectrum.read_csv(tmp_path / "down.csv")
+    np.testing.assert_array_equal(down.wavelengths, [400, 410, 420])
+    np.testing.assert_array_equal(down.values, up.values)
 
 
 def test_missing_csv_is_file_not_found(tmp_path):
