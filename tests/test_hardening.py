@@ -157,6 +157,30 @@ def test_cmyk_jpeg_is_refused_not_misread(tmp_path):
     assert c.read_image(tmp_path / "rgb.jpg")[0].shape == (32, 48, 3)
 
 
+def test_planar_tiled_tiff_claiming_huge_tiles_is_refused(tmp_path):
+    """Tiles far larger than the image, in a tiled TIFF with separate planes: the later planes'
+    bottom tiles are decoded at full size, so a TileLength of 2²⁰ rows on a 16-row image would
+    cost that memory (or a deflate stream could fill it). Refused before any tile is read; a
+    real tile larger than the image (256 × 256 on 37 × 53) still reads."""
+    import tifffile
+
+    planes = (np.random.default_rng(3).random((3, 16, 53)) * 200).astype(np.uint16)
+    good = tmp_path / "good.tif"
+    tifffile.imwrite(good, planes, photometric="rgb", planarconfig="separate", tile=(16, 16), compression="zlib")
+    with tifffile.TiffFile(good) as t:
+        offset = t.pages[0].tags["TileLength"].valueoffset
+    data = bytearray(good.read_bytes())
+    data[offset : offset + 4] = struct.pack("<I", 1 << 20)  # still one tile down: the counts agree
+    hostile = tmp_path / "hostile.tif"
+    hostile.write_bytes(bytes(data))
+    with pytest.raises(ValueError, match=r"hostile.tif: tiles of 16×1048576 for an image of 53×16 pixels"):
+        c.read_image(hostile)
+    big_tiles = tmp_path / "big_tiles.tif"
+    small = (np.random.default_rng(4).random((3, 37, 53)) * 200).astype(np.uint16)
+    tifffile.imwrite(big_tiles, small, photometric="rgb", planarconfig="separate", tile=(256, 256))
+    np.testing.assert_array_equal(c.read_image(big_tiles)[0], np.moveaxis(small, 0, -1))
+
+
 def test_csv_of_100_MB_on_one_line_is_refused_in_bounded_memory(tmp_path):
     path = tmp_path / "wide.csv"
     with open(path, "w") as f:

@@ -171,6 +171,16 @@ fn planar_tiles<R: std::io::Read + std::io::Seek>(
     }
     let (across, per_plane) = (w.div_ceil(tw), w.div_ceil(tw) * h.div_ceil(tl));
     let plane_len = w * h;
+    // The crate decodes the later planes' bottom tiles at full size: a tile far larger than the
+    // image (a few kB of deflate can claim a TileLength of 2²⁵ rows) would cost that memory.
+    // Real tiles are at most a few times the image (a 256×256 tile on a 100×100 image).
+    let tile_samples = tw as u128 * tl as u128;
+    if tile_samples > (4 * plane_len as u128).max(1 << 22) {
+        return Err(Error::file(
+            path,
+            format!("tiles of {tw}×{tl} for an image of {w}×{h} pixels; the file is corrupt"),
+        ));
+    }
     let mut out: Option<DecodingResult> = None;
     for plane in 0..channels {
         for t in 0..per_plane {
