@@ -658,6 +658,12 @@ def bench_models(n: int = 100_000) -> None:
     ok = np.isfinite(a)
     np.testing.assert_allclose(a[ok], b[ok], rtol=2e-6)
     record("xy_to_CCT Kang 2002 10⁵", "colour", t_ours, t_peer, "colour timed on 200 (Nelder–Mead per colour), scaled")
+    # colour's D series from xy builds one SpectralDistribution per call: timed on 200, scaled.
+    xyd = colour.temperature.CCT_to_xy_CIE_D(rng.uniform(4000, 25000, n))
+    t_ours = best_of(lambda: ch.sd_CIE_illuminant_D_series(xyd))
+    t_peer = best_of(lambda: [colour.sd_CIE_illuminant_D_series(p) for p in xyd[:200]], repeat=2) * (n / 200)
+    np.testing.assert_allclose(ch.sd_CIE_illuminant_D_series(xyd[:200]).values, [colour.sd_CIE_illuminant_D_series(p).values for p in xyd[:200]], rtol=1e-12)
+    record("sd_CIE_illuminant_D_series 10⁵ (300–830 nm, 5 nm)", "colour", t_ours, t_peer, "colour timed on 200 (one spectrum a call), scaled")
 
 
 def main() -> None:

@@ -405,3 +405,28 @@ def test_xyz_to_sd_dispatcher(rng):
             np.testing.assert_allclose(c.sd_to_RGB(sd, "sRGB"), c.XYZ_to_RGB(XYZ, "sRGB"), atol=2e-3, err_msg=method)
     with pytest.raises(ValueError, match='did you mean "Otsu 2018"'):
         c.XYZ_to_sd(XYZ, "Otsu")
+
+
+def test_sd_CIE_illuminant_D_series_reproduces_the_CIE_tables_and_colour():
+    """colour-science's own test (colour/colorimetry/tests/test_illuminants.py): the D series at
+    the nominal CCTs × 1.4388/1.4380 equals CIE 015's tabulated D50, D55, D65, D75 within 0.001;
+    and the same spectra as colour 0.4.7's function on 10⁴ random daylight chromaticities, with
+    and without the three-decimal rounding of M1, M2."""
+    for name, cct in (("D50", 5000), ("D55", 5500), ("D65", 6500), ("D75", 7500)):
+        xy = c.CCT_to_xy(cct * 1.4388 / 1.4380, method="CIE D series")
+        table = c.illuminant(name)
+        ours = c.sd_CIE_illuminant_D_series(xy, wavelengths=table.wavelengths)
+        np.testing.assert_allclose(ours.values, table.values, rtol=0.001, atol=0.001, err_msg=name)
+    rng = np.random.default_rng(17)
+    xy = colour.temperature.CCT_to_xy_CIE_D(rng.uniform(4000, 25000, 10_000)) + rng.normal(0, 0.002, (10_000, 2))
+    for rounding in (True, False):
+        ours = c.sd_CIE_illuminant_D_series(xy, M1_M2_rounding=rounding)
+        theirs = np.array([colour.sd_CIE_illuminant_D_series(p, M1_M2_rounding=rounding).values for p in xy])
+        assert ours.values.shape == (10_000, 107) and theirs.shape == ours.values.shape
+        np.testing.assert_allclose(ours.values, theirs, rtol=1e-12, atol=1e-10)
+    np.testing.assert_array_equal(ours.wavelengths, colour.sd_CIE_illuminant_D_series(xy[0]).wavelengths)
+    # A degenerate chromaticity (zero denominator of M1, M2) gives NaN for that spectrum only.
+    x = 0.3
+    y = (0.0241 + 0.2562 * x) / 0.7341
+    both = c.sd_CIE_illuminant_D_series([[x, y], [0.3127, 0.3290]]).values
+    assert np.isnan(both[0]).all() and np.isfinite(both[1]).all()

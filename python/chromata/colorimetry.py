@@ -25,6 +25,7 @@ __all__ = [
     "observer",
     "illuminant",
     "daylight",
+    "sd_CIE_illuminant_D_series",
     "blackbody",
     "sd_to_XYZ",
     "sd_white_point",
@@ -194,6 +195,27 @@ def daylight(cct: ArrayLike, wavelengths: ArrayLike | None = None) -> Spectrum:
         )
     wl_arg = None if wavelengths is None else np.ascontiguousarray(as_float64(wavelengths, "wavelengths")).tolist()
     wl, values = _core.daylight(c, wl_arg)
+    return Spectrum(wl, values, "linear")
+
+
+def sd_CIE_illuminant_D_series(xy: ArrayLike, M1_M2_rounding: bool = True, wavelengths: ArrayLike | None = None) -> Spectrum:
+    """CIE daylight (the D series) of chromaticity `xy` (xD, yD): S0 + M1·S1 + M2·S2 with M1, M2
+    from the chromaticity (CIE 015:2018 eq. 3.5), rounded to three decimals unless
+    `M1_M2_rounding=False` (§3.1.3), as colour-science's function of the same name. `xy` may be
+    `(..., 2)`: values have shape `xy.shape[:-1] + (n,)`. On the basis' 5 nm grid (300–830 nm)
+    unless `wavelengths` is given. Any chromaticity is taken (the model is defined for daylight
+    xy of 4000–25000 K); a degenerate one gives NaN for that spectrum.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> xy = chromata.CCT_to_xy(6500 * 1.4388 / 1.4380, method="CIE D series")  # D65's xy
+    >>> float(chromata.sd_CIE_illuminant_D_series(xy).values[50].round(3))  # 550 nm; CIE 015 Table T.1: 104.046
+    104.046
+    """
+    c = as_float64(xy, "xy")
+    wl_arg = None if wavelengths is None else np.ascontiguousarray(as_float64(wavelengths, "wavelengths")).tolist()
+    wl, values = _core.daylight_from_xy(np.ascontiguousarray(c), bool(M1_M2_rounding), wl_arg)
     return Spectrum(wl, values, "linear")
 
 

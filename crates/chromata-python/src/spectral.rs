@@ -105,8 +105,28 @@ fn daylight<'py>(
 ) -> PyResult<(Vec<f64>, Bound<'py, PyArrayDyn<f64>>)> {
     let c = input(&cct, None, "cct")?;
     let s = detach(py, || ill::daylight(c.data(), wavelengths.as_deref())).map_err(to_py_err)?;
-    let n = s.wavelengths().len();
-    Ok((s.wavelengths().to_vec(), output(py, s.values().to_vec(), c.shape(), Some(n))?))
+    let (wl, values) = s.into_parts();
+    let n = wl.len();
+    Ok((wl, output(py, values, c.shape(), Some(n))?))
+}
+
+/// (wavelengths, values (..., n)) of CIE daylight at each chromaticity `(..., 2)`, M1 and M2
+/// rounded to three decimals when `round`.
+#[pyfunction]
+#[pyo3(signature = (xy, round, wavelengths=None))]
+fn daylight_from_xy<'py>(
+    py: Python<'py>,
+    xy: PyReadonlyArrayDyn<'py, f64>,
+    round: bool,
+    wavelengths: Option<Vec<f64>>,
+) -> PyResult<(Vec<f64>, Bound<'py, PyArrayDyn<f64>>)> {
+    let c = input(&xy, Some(2), "xy")?;
+    let xys: Vec<[f64; 2]> = c.data().chunks_exact(2).map(|p| [p[0], p[1]]).collect();
+    let s = detach(py, || ill::daylight_from_xy(&xys, round, wavelengths.as_deref())).map_err(to_py_err)?;
+    let (wl, values) = s.into_parts();
+    let n = wl.len();
+    let lead = &c.shape()[..c.shape().len() - 1];
+    Ok((wl, output(py, values, lead, Some(n))?))
 }
 
 /// Planck radiance (W·sr⁻¹·m⁻²·nm⁻¹) for each temperature: `(..., n)`.
@@ -164,6 +184,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(illuminant_names, m)?)?;
     m.add_function(wrap_pyfunction!(illuminant, m)?)?;
     m.add_function(wrap_pyfunction!(daylight, m)?)?;
+    m.add_function(wrap_pyfunction!(daylight_from_xy, m)?)?;
     m.add_function(wrap_pyfunction!(blackbody, m)?)?;
     m.add_function(wrap_pyfunction!(read_spectral_csv, m)?)?;
     m.add_function(wrap_pyfunction!(write_spectral_csv, m)?)?;

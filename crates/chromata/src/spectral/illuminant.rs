@@ -160,6 +160,28 @@ pub fn daylight_m(cct: f64) -> Option<(f64, f64)> {
 /// (300–830 nm) or, when given, on `wavelengths` (the basis resampled linearly). A CCT outside
 /// 4000–25000 K gives a row of NaN. The result interpolates linearly.
 pub fn daylight(ccts: &[f64], wavelengths: Option<&[f64]>) -> Result<Spectrum> {
+    daylight_from_weights(ccts.iter().map(|&cct| daylight_m(cct)), ccts.len(), wavelengths)
+}
+
+/// CIE daylight for chromaticities (xD, yD), as colour-science's `sd_CIE_illuminant_D_series`:
+/// M1, M2 from the chromaticity (CIE 015:2018 eq. 3.5), rounded to three decimals when `round`
+/// (§3.1.3), for any chromaticity (no CCT range: the model's extrapolation is the caller's);
+/// a chromaticity whose weights are not finite gives a row of NaN. Grid as `daylight`.
+pub fn daylight_from_xy(xys: &[[f64; 2]], round: bool, wavelengths: Option<&[f64]>) -> Result<Spectrum> {
+    let three = |m: f64| if round { (m * 1000.0).round() / 1000.0 } else { m };
+    let weights = xys.iter().map(|&xy| {
+        let (m1, m2) = daylight_m_from_xy(xy);
+        (m1.is_finite() && m2.is_finite()).then(|| (three(m1), three(m2)))
+    });
+    daylight_from_weights(weights, xys.len(), wavelengths)
+}
+
+/// S0 + M1·S1 + M2·S2 for each pair of weights (None: a row of NaN), `count` rows.
+fn daylight_from_weights(
+    weights: impl Iterator<Item = Option<(f64, f64)>>,
+    count: usize,
+    wavelengths: Option<&[f64]>,
+) -> Result<Spectrum> {
     let t = data::daylight_basis();
     let basis =
         Spectrum::new(t.wavelengths.clone(), t.values.clone(), vec![3])?.with_interpolation(Interpolation::Linear);
@@ -168,17 +190,20 @@ pub fn daylight(ccts: &[f64], wavelengths: Option<&[f64]>) -> Result<Spectrum> {
         None => basis,
     };
     let (s0, s1, s2) = (basis.row(0), basis.row(1), basis.row(2));
-    let values = ccts
-        .iter()
-        .flat_map(|&cct| {
-            let m = daylight_m(cct);
-            (0..s0.len()).map(move |i| match m {
-                Some((m1, m2)) => s0[i] + m1 * s1[i] + m2 * s2[i],
-                None => f64::NAN,
-            })
-        })
-        .collect();
-    Ok(Spectrum::new(basis.wavelengths().to_vec(), values, vec![ccts.len()])?.with_interpolation(Interpolation::Linear))
+    // The weights as rows of two (NaN for none), then every spectrum written in parallel
+    // straight into its place: 10⁵ spectra are 85 MB, which a serial collect grew by copies.
+    let m: Vec<f64> = weights.flat_map(|w| w.map_or([f64::NAN; 2], |(m1, m2)| [m1, m2])).collect();
+    debug_assert_eq!(m.len(), 2 * count);
+    let values = crate::parallel::map_chunks(&m, 2, s0.len(), |rows, out| {
+        for (w, o) in rows.chunks_exact(2).zip(out.chunks_exact_mut(s0.len())) {
+            let (m1, m2) = (w[0], w[1]);
+            for (i, v) in o.iter_mut().enumerate() {
+                // NaN weights (no spectrum) give NaN throughout.
+                *v = s0[i] + m1 * s1[i] + m2 * s2[i];
+            }
+        }
+    });
+    Ok(Spectrum::new(basis.wavelengths().to_vec(), values, vec![count])?.with_interpolation(Interpolation::Linear))
 }
 
 /// CIE-tabulated white points (x, y).

@@ -56,6 +56,11 @@ impl Spectrum {
         &self.values
     }
 
+    /// The wavelengths and the values (row-major), moved out (no copy of a large batch).
+    pub fn into_parts(self) -> (Vec<f64>, Vec<f64>) {
+        (self.wavelengths, self.values)
+    }
+
     /// The leading (batch) shape; empty for a single spectrum.
     pub fn shape(&self) -> &[usize] {
         &self.shape
