@@ -77,27 +77,7 @@ pub fn check_claim(path: &Path, what: &str, decoded: u128, raw: u128, file_len: 
 pub fn zeroed<T: Clone + Default>(path: &Path, n: usize) -> Result<Vec<T>> {
     let mut v = Vec::new();
     v.try_reserve_exact(n).map_err(|_| Error::file(path, format!("out of memory for {n} samples")))?;
-    #[cfg(target_os = "linux")]
-    advise_huge_pages(v.as_mut_ptr() as *mut u8, n * std::mem::size_of::<T>());
+    crate::parallel::advise_huge_pages(v.as_mut_ptr() as *mut u8, n * std::mem::size_of::<T>());
     v.resize(n, T::default());
     Ok(v)
-}
-
-/// `madvise(MADV_HUGEPAGE)` on the whole pages inside `[ptr, ptr + len)`, for buffers of 4 MiB
-/// or more; only advice, so a failure is ignored.
-#[cfg(target_os = "linux")]
-fn advise_huge_pages(ptr: *mut u8, len: usize) {
-    const PAGE: usize = 4096;
-    if len < 4 << 20 {
-        return;
-    }
-    let start = (ptr as usize).div_ceil(PAGE) * PAGE;
-    let end = (ptr as usize + len) / PAGE * PAGE;
-    if end > start {
-        // SAFETY: the range lies inside an allocation this process owns; madvise only changes
-        // how the kernel backs it, not its contents or validity.
-        unsafe {
-            libc::madvise(start as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE);
-        }
-    }
 }

@@ -188,6 +188,7 @@ where
     use std::mem::MaybeUninit;
     let n = input.len() / N * M;
     let mut out: Vec<MaybeUninit<f64>> = Vec::with_capacity(n);
+    advise_huge_pages(out.as_mut_ptr() as *mut u8, n * std::mem::size_of::<f64>());
     // SAFETY: MaybeUninit needs no initialisation.
     unsafe { out.set_len(n) };
     // Whole runs of rows, compiled for AVX2 where the CPU has it (the same bits), written
@@ -197,6 +198,32 @@ where
     // SAFETY: for_each_chunk hands out all of `out`, each run zipped with an input run of at
     // least as many whole rows, and map_rows_into writes every row of its run.
     unsafe { assume_init(out) }
+}
+
+/// `madvise(MADV_HUGEPAGE)` on the whole pages inside `[ptr, ptr + len)` of a new allocation,
+/// for buffers of 4 MiB or more, before they are first touched (as numpy does for its arrays):
+/// filling them then takes 2 MiB page faults instead of 4 KiB ones. Only advice: a failure is
+/// ignored, and without libc (other systems, or neither the `parallel` nor the `image` feature)
+/// it does nothing.
+pub(crate) fn advise_huge_pages(ptr: *mut u8, len: usize) {
+    #[cfg(all(target_os = "linux", any(feature = "parallel", feature = "image")))]
+    {
+        const PAGE: usize = 4096;
+        if len < 4 << 20 {
+            return;
+        }
+        let start = (ptr as usize).div_ceil(PAGE) * PAGE;
+        let end = (ptr as usize + len) / PAGE * PAGE;
+        if end > start {
+            // SAFETY: the range lies inside an allocation this process owns; madvise only
+            // changes how the kernel backs it, not its contents or validity.
+            unsafe {
+                libc::madvise(start as *mut libc::c_void, end - start, libc::MADV_HUGEPAGE);
+            }
+        }
+    }
+    #[cfg(not(all(target_os = "linux", any(feature = "parallel", feature = "image"))))]
+    let _ = (ptr, len);
 }
 
 /// The vector of f64 that `v` holds.
@@ -220,6 +247,7 @@ where
     use std::mem::MaybeUninit;
     let n = input.len() / in_len.max(1) * out_len;
     let mut out: Vec<MaybeUninit<f64>> = Vec::with_capacity(n);
+    advise_huge_pages(out.as_mut_ptr() as *mut u8, n * std::mem::size_of::<f64>());
     // SAFETY: MaybeUninit needs no initialisation; every element is written below before the
     // vector is read as f64.
     unsafe { out.set_len(n) };
