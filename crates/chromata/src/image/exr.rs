@@ -1,7 +1,8 @@
 //! OpenEXR through the `exr` crate: half, float and uint channels of the first part, as R, G,
-//! B (+A) or Y (+A), or a layer's (`colour_channels`); the `chromaticities` and `adoptedNeutral` attributes are kept. The header
-//! is read and checked first (data window, channel sizes against the limits), because the exr
-//! crate zero-fills every channel's buffer before it reads any pixel.
+//! B (+A) or Y (+A), or a layer's (`colour_channels`); the `chromaticities` and
+//! `adoptedNeutral` attributes are kept. The header is read and checked first (data window,
+//! channel sizes against the limits), because the exr crate zero-fills every channel's buffer
+//! before it reads any pixel.
 
 use super::limits::{check_claim, zeroed, Expansion};
 use super::{Format, Image as CImage, Metadata, Pixels, Samples, View};

@@ -169,7 +169,8 @@ fn planar_tiles<R: std::io::Read + std::io::Seek>(
     if tw == 0 || tl == 0 {
         return Err(Error::file(path, "a tile size of zero; the file is corrupt"));
     }
-    let (across, per_plane) = (w.div_ceil(tw), w.div_ceil(tw) * h.div_ceil(tl));
+    let across = w.div_ceil(tw);
+    let per_plane = across * h.div_ceil(tl);
     let plane_len = w * h;
     // The crate decodes the later planes' bottom tiles at full size: a tile far larger than the
     // image (a few kB of deflate can claim a TileLength of 2²⁵ rows) would cost that memory.

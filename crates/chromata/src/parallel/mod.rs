@@ -185,12 +185,8 @@ pub fn map_rows<const N: usize, const M: usize, F>(input: &[f64], f: F) -> Vec<f
 where
     F: Fn([f64; N]) -> [f64; M] + Sync,
 {
-    use std::mem::MaybeUninit;
     let n = input.len() / N * M;
-    let mut out: Vec<MaybeUninit<f64>> = Vec::with_capacity(n);
-    advise_huge_pages(out.as_mut_ptr() as *mut u8, n * std::mem::size_of::<f64>());
-    // SAFETY: MaybeUninit needs no initialisation.
-    unsafe { out.set_len(n) };
+    let mut out = fresh_output(n);
     // Whole runs of rows, compiled for AVX2 where the CPU has it (the same bits), written
     // straight into the new memory: no zeroing first (for one-operation rows such as mired the
     // zeroing was a sixth of the call).
@@ -226,6 +222,16 @@ pub(crate) fn advise_huge_pages(ptr: *mut u8, len: usize) {
     let _ = (ptr, len);
 }
 
+/// A new output of `n` values not yet written (its caller writes every element, on the threads
+/// that do the work), advised onto huge pages when large.
+fn fresh_output(n: usize) -> Vec<std::mem::MaybeUninit<f64>> {
+    let mut out = Vec::with_capacity(n);
+    advise_huge_pages(out.as_mut_ptr() as *mut u8, n * std::mem::size_of::<f64>());
+    // SAFETY: MaybeUninit needs no initialisation.
+    unsafe { out.set_len(n) };
+    out
+}
+
 /// The vector of f64 that `v` holds.
 ///
 /// # Safety
@@ -246,11 +252,8 @@ where
 {
     use std::mem::MaybeUninit;
     let n = input.len() / in_len.max(1) * out_len;
-    let mut out: Vec<MaybeUninit<f64>> = Vec::with_capacity(n);
-    advise_huge_pages(out.as_mut_ptr() as *mut u8, n * std::mem::size_of::<f64>());
-    // SAFETY: MaybeUninit needs no initialisation; every element is written below before the
-    // vector is read as f64.
-    unsafe { out.set_len(n) };
+    // Every element is written below before the vector is read as f64.
+    let mut out = fresh_output(n);
     // for_each_chunk hands out all of `out` (its runs are zipped with at least as many input
     // runs), and each run is zeroed before `f` sees it.
     for_each_chunk(input, in_len, &mut out, out_len, |src, dst| {

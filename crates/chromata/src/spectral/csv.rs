@@ -168,17 +168,18 @@ pub fn parse_reader<R: std::io::BufRead>(mut reader: R, origin: &str) -> Result<
     }
     let names = names.unwrap_or_else(|| (1..width).map(|i| format!("value{i}")).collect());
     let (n, cols) = (wavelengths.len(), width - 1);
-    if n >= 2 && wavelengths[1] < wavelengths[0] {
+    // Long to short: reversed here, and the rows read backwards below (no copy of them).
+    let descending = n >= 2 && wavelengths[1] < wavelengths[0];
+    if descending {
         wavelengths.reverse();
-        let rows_reversed: Vec<f64> = rows.chunks_exact(cols).rev().flatten().copied().collect();
-        rows = rows_reversed;
     }
+    let row = |j: usize| if descending { n - 1 - j } else { j };
     let mut values = Vec::new();
     values
         .try_reserve_exact(rows.len())
         .map_err(|_| Error::File { path: origin.to_string(), problem: "out of memory for the values".into() })?;
     for c in 0..cols {
-        values.extend((0..n).map(|j| rows[j * cols + c]));
+        values.extend((0..n).map(|j| rows[row(j) * cols + c]));
     }
     Ok(SpectralTable { names, wavelengths, values })
 }

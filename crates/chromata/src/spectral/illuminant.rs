@@ -150,10 +150,15 @@ pub fn daylight_m_from_xy(xy: [f64; 2]) -> (f64, f64) {
     ((-1.3515 - 1.7703 * x + 5.9114 * y) / m, (0.0300 - 31.4424 * x + 30.0717 * y) / m)
 }
 
+/// A daylight weight rounded to three decimals, as CIE 015:2018 §3.1.3 prescribes.
+fn three_decimals(m: f64) -> f64 {
+    (m * 1000.0).round() / 1000.0
+}
+
 /// M1, M2 at `cct`, rounded to three decimals as CIE 015:2018 §3.1.3 prescribes.
 pub fn daylight_m(cct: f64) -> Option<(f64, f64)> {
     let (m1, m2) = daylight_m_from_xy(daylight_xy(cct)?);
-    Some(((m1 * 1000.0).round() / 1000.0, (m2 * 1000.0).round() / 1000.0))
+    Some((three_decimals(m1), three_decimals(m2)))
 }
 
 /// CIE daylight S0 + M1·S1 + M2·S2 for each CCT: rows `(ccts.len(), n)` on the basis' 5 nm grid
@@ -168,7 +173,7 @@ pub fn daylight(ccts: &[f64], wavelengths: Option<&[f64]>) -> Result<Spectrum> {
 /// (§3.1.3), for any chromaticity (no CCT range: the model's extrapolation is the caller's);
 /// a chromaticity whose weights are not finite gives a row of NaN. Grid as `daylight`.
 pub fn daylight_from_xy(xys: &[[f64; 2]], round: bool, wavelengths: Option<&[f64]>) -> Result<Spectrum> {
-    let three = |m: f64| if round { (m * 1000.0).round() / 1000.0 } else { m };
+    let three = |m: f64| if round { three_decimals(m) } else { m };
     let weights = xys.iter().map(|&xy| {
         let (m1, m2) = daylight_m_from_xy(xy);
         (m1.is_finite() && m2.is_finite()).then(|| (three(m1), three(m2)))
