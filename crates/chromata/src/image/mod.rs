@@ -315,8 +315,9 @@ mod tests {
 
     #[test]
     fn round_trips_are_bit_exact() {
-        let dir = std::env::temp_dir().join(format!("chromata-img-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        // Removed when dropped, also when an assertion fails.
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path();
         let n = 5 * 3 * 3;
         let cases = [
             ("a.png", sample(Pixels::U16((0..n).map(|i| (i * 1453 % 65536) as u16).collect()), 3)),
@@ -367,6 +368,5 @@ mod tests {
         }
         std::fs::write(dir.join("bad.png"), b"\x89PNG\r\n\x1a\n garbage").unwrap();
         assert!(read_image(&dir.join("bad.png")).is_err());
-        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
