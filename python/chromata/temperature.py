@@ -207,7 +207,13 @@ def _cct_duv(CCT_Duv: ArrayLike) -> NDArray[np.float64]:
     a = as_float64(CCT_Duv, "CCT_Duv")
     if a.ndim >= 1 and a.shape[-1] == 2:
         duv = a[..., 1]
-        if np.any(np.isfinite(duv) & (np.abs(np.nan_to_num(duv)) > 1)):
+        if a.size <= 64:
+            # Plain Python for a few colours, as in `_warn_validity` (NaN compares false).
+            too_far = any(1 < abs(d) < math.inf for d in duv.ravel().tolist())
+        else:
+            with np.errstate(invalid="ignore"):
+                too_far = bool(np.any(np.isfinite(duv) & (np.abs(duv) > 1)))
+        if too_far:
             raise ValueError(
                 "the last axis holds [CCT, Duv], but some Duv values exceed 1 in magnitude: to convert "
                 "CCTs alone, pass them with a last axis other than 2 (e.g. shape (n, 1)) or as "

@@ -6,6 +6,8 @@
 //! `LocusTable` samples those exact values densely in ln T and joins them by quintic Hermite
 //! interpolation (values, first and second derivatives at each node), whose error is far below
 //! 1e-13 in uv; the CCT solver and the inverse run on it at a few hundred nanoseconds a point.
+//! The table's nodes are computed as they are first needed (all at once, in parallel, for large
+//! calls).
 
 use crate::colorimetry::SpectralShape;
 use crate::error::Result;
@@ -121,11 +123,13 @@ impl PlanckianLocus {
 pub const TABLE_RANGE: (f64, f64) = (500.0, 2.0e6);
 const TABLE_NODES: usize = 8192;
 
-/// One quintic per interval and coordinate, in t ∈ [0, 1]: coefficients c0..c5.
+/// One quintic per interval and coordinate, in t ∈ [0, 1]: coefficients c0..c5; and the cubic
+/// of the normal's angle.
 #[derive(Clone, Copy, Debug)]
 struct Segment {
     u: [f64; 6],
     v: [f64; 6],
+    theta: [f64; 4],
 }
 
 #[inline]
@@ -149,21 +153,29 @@ fn hermite(f0: f64, d0: f64, q0: f64, f1: f64, d1: f64, q1: f64) -> [f64; 6] {
     ]
 }
 
+/// A node of the table: u, v, their first and second derivatives in s = ln T, the normal's
+/// angle θ and dθ/ds.
+type Node = [f64; 8];
+
 /// The locus sampled in s = ln T with quintic Hermite segments.
 ///
 /// The direction of the normal is tabulated on its own (its angle θ and dθ/ds from the exact
 /// first and second derivatives, cubic Hermite): the derivative of the uv quintic inherits the
 /// ~1e-17 absolute rounding of uv, which is a large relative error in the tiny tangent at high
 /// temperatures; θ keeps offsets along the normal accurate to ~1e-14.
-#[derive(Clone, Debug)]
+///
+/// Nodes and segments are computed when first used, so that one colour's CCT costs the ~15
+/// exact points its search visits (~0.2 ms), not the 8192 of the whole table (~50 ms on two
+/// threads, once a process: most of a one-photo CLI run's CCT). A large call fills the whole
+/// table in parallel first (`prefill`). Either way every node and segment holds the same
+/// values.
+#[derive(Debug)]
 pub struct LocusTable {
     s0: f64,
     h: f64,
-    segments: Vec<Segment>,
-    /// Cubic Hermite coefficients of the normal's angle, per segment.
-    theta: Vec<[f64; 4]>,
-    /// Node values: uv and d(uv)/ds, for the bracketing search.
-    nodes: Vec<[f64; 4]>,
+    locus: PlanckianLocus,
+    nodes: Vec<OnceLock<Node>>,
+    segments: Vec<OnceLock<Segment>>,
 }
 
 /// Evaluation of the table at one temperature: uv and its derivative with respect to t (the
@@ -178,46 +190,72 @@ pub struct TablePoint {
 }
 
 impl LocusTable {
-    /// The interpolation table of a locus (nodes spaced evenly in ln T).
+    /// The interpolation table of a locus (nodes spaced evenly in ln T), computed as it is used.
     pub fn new(locus: &PlanckianLocus) -> Self {
         let (s0, s1) = (TABLE_RANGE.0.ln(), TABLE_RANGE.1.ln());
         let h = (s1 - s0) / (TABLE_NODES - 1) as f64;
-        let samples: Vec<[f64; 6]> = crate::parallel::map_owned((0..TABLE_NODES).collect(), |i| {
-            let t = (s0 + h * i as f64).exp();
-            let p = locus.point(t).expect("table temperatures are valid");
-            // d/ds = T d/dT; d²/ds² = T² d²/dT² + T d/dT.
-            [p.uv[0], p.uv[1], t * p.d1[0], t * p.d1[1], t * t * p.d2[0] + t * p.d1[0], t * t * p.d2[1] + t * p.d1[1]]
-        });
-        let segments = samples
-            .windows(2)
-            .map(|w| {
-                let (a, b) = (w[0], w[1]);
-                Segment {
-                    u: hermite(a[0], h * a[2], h * h * a[4], b[0], h * b[2], h * h * b[4]),
-                    v: hermite(a[1], h * a[3], h * h * a[5], b[1], h * b[3], h * h * b[5]),
-                }
-            })
-            .collect();
-        let nodes = samples.iter().map(|s| [s[0], s[1], s[2], s[3]]).collect();
-        // Normal angle θ = angle of the tangent − π/2, and dθ/ds = (u'v'' − v'u'')/(u'² + v'²).
-        let angles: Vec<[f64; 2]> = samples
-            .iter()
-            .map(|s| {
-                let n = above_normal([s[2], s[3]]);
-                [n[1].atan2(n[0]), (s[2] * s[5] - s[3] * s[4]) / (s[2] * s[2] + s[3] * s[3])]
-            })
-            .collect();
-        let theta = angles
-            .windows(2)
-            .map(|w| {
-                let (f0, d0, f1, d1) = (w[0][0], h * w[0][1], w[1][0], h * w[1][1]);
-                [f0, d0, 3.0 * (f1 - f0) - 2.0 * d0 - d1, 2.0 * (f0 - f1) + d0 + d1]
-            })
-            .collect();
-        LocusTable { s0, h, segments, theta, nodes }
+        LocusTable {
+            s0,
+            h,
+            locus: locus.clone(),
+            nodes: (0..TABLE_NODES).map(|_| OnceLock::new()).collect(),
+            segments: (1..TABLE_NODES).map(|_| OnceLock::new()).collect(),
+        }
     }
 
-    /// The shared table for an observer and grid, built on first use.
+    /// Computes every node, in parallel, and every segment: for calls with more colours than
+    /// the table has nodes to visit one by one.
+    pub fn prefill(&self) {
+        if self.segments.last().is_some_and(|s| s.get().is_some()) {
+            return;
+        }
+        crate::parallel::map_owned((0..TABLE_NODES).collect(), |i| {
+            self.node(i);
+        });
+        for i in 0..self.segments.len() {
+            self.segment(i);
+        }
+    }
+
+    /// Calls of more rows than this fill the table first (each row visits ~15 nodes).
+    pub const PREFILL_ROWS: usize = TABLE_NODES / 16;
+
+    /// Node `i`, computed from the exact locus on first use.
+    fn node(&self, i: usize) -> &Node {
+        self.nodes[i].get_or_init(|| {
+            let t = (self.s0 + self.h * i as f64).exp();
+            let p = self.locus.point(t).expect("table temperatures are valid");
+            // d/ds = T d/dT; d²/ds² = T² d²/dT² + T d/dT.
+            let s = [
+                p.uv[0],
+                p.uv[1],
+                t * p.d1[0],
+                t * p.d1[1],
+                t * t * p.d2[0] + t * p.d1[0],
+                t * t * p.d2[1] + t * p.d1[1],
+            ];
+            // Normal angle θ = angle of the tangent − π/2, and dθ/ds = (u'v'' − v'u'')/(u'² + v'²).
+            let n = above_normal([s[2], s[3]]);
+            let dtheta = (s[2] * s[5] - s[3] * s[4]) / (s[2] * s[2] + s[3] * s[3]);
+            [s[0], s[1], s[2], s[3], s[4], s[5], n[1].atan2(n[0]), dtheta]
+        })
+    }
+
+    /// Segment `i` (between nodes i and i + 1), computed from its nodes on first use.
+    fn segment(&self, i: usize) -> &Segment {
+        self.segments[i].get_or_init(|| {
+            let (a, b) = (self.node(i), self.node(i + 1));
+            let h = self.h;
+            let (f0, d0, f1, d1) = (a[6], h * a[7], b[6], h * b[7]);
+            Segment {
+                u: hermite(a[0], h * a[2], h * h * a[4], b[0], h * b[2], h * h * b[4]),
+                v: hermite(a[1], h * a[3], h * h * a[5], b[1], h * b[3], h * h * b[5]),
+                theta: [f0, d0, 3.0 * (f1 - f0) - 2.0 * d0 - d1, 2.0 * (f0 - f1) + d0 + d1],
+            }
+        })
+    }
+
+    /// The shared table for an observer and grid, created on first use (and filled as used).
     pub fn shared(observer: Observer, shape: SpectralShape) -> Result<Arc<LocusTable>> {
         type Key = (Observer, u64, u64, u64);
         static CACHE: OnceLock<Mutex<HashMap<Key, Arc<LocusTable>>>> = OnceLock::new();
@@ -231,6 +269,15 @@ impl LocusTable {
         Ok(table)
     }
 
+    /// The shared table, filled first when `rows` colours will use it.
+    pub fn shared_for(observer: Observer, shape: SpectralShape, rows: usize) -> Result<Arc<LocusTable>> {
+        let table = Self::shared(observer, shape)?;
+        if rows > Self::PREFILL_ROWS {
+            table.prefill();
+        }
+        Ok(table)
+    }
+
     /// uv on the locus at temperature `t` (with the tangent in segment units), or None outside
     /// the table's range.
     pub fn at(&self, t: f64) -> Option<TablePoint> {
@@ -240,10 +287,10 @@ impl LocusTable {
         let x = (t.ln() - self.s0) / self.h;
         let i = (x.floor() as usize).min(self.segments.len() - 1);
         let tt = x - i as f64;
-        let seg = &self.segments[i];
+        let seg = self.segment(i);
         let (u, du, _) = horner(&seg.u, tt);
         let (v, dv, _) = horner(&seg.v, tt);
-        let c = &self.theta[i];
+        let c = &seg.theta;
         let theta = ((c[3] * tt + c[2]) * tt + c[1]) * tt + c[0];
         Some(TablePoint { uv: [u, v], tangent: [du, dv], normal: [theta.cos(), theta.sin()] })
     }
@@ -264,22 +311,25 @@ impl LocusTable {
             return [f64::NAN; 2];
         }
         // g(s) = (P(s) − q)·P'(s) vanishes at the nearest point and grows with s through it.
-        let g = |n: &[f64; 4]| (n[0] - u) * n[2] + (n[1] - v) * n[3];
+        let g = |k: usize| {
+            let n = self.node(k);
+            (n[0] - u) * n[2] + (n[1] - v) * n[3]
+        };
         let last = self.nodes.len() - 1;
-        if g(&self.nodes[0]) > 0.0 || g(&self.nodes[last]) < 0.0 {
+        if g(0) > 0.0 || g(last) < 0.0 {
             return [f64::NAN; 2];
         }
         let (mut lo, mut hi) = (0usize, last);
         while hi - lo > 1 {
             let mid = (lo + hi) / 2;
-            if g(&self.nodes[mid]) <= 0.0 {
+            if g(mid) <= 0.0 {
                 lo = mid;
             } else {
                 hi = mid;
             }
         }
-        let seg = &self.segments[lo];
-        let (g_lo, g_hi) = (g(&self.nodes[lo]), g(&self.nodes[hi]));
+        let seg = self.segment(lo);
+        let (g_lo, g_hi) = (g(lo), g(hi));
         let mut t = if g_hi > g_lo { -g_lo / (g_hi - g_lo) } else { 0.5 };
         let (mut a, mut b) = (0.0f64, 1.0f64);
         let mut dg = 1.0;
@@ -310,7 +360,7 @@ impl LocusTable {
         // normal's angle table is accurate to ~1e-14.
         let (pu, du, _) = horner(&seg.u, t);
         let (pv, dv, _) = horner(&seg.v, t);
-        let th = &self.theta[lo];
+        let th = &seg.theta;
         let angle = ((th[3] * t + th[2]) * t + th[1]) * t + th[0];
         let n = [angle.cos(), angle.sin()];
         let g_acc = ((pu - u) * -n[1] + (pv - v) * n[0]) * du.hypot(dv);
@@ -376,5 +426,28 @@ mod tests {
         // Both sides carry rounding noise of a few 1e-13 above 10⁵ K (the analytic derivative
         // cancels there); an offset by |Duv| ≤ 0.05 moves by < 1e-13.
         assert!(worst < 1e-11, "worst normal error {worst}");
+    }
+
+    #[test]
+    fn one_colour_fills_a_few_nodes_and_gives_the_filled_tables_bits() {
+        let l = locus();
+        let lazy = LocusTable::new(&l);
+        let full = LocusTable::new(&l);
+        full.prefill();
+        let filled = |t: &LocusTable| t.nodes.iter().filter(|n| n.get().is_some()).count();
+        assert_eq!(filled(&full), TABLE_NODES);
+        // Illuminant A's uv (CIE 015:2018 Table 11.3: x 0.44757, y 0.40745).
+        let uv = crate::colorimetry::chromaticity::xy_to_uv([0.44757, 0.40745]);
+        let r = lazy.uv_to_cct(uv);
+        assert!(filled(&lazy) <= 20, "{} nodes for one colour", filled(&lazy));
+        assert_eq!(r.map(f64::to_bits), full.uv_to_cct(uv).map(f64::to_bits));
+        assert!((r[0] - 2855.5).abs() < 1.0, "{r:?}");
+        for k in 0..200 {
+            let t = 1000.0 * 1000f64.powf((k as f64 + 0.5) / 200.0);
+            let (a, b) = (lazy.cct_to_uv(t, 0.01), full.cct_to_uv(t, 0.01));
+            assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "{t}");
+            let q = [a[0] + 1e-3, a[1] - 2e-3];
+            assert_eq!(lazy.uv_to_cct(q).map(f64::to_bits), full.uv_to_cct(q).map(f64::to_bits), "{t}");
+        }
     }
 }

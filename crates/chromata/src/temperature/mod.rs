@@ -548,7 +548,7 @@ fn offset(locus: &LocusTable, uv: [f64; 2], t: f64, duv: f64) -> [f64; 2] {
 
 /// uv rows `(n, 2)` → [CCT, Duv] rows. Per-element problems give NaN.
 pub fn uv_to_cct(uv: &[f64], method: CctMethod, options: &CctOptions) -> Result<Vec<f64>> {
-    let locus = LocusTable::shared(options.observer, options.shape)?;
+    let locus = LocusTable::shared_for(options.observer, options.shape, uv.len() / 2)?;
     Ok(match method {
         CctMethod::Exact => map_rows::<2, 2, _>(uv, |q| locus.uv_to_cct(q)),
         CctMethod::Ohno2013 => {
@@ -585,7 +585,7 @@ pub fn uv_to_cct(uv: &[f64], method: CctMethod, options: &CctOptions) -> Result<
 
 /// [CCT, Duv] rows → uv rows. Per-element problems (T ≤ 0, outside a method's range) give NaN.
 pub fn cct_to_uv(cct_duv: &[f64], method: CctMethod, options: &CctOptions) -> Result<Vec<f64>> {
-    let locus = LocusTable::shared(options.observer, options.shape)?;
+    let locus = LocusTable::shared_for(options.observer, options.shape, cct_duv.len() / 2)?;
     Ok(match method {
         CctMethod::Exact | CctMethod::Ohno2013 => map_rows::<2, 2, _>(cct_duv, |[t, d]| locus.cct_to_uv(t, d)),
         CctMethod::Robertson1968 => map_rows::<2, 2, _>(cct_duv, |[t, d]| robertson_cct_to_uv(t, d, options.robertson)),
