@@ -784,10 +784,9 @@ impl IntSample for u16 {
     }
 }
 
-/// A 32-bit integer hash (Wellons' "lowbias32": two multiply–xorshift rounds, full avalanche),
-/// chosen because it vectorises with 32-bit lane multiplies.
+/// A 32-bit integer hash (Wellons' "lowbias32": two multiply–xorshift rounds, full avalanche).
 #[inline(always)]
-fn lowbias32(mut x: u32) -> u32 {
+const fn lowbias32(mut x: u32) -> u32 {
     x ^= x >> 16;
     x = x.wrapping_mul(0x7feb_352d);
     x ^= x >> 15;
@@ -795,18 +794,43 @@ fn lowbias32(mut x: u32) -> u32 {
     x ^ (x >> 16)
 }
 
-/// The dither's key for samples whose index has high word `hi` (0 for images under 2³⁰ pixels).
-#[inline(always)]
-fn dither_key(seed: u64, hi: u32) -> u32 {
-    lowbias32((seed as u32) ^ lowbias32(((seed >> 32) as u32) ^ hi.wrapping_mul(0x9e37_79b9)))
-}
+/// How many values the dither's noise pool holds: a block's 3 × `BLOCK` samples read a window
+/// of it that starts at one of `NOISE_POOL - 3 × BLOCK` = 1024 offsets.
+const NOISE_POOL: usize = 4096;
 
-/// A reproducible uniform value in [−½, ½) for sample `i` (pixel × 4 + channel), so dithered
-/// output is the same for any thread count and for the scalar and vector paths.
-#[inline]
-fn dither(i: u64, seed: u64) -> f32 {
-    let h = lowbias32((i as u32) ^ dither_key(seed, (i >> 32) as u32));
-    (h >> 8) as f32 * (1.0 / (1u32 << 24) as f32) - 0.5
+/// The dither's noise: every (j + ½)/4096 − ½, j = 0…4095, exactly once (uniform on [−½, ½)
+/// with 12-bit resolution), in an order scrambled by a bijection of the 12-bit integers
+/// (xorshifts and odd multiplies modulo 2¹², each invertible). 16 KiB that stay in the L1/L2
+/// cache, read in order: the per-sample hash it replaces cost 0.2–0.25 ns of the 2.2 ns a value
+/// of the 16-bit kernel (in cache, one thread).
+static NOISE: [f32; NOISE_POOL] = {
+    let mut pool = [0.0f32; NOISE_POOL];
+    let mut i = 0;
+    while i < NOISE_POOL {
+        let mut x = i as u32;
+        x ^= x >> 6;
+        x = x.wrapping_mul(0x6a5) & 0xfff;
+        x ^= x >> 5;
+        x = x.wrapping_mul(0xb93) & 0xfff;
+        x ^= x >> 6;
+        pool[i] = (x as f32 + 0.5) * (1.0 / NOISE_POOL as f32) - 0.5;
+        i += 1;
+    }
+    pool
+};
+
+/// The dither of the block of `BLOCK` pixels that starts at pixel `first` (a multiple of
+/// `BLOCK`): `noise[3p + k]` is added to channel k of the block's pixel p. A window of the pool
+/// chosen by a hash of the block's index and the seed, so the dither is reproducible and the
+/// same for any thread count and for the scalar and vector paths; neighbouring blocks take
+/// unrelated windows.
+fn block_noise(first: u64, seed: u64) -> &'static [f32] {
+    debug_assert_eq!(first % BLOCK as u64, 0);
+    let block = first / BLOCK as u64;
+    let key =
+        lowbias32((seed as u32) ^ lowbias32(((seed >> 32) as u32) ^ ((block >> 32) as u32).wrapping_mul(0x9e37_79b9)));
+    let start = lowbias32((block as u32) ^ key) as usize % (NOISE_POOL - 3 * BLOCK);
+    &NOISE[start..start + 3 * BLOCK]
 }
 
 /// AVX2 kernels for RGB (3-channel) blocks of the integer path: the decode-table lookup, and
@@ -814,7 +838,7 @@ fn dither(i: u64, seed: u64) -> f32 {
 /// exactly what the scalar loops in `int_run` do (the same float operations).
 #[cfg(target_arch = "x86_64")]
 mod int_avx2 {
-    use super::{dither, dither_key, IntSample};
+    use super::IntSample;
     use std::arch::x86_64::*;
 
     /// `lin[j] = table[codes[j]]` for every value, by scalar loads in a loop compiled for AVX2:
@@ -833,50 +857,23 @@ mod int_avx2 {
         }
     }
 
-    /// Sample-index offsets (pixel × 4 + channel) of 24 interleaved RGB values, as three
-    /// vectors of eight.
-    const OFFSETS: [[i32; 8]; 3] = {
-        let mut o = [[0i32; 8]; 3];
-        let mut j = 0;
-        while j < 24 {
-            o[j / 8][j % 8] = ((j / 3) * 4 + j % 3) as i32;
-            j += 1;
-        }
-        o
-    };
-
     /// Quantises encoded RGB values `enc` (3 per pixel) into `dst`:
-    /// clamp(v·max + noise, 0, max) + ½, truncated (NaN → 0), noise the dither of sample
-    /// (`first` + p) × 4 + k when `seed` is given.
+    /// clamp(v·max + noise[j], 0, max) + ½, truncated (NaN → 0), for value j, with the block's
+    /// dither `noise` (`block_noise`) when given.
     ///
     /// Returns how many pixels had a value outside [0, 1] or NaN.
     #[target_feature(enable = "avx2,fma")]
-    pub unsafe fn quantise<T: IntSample>(enc: &[f32], dst: &mut [T], first: u64, seed: Option<u64>) -> usize {
+    pub unsafe fn quantise<T: IntSample>(enc: &[f32], dst: &mut [T], noise: Option<&[f32]>) -> usize {
         let n = enc.len().min(dst.len());
+        if let Some(noise) = noise {
+            assert!(noise.len() >= n);
+        }
         let max = T::MAX as f32;
         let (vmax, zero, one, half) =
             (_mm256_set1_ps(max), _mm256_setzero_ps(), _mm256_set1_ps(1.0), _mm256_set1_ps(0.5));
-        let scale = _mm256_set1_ps(1.0 / (1u32 << 24) as f32);
         let mut clipped = 0usize;
         let mut j = 0;
-        let mut cached_key: (Option<u32>, u32) = (None, 0);
         while j + 24 <= n {
-            let px = first + (j / 3) as u64;
-            let base = px * 4;
-            // The vector dither needs one high word across the 24 samples (all but a block
-            // straddling sample 2³²); otherwise fall back to the scalar loop below.
-            let key = match seed {
-                Some(s) if (base >> 32) == ((base + 31) >> 32) => {
-                    // The key changes with the high word only (never, below 2³⁰ pixels).
-                    let hi = (base >> 32) as u32;
-                    if cached_key.0 != Some(hi) {
-                        cached_key = (Some(hi), dither_key(s, hi));
-                    }
-                    Some(cached_key.1)
-                }
-                Some(_) => break,
-                None => None,
-            };
             let mut mask = 0u32;
             let mut codes = [_mm256_setzero_si256(); 3];
             for v in 0..3 {
@@ -885,17 +882,9 @@ mod int_avx2 {
                 let inside = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GE_OQ>(x, zero), _mm256_cmp_ps::<_CMP_LE_OQ>(x, one));
                 mask |= ((!_mm256_movemask_ps(inside)) as u32 & 0xff) << (8 * v);
                 let mut y = _mm256_mul_ps(x, vmax);
-                if let Some(key) = key {
-                    let off = _mm256_loadu_si256(OFFSETS[v].as_ptr() as *const __m256i);
-                    let i = _mm256_add_epi32(_mm256_set1_epi32(base as u32 as i32), off);
-                    let mut h = _mm256_xor_si256(i, _mm256_set1_epi32(key as i32));
-                    h = _mm256_xor_si256(h, _mm256_srli_epi32::<16>(h));
-                    h = _mm256_mullo_epi32(h, _mm256_set1_epi32(0x7feb_352d_u32 as i32));
-                    h = _mm256_xor_si256(h, _mm256_srli_epi32::<15>(h));
-                    h = _mm256_mullo_epi32(h, _mm256_set1_epi32(0x846c_a68b_u32 as i32));
-                    h = _mm256_xor_si256(h, _mm256_srli_epi32::<16>(h));
-                    let u = _mm256_cvtepi32_ps(_mm256_srli_epi32::<8>(h));
-                    y = _mm256_add_ps(y, _mm256_sub_ps(_mm256_mul_ps(u, scale), half));
+                if let Some(noise) = noise {
+                    // SAFETY: j + 24 ≤ n ≤ noise.len() (asserted above).
+                    y = _mm256_add_ps(y, _mm256_loadu_ps(noise.as_ptr().add(j + 8 * v)));
                 }
                 // max(y, 0) gives 0 for NaN (the second operand), as the scalar clamp + cast.
                 let y = _mm256_add_ps(_mm256_min_ps(_mm256_max_ps(y, zero), vmax), half);
@@ -908,17 +897,16 @@ mod int_avx2 {
             store_codes::<T>(codes, dst.as_mut_ptr().add(j));
             j += 24;
         }
-        // The tail (and a block straddling sample 2³²), value by value.
+        // The tail, value by value.
         let inside = |v: f32| (0.0..=1.0).contains(&v);
         let mut p = j;
         while p + 3 <= n {
-            let px = first + (p / 3) as u64;
             if !(inside(enc[p]) && inside(enc[p + 1]) && inside(enc[p + 2])) {
                 clipped += 1;
             }
             for k in 0..3 {
-                let noise = seed.map_or(0.0, |s| dither(px * 4 + k as u64, s));
-                dst[p + k] = T::from_u32(((enc[p + k] * max + noise).clamp(0.0, max) + 0.5) as u32);
+                let d = noise.map_or(0.0, |noise| noise[p + k]);
+                dst[p + k] = T::from_u32(((enc[p + k] * max + d).clamp(0.0, max) + 0.5) as u32);
             }
             p += 3;
         }
@@ -1064,7 +1052,8 @@ impl Pipeline {
                 // SAFETY: as above.
                 #[cfg(target_arch = "x86_64")]
                 {
-                    clipped += unsafe { int_avx2::quantise(enc, db, (offset + block * BLOCK) as u64, dither_seed) };
+                    let noise = dither_seed.map(|seed| block_noise((offset + block * BLOCK) as u64, seed));
+                    clipped += unsafe { int_avx2::quantise(enc, db, noise) };
                 }
                 continue;
             }
@@ -1081,12 +1070,11 @@ impl Pipeline {
                     }
                 }
                 _ => {
-                    let first = offset + block * BLOCK;
+                    let noise = dither_seed.map(|seed| block_noise((offset + block * BLOCK) as u64, seed));
                     for (p, (o, b)) in enc.chunks_exact(3).zip(db.chunks_exact_mut(channels)).enumerate() {
-                        let px = (first + p) as u64;
                         for k in 0..3 {
-                            let noise = dither_seed.map_or(0.0, |seed| dither(px * 4 + k as u64, seed));
-                            b[k] = quantise(o[k] * max + noise);
+                            let d = noise.map_or(0.0, |noise| noise[3 * p + k]);
+                            b[k] = quantise(o[k] * max + d);
                         }
                     }
                     // Channels beyond the third (alpha) are the source's (in place, already there).
@@ -1175,19 +1163,36 @@ mod tests {
 
     #[test]
     fn dither_is_uniform_in_half_an_lsb() {
-        let n = 1 << 20;
-        let (mut sum, mut lo, mut hi) = (0.0f64, f32::MAX, f32::MIN);
-        let mut buckets = [0usize; 16];
-        for i in 0..n {
-            let d = dither(i, 0x5EED);
-            sum += d as f64;
-            lo = lo.min(d);
-            hi = hi.max(d);
-            buckets[((d + 0.5) * 16.0) as usize] += 1;
+        // The pool holds each (j + ½)/4096 − ½ exactly once.
+        let mut seen = vec![false; NOISE_POOL];
+        for &d in NOISE.iter() {
+            let j = (d + 0.5) * NOISE_POOL as f32 - 0.5;
+            assert!(j == j.round() && (0.0..NOISE_POOL as f32).contains(&j), "{d}");
+            assert!(!std::mem::replace(&mut seen[j as usize], true), "{d} twice");
         }
-        assert!(lo >= -0.5 && hi < 0.5 && (sum / n as f64).abs() < 1e-3);
-        // Each sixteenth holds 1/16 of the samples to within 1 %.
-        assert!(buckets.iter().all(|&b| (b as f64 / (n as f64 / 16.0) - 1.0).abs() < 0.01), "{buckets:?}");
+        // Scrambled: neighbours in the pool are not neighbours in value (the lag-1
+        // correlation of a uniform sequence in order would be ~1).
+        let corr: f64 = NOISE.windows(2).map(|w| w[0] as f64 * w[1] as f64).sum::<f64>() / (NOISE_POOL as f64 / 12.0);
+        assert!(corr.abs() < 0.1, "lag-1 correlation {corr}");
+        // The blocks of an image (and of two seeds) read windows spread over the pool: over
+        // 4096 blocks, every sixteenth of the pool's offsets is used 1/16 of the time to 15 %,
+        // and the mean of all their samples is within 1e-3 of 0.
+        for seed in [0x5EED, u64::MAX] {
+            let mut buckets = [0usize; 16];
+            let mut sum = 0.0f64;
+            for block in 0..4096u64 {
+                let w = block_noise(block * BLOCK as u64, seed);
+                let start = (w.as_ptr() as usize - NOISE.as_ptr() as usize) / 4;
+                buckets[start * 16 / (NOISE_POOL - 3 * BLOCK)] += 1;
+                sum += w.iter().map(|&d| d as f64).sum::<f64>();
+                assert!(w.iter().all(|&d| (-0.5..0.5).contains(&d)));
+            }
+            assert!(buckets.iter().all(|&b| (b as f64 / 256.0 - 1.0).abs() < 0.15), "{buckets:?}");
+            assert!((sum / (4096.0 * 3.0 * BLOCK as f64)).abs() < 1e-3);
+        }
+        // Another seed, another dither; a block far beyond 2³² pixels has a window too.
+        assert_ne!(block_noise(0, 1).as_ptr(), block_noise(0, 2).as_ptr());
+        assert_eq!(block_noise(((1u64 << 33) + 5) * BLOCK as u64, 7).len(), 3 * BLOCK);
     }
 
     #[test]
