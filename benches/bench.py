@@ -629,6 +629,13 @@ def bench_models(n: int = 100_000) -> None:
     rgb = np.abs(XYZ)
     pair("ootf_BT2100_HLG 10⁵ RGB", lambda: ch.ootf_BT2100_HLG(rgb), lambda: M.ootf_BT2100_HLG(rgb), rtol=1e-12)
     pair("gamma_function Preserve 10⁵", lambda: ch.gamma_function(x, 2.2, "Preserve"), lambda: M.gamma_function(x, 2.2, "Preserve"))
+    # colour's EOTF / OETF dispatchers, on curves new in chromata's core (2026-12-24).
+    pair("eotf ITU-R BT.1886 L_B, L_W 10⁵", lambda: ch.eotf(E, "ITU-R BT.1886", L_B=0.01, L_W=120.0),
+         lambda: colour.eotf(E, "ITU-R BT.1886", L_B=0.01, L_W=120.0), rtol=1e-12)
+    pair("oetf SMPTE 240M 10⁵", lambda: ch.oetf(E, "SMPTE 240M"), lambda: colour.oetf(E, "SMPTE 240M"), rtol=1e-12)
+    E12 = 10.0 * E
+    pair("oetf ARIB STD-B67 10⁵", lambda: ch.oetf(E12, "ARIB STD-B67"), lambda: colour.oetf(E12, "ARIB STD-B67"), rtol=1e-12)
+    pair("eotf ITU-R BT.2100 HLG 10⁵ RGB", lambda: ch.eotf(rgb, "ITU-R BT.2100 HLG"), lambda: colour.eotf(rgb, "ITU-R BT.2100 HLG"), rtol=1e-12)
     T = rng.uniform(2000, 14000, n)
     pair("CCT_to_mired 10⁵", lambda: ch.CCT_to_mired(T), lambda: colour.temperature.CCT_to_mired(T))
     peaks, widths = rng.uniform(420, 680, (1000, 3)), rng.uniform(10, 40, (1000, 3))

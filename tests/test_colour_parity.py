@@ -430,3 +430,69 @@ def test_sd_CIE_illuminant_D_series_reproduces_the_CIE_tables_and_colour():
     y = (0.0241 + 0.2562 * x) / 0.7341
     both = c.sd_CIE_illuminant_D_series([[x, y], [0.3127, 0.3290]]).values
     assert np.isnan(both[0]).all() and np.isfinite(both[1]).all()
+
+
+def _random_signal(rng, name, n=N):
+    # Inputs over each curve's own domain, with its edges: ARIB STD-B67 takes E in [0, 12];
+    # display light in cd/m² for the PQ curves, DCDM and HLG; relative light otherwise.
+    hi = {"ARIB STD-B67": 12.0, "ST 2084": 10000.0, "ITU-R BT.2100 PQ": 10000.0, "DCDM": 52.37, "ITU-R BT.2100 HLG": 1000.0}
+    x = rng.uniform(0.0, hi.get(name, 1.0), n)
+    x[:4] = [0.0, hi.get(name, 1.0), 1e-6, 0.5]
+    return x
+
+
+@pytest.mark.parametrize("direction", ["eotf", "oetf", "ootf"])
+def test_eotf_oetf_ootf_dispatchers(rng, direction):
+    # Every name of chromata's dispatchers, both ways, against colour's own dispatcher
+    # (colour.eotf, colour.oetf_inverse, …) on 10⁴ random inputs, with the options they take.
+    names = {"eotf": c.EOTFS, "oetf": c.OETFS, "ootf": c.OOTFS}[direction]
+    options = {
+        "ITU-R BT.1886": [{}, {"L_B": 0.01, "L_W": 120.0}],
+        "ST 2084": [{}, {"L_p": 1000.0}],
+        "ITU-R BT.2100 HLG": [{}, {"L_B": 0.005, "L_W": 600.0, "method": "ITU-R BT.2100-1"}, {"L_B": 0.005, "L_W": 2000.0}],
+    }
+    colour_forward, colour_inverse = getattr(colour, direction), getattr(colour, direction + "_inverse")
+    forward, inverse = getattr(c, direction), getattr(c, direction + "_inverse")
+    for name in names:
+        for kw in options.get(name, [{}]) if direction != "oetf" else [{}]:
+            # The signal side in [0, 1] (scene light for OETFs and OOTFs); the other side over
+            # the curve's range.
+            signal = rng.uniform(0.0, 1.0, N)
+            signal[:3] = [0.0, 1.0, 0.5]
+            light = _random_signal(rng, name) * (kw.get("L_W", 1.0) if name == "ITU-R BT.1886" else 1.0)
+            if direction == "oetf":
+                fwd_in, inv_in = (light if name == "ARIB STD-B67" else signal), signal
+            else:
+                fwd_in, inv_in = signal, light
+            if name == "ITU-R BT.2100 HLG" and direction != "oetf":
+                # RGB, as the HLG OOTF takes.
+                fwd_in, inv_in = (np.stack([x, 0.8 * x, 0.3 * x], -1) for x in (fwd_in, inv_in))
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                want_f = colour_forward(fwd_in, name, **kw)
+                if name == "SMPTE 240M":
+                    # colour has no inverse entries for SMPTE 240M: its EOTF is the OETF's inverse.
+                    other = colour.models.oetf_SMPTE240M if direction == "eotf" else colour.models.eotf_SMPTE240M
+                    want_i = other(inv_in)
+                else:
+                    want_i = colour_inverse(inv_in, name, **kw)
+            got_f, got_i = forward(fwd_in, name, **kw), inverse(inv_in, name, **kw)
+            err_f = np.abs(got_f - want_f) / np.maximum(np.abs(want_f), 1.0)
+            err_i = np.abs(got_i - want_i) / np.maximum(np.abs(want_i), 1.0)
+            assert err_f.max() <= 1e-12, (direction, name, kw, err_f.max())
+            assert err_i.max() <= 1e-12, (direction + "_inverse", name, kw, err_i.max())
+
+
+def test_dispatchers_refuse_what_they_do_not_have():
+    with pytest.raises(ValueError, match="DICOM GSDF"):
+        c.eotf(0.5, "DICOM GSDF")
+    with pytest.raises(ValueError, match="12-bit"):
+        c.oetf(0.5, "ITU-R BT.2020", is_12_bits_system=True)
+    with pytest.raises(ValueError, match="r = 0.5"):
+        c.oetf(0.5, "ARIB STD-B67", r=0.6)
+    # A misspelt option is named, not ignored as colour does.
+    with pytest.raises(TypeError, match='L_w.*did you mean "L_W"'):
+        c.eotf(0.5, "ITU-R BT.1886", L_w=100.0)
+    with pytest.raises(ValueError, match='did you mean "SMPTE 240M"'):
+        c.oetf(0.5, "SMPTE 204M")
+    assert c.eotf_inverse(0.18, "DCDM", out_int=True) == 462  # colour's test_dcdm value

@@ -265,7 +265,105 @@ ADAPTERS = {
     "CCT_to_uv_Krystek1985": lambda CCT: c.CCT_to_uv(np.stack([np.asarray(CCT, float), np.zeros(np.shape(CCT))], -1), "Krystek 1985"),
     "xy_to_CCT_McCamy1992": lambda xy: c.xy_to_CCT(xy, "McCamy 1992")[..., 0],
     "xy_to_CCT_Hernandez1999": lambda xy: c.xy_to_CCT(xy, "Hernandez 1999")[..., 0],
+    # colour's per-curve functions through chromata's eotf / oetf dispatchers (colour's own
+    # dispatcher names and options).
+    "oetf_SMPTE240M": lambda L: c.oetf(L, "SMPTE 240M"),
+    "eotf_SMPTE240M": lambda V: c.eotf(V, "SMPTE 240M"),
+    "oetf_ARIBSTDB67": lambda E, r=0.5, constants=None: c.oetf(E, "ARIB STD-B67", r=r),
+    "oetf_inverse_ARIBSTDB67": lambda E_p, r=0.5, constants=None: c.oetf_inverse(E_p, "ARIB STD-B67", r=r),
+    "oetf_BlackmagicFilmGeneration5": lambda x, constants=None: c.oetf(x, "Blackmagic Film Generation 5"),
+    "oetf_inverse_BlackmagicFilmGeneration5": lambda y, constants=None: c.oetf_inverse(y, "Blackmagic Film Generation 5"),
+    "eotf_DCDM": lambda XYZ_p, in_int=False: c.eotf(XYZ_p, "DCDM", in_int=in_int),
+    "eotf_inverse_DCDM": lambda XYZ, out_int=False: c.eotf_inverse(XYZ, "DCDM", out_int=out_int),
+    "oetf_H273_Log": lambda L_c: c.oetf(L_c, "ITU-T H.273 Log"),
+    "oetf_inverse_H273_Log": lambda V: c.oetf_inverse(V, "ITU-T H.273 Log"),
+    "oetf_H273_LogSqrt": lambda L_c: c.oetf(L_c, "ITU-T H.273 Log Sqrt"),
+    "oetf_inverse_H273_LogSqrt": lambda V: c.oetf_inverse(V, "ITU-T H.273 Log Sqrt"),
+    "oetf_H273_IEC61966_2": lambda L_c: c.oetf(L_c, "ITU-T H.273 IEC 61966-2"),
+    "oetf_inverse_H273_IEC61966_2": lambda V: c.oetf_inverse(V, "ITU-T H.273 IEC 61966-2"),
+    "eotf_H273_ST428_1": lambda V: c.eotf(V, "ITU-T H.273 ST.428-1"),
+    "eotf_inverse_H273_ST428_1": lambda L_o: c.eotf_inverse(L_o, "ITU-T H.273 ST.428-1"),
+    "eotf_BT1886": lambda V, L_B=0, L_W=1: c.eotf(V, "ITU-R BT.1886", L_B=L_B, L_W=L_W),
+    "eotf_inverse_BT1886": lambda L, L_B=0, L_W=1: c.eotf_inverse(L, "ITU-R BT.1886", L_B=L_B, L_W=L_W),
+    "eotf_ST2084": lambda N, L_p=10000, constants=None: c.eotf(N, "ST 2084", L_p=L_p),
+    "eotf_inverse_ST2084": lambda C, L_p=10000, constants=None: c.eotf_inverse(C, "ST 2084", L_p=L_p),
+    "oetf_BT2100_PQ": lambda E: c.oetf(E, "ITU-R BT.2100 PQ"),
+    "oetf_inverse_BT2100_PQ": lambda E_p: c.oetf_inverse(E_p, "ITU-R BT.2100 PQ"),
+    "eotf_BT2100_PQ": lambda E_p: c.eotf(E_p, "ITU-R BT.2100 PQ"),
+    "eotf_inverse_BT2100_PQ": lambda F_D: c.eotf_inverse(F_D, "ITU-R BT.2100 PQ"),
+    "oetf_BT2100_HLG": lambda E, constants=None: c.oetf(E, "ITU-R BT.2100 HLG"),
+    "oetf_inverse_BT2100_HLG": lambda E_p, constants=None: c.oetf_inverse(E_p, "ITU-R BT.2100 HLG"),
+    "eotf_BT2100_HLG_1": lambda E_p, L_B=0, L_W=1000, gamma=None, constants=None: c.eotf(
+        E_p, "ITU-R BT.2100 HLG", L_B=L_B, L_W=L_W, gamma=gamma, method="ITU-R BT.2100-1"
+    ),
+    "eotf_BT2100_HLG_2": lambda E_p, L_B=0, L_W=1000, gamma=None, constants=None: c.eotf(
+        E_p, "ITU-R BT.2100 HLG", L_B=L_B, L_W=L_W, gamma=gamma, method="ITU-R BT.2100-2"
+    ),
+    "eotf_inverse_BT2100_HLG_1": lambda F_D, L_B=0, L_W=1000, gamma=None, constants=None: c.eotf_inverse(
+        F_D, "ITU-R BT.2100 HLG", L_B=L_B, L_W=L_W, gamma=gamma, method="ITU-R BT.2100-1"
+    ),
+    "eotf_inverse_BT2100_HLG_2": lambda F_D, L_B=0, L_W=1000, gamma=None, constants=None: c.eotf_inverse(
+        F_D, "ITU-R BT.2100 HLG", L_B=L_B, L_W=L_W, gamma=gamma, method="ITU-R BT.2100-2"
+    ),
+    "oetf_BT601": lambda L: c.oetf(L, "ITU-R BT.601"),
+    "oetf_inverse_BT601": lambda E: c.oetf_inverse(E, "ITU-R BT.601"),
+    "oetf_BT709": lambda L: c.oetf(L, "ITU-R BT.709"),
+    "oetf_inverse_BT709": lambda V: c.oetf_inverse(V, "ITU-R BT.709"),
+    "oetf_BT2020": lambda E, is_12_bits_system=False, constants=None: c.oetf(E, "ITU-R BT.2020", is_12_bits_system=is_12_bits_system),
+    "oetf_inverse_BT2020": lambda E_p, is_12_bits_system=False, constants=None: c.oetf_inverse(
+        E_p, "ITU-R BT.2020", is_12_bits_system=is_12_bits_system
+    ),
+    "eotf_sRGB": lambda V: c.eotf(V, "sRGB"),
+    "eotf_inverse_sRGB": lambda L: c.eotf_inverse(L, "sRGB"),
+    "oetf_DaVinciIntermediate": lambda L: c.oetf(L, "DaVinci Intermediate"),
+    "oetf_inverse_DaVinciIntermediate": lambda V: c.oetf_inverse(V, "DaVinci Intermediate"),
 }
+
+# colour's per-curve test classes run through the dispatchers: (module, class, function); each
+# class's value, n-dimensional and NaN tests.
+_TF = "colour.models.rgb.transfer_functions.tests."
+DISPATCHED = [
+    ("test_smpte_240m", "TestOetf_SMPTE240M", "oetf_SMPTE240M"),
+    ("test_smpte_240m", "TestEotf_SMPTE240M", "eotf_SMPTE240M"),
+    ("test_arib_std_b67", "TestOetf_ARIBSTDB67", "oetf_ARIBSTDB67"),
+    ("test_arib_std_b67", "TestOetf_inverse_ARIBSTDB67", "oetf_inverse_ARIBSTDB67"),
+    ("test_blackmagic_design", "TestOetf_BlackmagicFilmGeneration5", "oetf_BlackmagicFilmGeneration5"),
+    ("test_blackmagic_design", "TestOetf_inverse_BlackmagicFilmGeneration5", "oetf_inverse_BlackmagicFilmGeneration5"),
+    ("test_dcdm", "TestEotf_DCDM", "eotf_DCDM"),
+    ("test_dcdm", "TestEotf_inverse_DCDM", "eotf_inverse_DCDM"),
+    ("test_itut_h_273", "TestOetf_H273_Log", "oetf_H273_Log"),
+    ("test_itut_h_273", "TestOetf_inverse_H273_Log", "oetf_inverse_H273_Log"),
+    ("test_itut_h_273", "TestOetf_H273_LogSqrt", "oetf_H273_LogSqrt"),
+    ("test_itut_h_273", "TestOetf_inverse_H273_LogSqrt", "oetf_inverse_H273_LogSqrt"),
+    ("test_itut_h_273", "TestOetf_H273_IEC61966_2", "oetf_H273_IEC61966_2"),
+    ("test_itut_h_273", "TestOetf_inverse_H273_IEC61966_2", "oetf_inverse_H273_IEC61966_2"),
+    ("test_itut_h_273", "TestEotf_H273_ST428_1", "eotf_H273_ST428_1"),
+    ("test_itut_h_273", "TestEotf_inverse_H273_ST428_1", "eotf_inverse_H273_ST428_1"),
+    ("test_itur_bt_1886", "TestEotf_BT1886", "eotf_BT1886"),
+    ("test_itur_bt_1886", "TestEotf_inverse_BT1886", "eotf_inverse_BT1886"),
+    ("test_st_2084", "TestEotf_ST2084", "eotf_ST2084"),
+    ("test_st_2084", "TestEotf_inverse_ST2084", "eotf_inverse_ST2084"),
+    ("test_itur_bt_2100", "TestOetf_BT2100_PQ", "oetf_BT2100_PQ"),
+    ("test_itur_bt_2100", "TestOetf_inverse_BT2100_PQ", "oetf_inverse_BT2100_PQ"),
+    ("test_itur_bt_2100", "TestEotf_BT2100_PQ", "eotf_BT2100_PQ"),
+    ("test_itur_bt_2100", "TestEotf_inverse_BT2100_PQ", "eotf_inverse_BT2100_PQ"),
+    ("test_itur_bt_2100", "TestOetf_BT2100_HLG", "oetf_BT2100_HLG"),
+    ("test_itur_bt_2100", "TestOetf_inverse_BT2100_HLG", "oetf_inverse_BT2100_HLG"),
+    ("test_itur_bt_2100", "TestEotf_BT2100_HLG_1", "eotf_BT2100_HLG_1"),
+    ("test_itur_bt_2100", "TestEotf_BT2100_HLG_2", "eotf_BT2100_HLG_2"),
+    ("test_itur_bt_2100", "TestEotf_inverse_BT2100_HLG_1", "eotf_inverse_BT2100_HLG_1"),
+    ("test_itur_bt_2100", "TestEotf_inverse_BT2100_HLG_2", "eotf_inverse_BT2100_HLG_2"),
+    ("test_itur_bt_601", "TestOetf_BT601", "oetf_BT601"),
+    ("test_itur_bt_601", "TestOetf_inverse_BT601", "oetf_inverse_BT601"),
+    ("test_itur_bt_709", "TestOetf_BT709", "oetf_BT709"),
+    ("test_itur_bt_709", "TestOetf_inverse_BT709", "oetf_inverse_BT709"),
+    ("test_itur_bt_2020", "TestOetf_BT2020", "oetf_BT2020"),
+    ("test_itur_bt_2020", "TestOetf_inverse_BT2020", "oetf_inverse_BT2020"),
+    ("test_srgb", "TestEotf_sRGB", "eotf_sRGB"),
+    ("test_srgb", "TestEotf_inverse_sRGB", "eotf_inverse_sRGB"),
+    ("test_davinci_intermediate", "TestOetf_DaVinciIntermediate", "oetf_DaVinciIntermediate"),
+    ("test_davinci_intermediate", "TestOetf_inverse_DaVinciIntermediate", "oetf_inverse_DaVinciIntermediate"),
+]
 
 # (module, class, test method, the names it uses that are replaced).
 CASES = [
@@ -358,7 +456,10 @@ SKIPPED = {
 
 
 def _params():
-    for module, cls, methods, names in CASES:
+    cases = CASES + [
+        (_TF + module, cls, [f"test_{f}", f"test_n_dimensional_{f}", f"test_nan_{f}"], [f]) for module, cls, f in DISPATCHED
+    ]
+    for module, cls, methods, names in cases:
         for m in methods:
             yield pytest.param(module, cls, m, names, id=f"{module.rsplit('.', 1)[1]}::{cls}::{m}")
 

@@ -49,6 +49,15 @@ __all__ = [
     "ootf_BT2100_HLG",
     "ootf_inverse_BT2100_HLG",
     "primaries_whitepoint",
+    "EOTFS",
+    "OETFS",
+    "OOTFS",
+    "eotf",
+    "eotf_inverse",
+    "oetf",
+    "oetf_inverse",
+    "ootf",
+    "ootf_inverse",
 ]
 
 COLOR_SPACES: tuple[str, ...] = tuple(_core.color_space_names())
@@ -101,7 +110,9 @@ class ColorSpace:
     Build one from your own data, `ColorSpace("My space", primaries, white, transfer="gamma 2.2")`,
     or get a built-in one with `color_space(name)`. `transfer` is a name from
     `TRANSFER_FUNCTIONS` ("linear", "sRGB", "BT.709", "BT.2020", "BT.1886", "ST 2084", "HLG",
-    "ROMM", "ACEScct", "DaVinci Intermediate", "ARRI LogC4", "S-Log3", "V-Log") or "gamma <g>".
+    "ROMM", "ACEScct", "DaVinci Intermediate", "ARRI LogC4", "S-Log3", "V-Log", "ACEScc",
+    "ARRI LogC3", "S-Log", "S-Log2", "SMPTE 240M", "ARIB STD-B67", "Blackmagic Film Generation 5",
+    "ST 428-1") or "gamma <g>".
 
     Examples
     --------
@@ -724,3 +735,271 @@ def primaries_whitepoint(npm: ArrayLike) -> tuple[NDArray[np.float64], NDArray[n
         raise ValueError(f"npm must be a 3×3 matrix, got shape {m.shape}")
     p, w = _core.primaries_whitepoint(m.tolist())
     return np.array(p), np.array(w)
+
+
+# -- colour-science's EOTF / OETF / OOTF dispatchers ---------------------------------------------
+
+EOTFS: tuple[str, ...] = (
+    "DCDM",
+    "ITU-R BT.1886",
+    "ITU-R BT.2100 HLG",
+    "ITU-R BT.2100 PQ",
+    "ITU-T H.273 ST.428-1",
+    "SMPTE 240M",
+    "ST 2084",
+    "sRGB",
+)
+"""The display curves `eotf` and `eotf_inverse` take (colour-science's `EOTFS` keys but
+"DICOM GSDF", which chromata does not have)."""
+
+OETFS: tuple[str, ...] = (
+    "ARIB STD-B67",
+    "Blackmagic Film Generation 5",
+    "DaVinci Intermediate",
+    "ITU-R BT.2020",
+    "ITU-R BT.2100 HLG",
+    "ITU-R BT.2100 PQ",
+    "ITU-R BT.601",
+    "ITU-R BT.709",
+    "ITU-T H.273 IEC 61966-2",
+    "ITU-T H.273 Log",
+    "ITU-T H.273 Log Sqrt",
+    "SMPTE 240M",
+)
+"""The camera curves `oetf` and `oetf_inverse` take (colour-science's `OETFS` keys)."""
+
+OOTFS: tuple[str, ...] = ("ITU-R BT.2100 HLG", "ITU-R BT.2100 PQ")
+"""The BT.2100 reference OOTFs `ootf` and `ootf_inverse` take."""
+
+_BT1886 = 1.0 / 2.4
+
+
+def _curve(values: ArrayLike, name: str, encode: bool) -> NDArray[np.float64]:
+    # The core curve on any array-like (numpy arithmetic above may have made a scalar).
+    return _core.curve(as_float64(values, "value"), name, encode)
+
+
+def _options(kwargs: dict[str, Any], allowed: dict[str, Any], function: str) -> dict[str, Any]:
+    # colour drops keywords a function does not take; a misspelt L_w silently ignored would give
+    # a wrong picture, so chromata names it.
+    unknown = sorted(set(kwargs) - set(allowed))
+    if unknown:
+        from ._util import suggestion
+
+        hint = suggestion(unknown[0], list(allowed)) if allowed else ""
+        takes = ", ".join(allowed) or "no options"
+        raise TypeError(f"{function!r} takes {takes}; got {', '.join(unknown)}{hint}")
+    return {**allowed, **kwargs}
+
+
+def _bt1886_ab(L_B: float, L_W: float) -> tuple[float, float]:
+    n = float(L_W) ** _BT1886 - float(L_B) ** _BT1886
+    return n**2.4, float(L_B) ** _BT1886 / n
+
+
+def _resolve(function: str, known: tuple[str, ...], kind: str) -> str:
+    from ._util import resolve_name
+
+    if isinstance(function, str) and function.replace(" ", "").lower() == "dicomgsdf":
+        raise ValueError("the DICOM GSDF curve (DICOM PS 3.14) is not implemented in chromata")
+    return resolve_name(function, known, kind)
+
+
+def _hlg_beta(L_B: float, L_W: float, gamma: float | None) -> float:
+    # BT.2100-2's black level lift: β = √(3 (L_B / L_W)^(1/γ)).
+    g = _hlg_gamma(L_W, gamma)
+    return float(np.sqrt(3.0 * np.sign(L_B / L_W) * abs(L_B / L_W) ** (1.0 / g)))
+
+
+def eotf(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> NDArray[Any]:
+    """A display's electro-optical transfer function of `EOTFS`, non-linear signal → display
+    light, as colour-science's `eotf` (its names, options and units): "sRGB" and "SMPTE 240M"
+    relative; "ITU-R BT.1886" (`L_B=0, L_W=1`: L = a·max(V + b, 0)^2.4); "ST 2084"
+    (`L_p=10000`) and "ITU-R BT.2100 PQ" in cd/m²; "ITU-R BT.2100 HLG" (`L_B=0, L_W=1000,
+    gamma=None, method="ITU-R BT.2100-2"`, the OOTF of the inverse OETF, on RGB `(..., 3)` or a
+    grey); "DCDM" (`in_int=False`: 12-bit codes) in cd/m², X = 52.37·X′^2.6; "ITU-T H.273
+    ST.428-1" relative to 48 cd/m². Unknown keywords are refused (colour ignores them).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.eotf(0.5, 'ITU-R BT.1886').round(8))  # colour-science: 0.18946457
+    0.18946457
+    >>> float(chromata.eotf(0.508078421517399, 'ST 2084').round(6))  # 100 cd/m²
+    100.0
+    """
+    name = _resolve(function, EOTFS, "EOTF")
+    V = as_float64(value, "value")
+    if name == "sRGB":
+        _options(kwargs, {}, name)
+        return _curve(V, "sRGB", False)
+    if name == "SMPTE 240M":
+        _options(kwargs, {}, name)
+        return _curve(V, "SMPTE 240M", False)
+    if name == "ITU-R BT.1886":
+        o = _options(kwargs, {"L_B": 0.0, "L_W": 1.0}, name)
+        a, b = _bt1886_ab(o["L_B"], o["L_W"])
+        return a * _curve(np.maximum(V + b, 0.0), "BT.1886", False)
+    if name in ("ST 2084", "ITU-R BT.2100 PQ"):
+        o = _options(kwargs, {"L_p": 10000.0} if name == "ST 2084" else {}, name)
+        return float(o.get("L_p", 10000.0)) * _curve(np.maximum(V, 0.0), "ST 2084", False)
+    if name == "ITU-R BT.2100 HLG":
+        o = _options(kwargs, {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}, name)
+        if _hlg_revision(o["method"]) == "ITU-R BT.2100-2":
+            beta = _hlg_beta(o["L_B"], o["L_W"], o["gamma"])
+            V = (1.0 - beta) * V + beta
+        return ootf_BT2100_HLG(_curve(V, "HLG", False), o["L_B"], o["L_W"], o["gamma"], o["method"])
+    if name == "DCDM":
+        o = _options(kwargs, {"in_int": False}, name)
+        if o["in_int"]:
+            V = V / 4095.0
+        return 48.0 * _curve(V, "ST 428-1", False)
+    _options(kwargs, {}, name)  # ITU-T H.273 ST.428-1
+    return _curve(V, "ST 428-1", False)
+
+
+def eotf_inverse(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> NDArray[Any]:
+    """The inverse of `eotf` (display light → signal), same names and options ("DCDM" takes
+    `out_int=False`: 12-bit codes, rounded, as integers).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.eotf_inverse(100.0, 'ITU-R BT.2100 PQ').round(6))  # colour-science: 0.508078
+    0.508078
+    """
+    name = _resolve(function, EOTFS, "EOTF")
+    L = as_float64(value, "value")
+    if name in ("sRGB", "SMPTE 240M", "ITU-T H.273 ST.428-1"):
+        _options(kwargs, {}, name)
+        return _curve(L, "ST 428-1" if name == "ITU-T H.273 ST.428-1" else name, True)
+    if name == "ITU-R BT.1886":
+        o = _options(kwargs, {"L_B": 0.0, "L_W": 1.0}, name)
+        a, b = _bt1886_ab(o["L_B"], o["L_W"])
+        return _curve(L / a, "BT.1886", True) - b
+    if name in ("ST 2084", "ITU-R BT.2100 PQ"):
+        o = _options(kwargs, {"L_p": 10000.0} if name == "ST 2084" else {}, name)
+        return _curve(L / o.get("L_p", 10000.0), "ST 2084", True)
+    if name == "ITU-R BT.2100 HLG":
+        o = _options(kwargs, {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}, name)
+        E = _curve(ootf_inverse_BT2100_HLG(L, o["L_B"], o["L_W"], o["gamma"], o["method"]), "HLG", True)
+        if _hlg_revision(o["method"]) == "ITU-R BT.2100-2":
+            beta = _hlg_beta(o["L_B"], o["L_W"], o["gamma"])
+            E = (E - beta) / (1.0 - beta)
+        return E
+    o = _options(kwargs, {"out_int": False}, name)  # DCDM
+    X = _curve(L / 48.0, "ST 428-1", True)
+    return np.round(4095.0 * X).astype(np.int64) if o["out_int"] else X
+
+
+def _hlg_revision(method: str) -> str:
+    from ._util import resolve_name
+
+    return resolve_name(method, ("ITU-R BT.2100-1", "ITU-R BT.2100-2"), "BT.2100 revision")
+
+
+_OETF_CURVES = {
+    "ARIB STD-B67": "ARIB STD-B67",
+    "Blackmagic Film Generation 5": "Blackmagic Film Generation 5",
+    "DaVinci Intermediate": "DaVinci Intermediate",
+    "ITU-R BT.2020": "BT.2020",
+    "ITU-R BT.2100 HLG": "HLG",
+    "ITU-R BT.601": "BT.709",
+    "ITU-R BT.709": "BT.709",
+    # H.273 transfer 13 is sRGB with negatives mirrored, as chromata's sRGB curve is.
+    "ITU-T H.273 IEC 61966-2": "sRGB",
+    "ITU-T H.273 Log": "ITU-T H.273 Log",
+    "ITU-T H.273 Log Sqrt": "ITU-T H.273 Log Sqrt",
+    "SMPTE 240M": "SMPTE 240M",
+}
+
+
+def _oetf_options(name: str, kwargs: dict[str, Any]) -> None:
+    if name == "ARIB STD-B67":
+        o = _options(kwargs, {"r": 0.5}, name)
+        if float(o["r"]) != 0.5:
+            raise ValueError(f"ARIB STD-B67 with r={o['r']} is not implemented; chromata has the standard's r = 0.5")
+    elif name == "ITU-R BT.2020":
+        o = _options(kwargs, {"is_12_bits_system": False}, name)
+        if o["is_12_bits_system"]:
+            raise ValueError("the 12-bit constants of ITU-R BT.2020 (α = 1.0993, β = 0.0181) are not implemented; "
+                             "chromata has the 10-bit ones (α = 1.099, β = 0.018)")
+    else:
+        _options(kwargs, {}, name)
+
+
+def oetf(value: ArrayLike, function: str = "ITU-R BT.709", **kwargs: Any) -> NDArray[Any]:
+    """A camera's opto-electronic transfer function of `OETFS`, scene light → signal, as
+    colour-science's `oetf`: "ARIB STD-B67" takes E in [0, 12] (0.5·√E, then the logarithm);
+    "ITU-R BT.2100 HLG" E in [0, 1]; "ITU-R BT.2100 PQ" is the PQ inverse EOTF of the PQ
+    reference OOTF; "ITU-T H.273 Log" and "Log Sqrt" give 0 below their ranges (0.01 and
+    √10/1000). ARIB's `r` other than 0.5 and BT.2020's 12-bit constants are refused.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.oetf(0.18, 'ITU-R BT.709').round(8))  # colour-science: 0.40900773
+    0.40900773
+    >>> float(chromata.oetf(0.18, 'ITU-T H.273 Log').round(8))  # colour-science: 0.62763625
+    0.62763625
+    """
+    name = _resolve(function, OETFS, "OETF")
+    E = as_float64(value, "value")
+    if name == "ITU-R BT.2100 PQ":
+        _options(kwargs, {}, name)
+        return _curve(ootf_BT2100_PQ(E) / 10000.0, "ST 2084", True)
+    _oetf_options(name, kwargs)
+    return _curve(E, _OETF_CURVES[name], True)
+
+
+def oetf_inverse(value: ArrayLike, function: str = "ITU-R BT.709", **kwargs: Any) -> NDArray[Any]:
+    """The inverse of `oetf` (signal → scene light), same names and options.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.oetf_inverse(0.40900773, 'ITU-R BT.709').round(6))
+    0.18
+    """
+    name = _resolve(function, OETFS, "OETF")
+    V = as_float64(value, "value")
+    if name == "ITU-R BT.2100 PQ":
+        _options(kwargs, {}, name)
+        return ootf_inverse_BT2100_PQ(10000.0 * _curve(np.maximum(V, 0.0), "ST 2084", False))
+    _oetf_options(name, kwargs)
+    return _curve(V, _OETF_CURVES[name], False)
+
+
+def ootf(value: ArrayLike, function: str = "ITU-R BT.2100 PQ", **kwargs: Any) -> NDArray[np.float64]:
+    """A BT.2100 reference OOTF of `OOTFS`: `ootf_BT2100_PQ` (no options) or `ootf_BT2100_HLG`
+    (`L_B`, `L_W`, `gamma`, `method`), as colour-science's `ootf`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.ootf(0.1, 'ITU-R BT.2100 PQ').round(6))  # colour-science: 779.988361
+    779.988361
+    """
+    name = _resolve(function, OOTFS, "OOTF")
+    if name == "ITU-R BT.2100 PQ":
+        _options(kwargs, {}, name)
+        return ootf_BT2100_PQ(value)
+    o = _options(kwargs, {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}, name)
+    return ootf_BT2100_HLG(value, o["L_B"], o["L_W"], o["gamma"], o["method"])
+
+
+def ootf_inverse(value: ArrayLike, function: str = "ITU-R BT.2100 PQ", **kwargs: Any) -> NDArray[np.float64]:
+    """The inverse of `ootf`, same names and options.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.ootf_inverse(779.98836, 'ITU-R BT.2100 PQ').round(6))
+    0.1
+    """
+    name = _resolve(function, OOTFS, "OOTF")
+    if name == "ITU-R BT.2100 PQ":
+        _options(kwargs, {}, name)
+        return ootf_inverse_BT2100_PQ(value)
+    o = _options(kwargs, {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}, name)
+    return ootf_inverse_BT2100_HLG(value, o["L_B"], o["L_W"], o["gamma"], o["method"])

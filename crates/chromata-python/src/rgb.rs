@@ -115,6 +115,14 @@ fn curve<'py>(
                 per_value(move |y| curves::acesproxy_decode(y, bit_depth).unwrap_or(f64::NAN))
             }
         }
+        (None, None) if curves::H273Log::from_name(name).is_some() => {
+            let c = curves::H273Log::from_name(name).expect("matched just above");
+            if encode {
+                per_value(move |x| c.encode(x))
+            } else {
+                per_value(move |y| c.decode(y))
+            }
+        }
         (None, None) => {
             let t = Transfer::from_name(name).map_err(to_py_err)?;
             if encode {

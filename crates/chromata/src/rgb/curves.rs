@@ -10,6 +10,7 @@
 //! - ACEScc (Academy S-2014-003) and ACESproxy (S-2013-001) 10- and 12-bit codes.
 //! - ARRI LogC3 (ALEXA Log C): every exposure index, firmware (SUP 2.x/3.x) and method of ARRI's
 //!   "ALEXA Log C Curve – Usage in VFX" (2017) tables; the named transfer is EI 800, SUP 3.x.
+//! - ITU-T H.273's logarithmic OETFs (transfer characteristics 9 and 10, "Log" and "Log Sqrt").
 //! - The BT.2100 reference OOTFs: PQ (G1886(G709(59.5208 E)) × 100) and HLG
 //!   (F_D = (L_W − L_B) Y_S^(γ−1) E + L_B of BT.2100-1, L_B = 0 in BT.2100-2,
 //!   γ = 1.2 + 0.42 log10(L_W / 1000)), and their inverses.
@@ -672,6 +673,61 @@ pub fn ootf_hlg_inverse_slice(rgb: &[f64], l_w: f64, l_b: f64, gamma: f64, out: 
     hlg_rows(rgb, p, out, |c| hlg_inverse_base(c, l_w, l_b), |c, pw| hlg_inverse_row(c, pw, l_w, l_b));
 }
 
+/// The logarithmic OETFs of ITU-T H.273 (transfer characteristics 9 and 10): V = 1 +
+/// log10(L)/2 over a 100:1 range (L ≥ 0.01), or 1 + log10(L)/2.5 over 100·√10:1 (L ≥
+/// √10/1000), and 0 below; NaN stays NaN.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum H273Log {
+    /// "Log": 100:1.
+    Log,
+    /// "Log Sqrt": 100·√10:1.
+    LogSqrt,
+}
+
+impl H273Log {
+    /// "ITU-T H.273 Log" / "H.273 Log" and the "Log Sqrt" pair, any case and punctuation.
+    pub fn from_name(name: &str) -> Option<Self> {
+        match crate::names::canonical(name).trim_start_matches("itut") {
+            "h273log" => Some(H273Log::Log),
+            "h273logsqrt" => Some(H273Log::LogSqrt),
+            _ => None,
+        }
+    }
+
+    /// (the lowest coded L, the decades per unit of V).
+    fn constants(self) -> (f64, f64) {
+        match self {
+            H273Log::Log => (0.01, 2.0),
+            H273Log::LogSqrt => (10f64.sqrt() / 1000.0, 2.5),
+        }
+    }
+
+    /// Linear L → V.
+    pub fn encode(self, l: f64) -> f64 {
+        let (cut, k) = self.constants();
+        if l >= cut {
+            1.0 + l.log10() / k
+        } else if l.is_nan() {
+            l
+        } else {
+            0.0
+        }
+    }
+
+    /// V → L: 10^((V − 1)·k) from V = 0 (the code of the lowest L) up, 0 below (the OETF is
+    /// not invertible there).
+    pub fn decode(self, v: f64) -> f64 {
+        let (_, k) = self.constants();
+        if v >= 0.0 {
+            10f64.powf((v - 1.0) * k)
+        } else if v.is_nan() {
+            v
+        } else {
+            0.0
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -790,5 +846,27 @@ mod tests {
         // BT.2100: E = 1 → F_D = 10000 cd/m² … the PQ OOTF's reference white: 59.5208·E with E = 1
         // gives G709 = 1.099·59.5208^0.45 − 0.099 and F_D = 100·that^2.4.
         assert!((ootf_pq(1.0) - 100.0 * (1.099 * 59.5208f64.powf(0.45) - 0.099).powf(2.4)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn h273_log_curves() {
+        // ITU-T H.273 (2016) Table 3, characteristics 9 and 10: 1 + log10(L)/2 for 1 ≥ L ≥ 0.01,
+        // 1 + log10(L)/2.5 for 1 ≥ L ≥ √10/1000, 0 below.
+        assert_eq!(H273Log::from_name("ITU-T H.273 Log Sqrt"), Some(H273Log::LogSqrt));
+        assert_eq!(H273Log::from_name("h273 log"), Some(H273Log::Log));
+        assert_eq!(H273Log::from_name("log"), None);
+        assert_eq!(H273Log::Log.encode(1.0), 1.0);
+        assert!((H273Log::Log.encode(0.1) - 0.5).abs() < 1e-15);
+        assert_eq!(H273Log::Log.encode(0.01), 0.0);
+        assert_eq!(H273Log::Log.encode(0.009), 0.0);
+        assert!((H273Log::LogSqrt.encode(10f64.sqrt() / 1000.0)).abs() < 1e-15);
+        assert!((H273Log::LogSqrt.encode(0.1) - 0.6).abs() < 1e-15);
+        for curve in [H273Log::Log, H273Log::LogSqrt] {
+            assert!(curve.encode(f64::NAN).is_nan() && curve.decode(f64::NAN).is_nan());
+            assert_eq!(curve.decode(-0.1), 0.0);
+            for x in [0.02, 0.18, 0.5, 1.0, 4.0] {
+                assert!((curve.decode(curve.encode(x)) - x).abs() < 1e-14 * x);
+            }
+        }
     }
 }

@@ -5,8 +5,9 @@
 //! BT.709 / BT.2020 OETFs, BT.1886 (black level 0, so a 2.4 power), SMPTE ST 2084 PQ, ITU-R BT.2100
 //! HLG, ISO 22028-2 ROMM (ProPhoto), pure gammas (Adobe RGB 563/256, DCI-P3 2.6, CIE RGB 2.2),
 //! ACEScct (Academy S-2016-001), ACEScc (S-2014-003), DaVinci Intermediate (Blackmagic), ARRI
-//! LogC4 and LogC3 (EI 800), Sony S-Log, S-Log2, S-Log3, Panasonic V-Log (`curves` has the log
-//! curves' coding options, ACESproxy, the BT.2100 OOTFs).
+//! LogC4 and LogC3 (EI 800), Sony S-Log, S-Log2, S-Log3, Panasonic V-Log, SMPTE 240M, ARIB
+//! STD-B67, Blackmagic Film Generation 5, SMPTE ST 428-1 (`curves` has the log curves' coding
+//! options, ACESproxy, the BT.2100 OOTFs, ITU-T H.273's logarithmic OETFs).
 //!
 //! Negative values: the power-law curves (sRGB, BT.709, BT.2020, BT.1886, ROMM, gammas, PQ,
 //! HLG) mirror them, f(−x) = −f(x), as extended-range sRGB and OpenColorIO's mirrored curves do;
@@ -55,11 +56,22 @@ pub enum Transfer {
     SLog,
     /// Sony S-Log2 (10-bit legal-range code values, reflection input).
     SLog2,
+    /// SMPTE 240M (1999) OETF: 4·x below 0.0228, 1.1115·x^0.45 − 0.1115 above.
+    Smpte240m,
+    /// ARIB STD-B67 (hybrid log-gamma with r = 0.5), scene light E in [0, 12]: 0.5·√E up to
+    /// E = 1, a·ln(E − b) + c above.
+    AribStdB67,
+    /// Blackmagic Film Generation 5 (Blackmagic Design's Generation 5 colour science
+    /// whitepaper): a linear toe below 0.005, a logarithm above.
+    BlackmagicFilmGen5,
+    /// SMPTE ST 428-1 (ITU-T H.273 transfer 17): the DCDM X′Y′Z′ power 1/2.6 of
+    /// 48·x/52.37, so linear 1 is 48 cd/m² (the cinema reference white).
+    St428,
 }
 
 impl Transfer {
     /// The curves with a fixed name, in the order of `NAMES`.
-    pub const NAMED: [Transfer; 17] = [
+    pub const NAMED: [Transfer; 21] = [
         Transfer::Linear,
         Transfer::Srgb,
         Transfer::Bt709,
@@ -77,10 +89,14 @@ impl Transfer {
         Transfer::ArriLogC3,
         Transfer::SLog,
         Transfer::SLog2,
+        Transfer::Smpte240m,
+        Transfer::AribStdB67,
+        Transfer::BlackmagicFilmGen5,
+        Transfer::St428,
     ];
 
     /// The canonical names of `NAMED`, in its order.
-    pub const NAMES: [&'static str; 17] = [
+    pub const NAMES: [&'static str; 21] = [
         "linear",
         "sRGB",
         "BT.709",
@@ -98,6 +114,10 @@ impl Transfer {
         "ARRI LogC3",
         "S-Log",
         "S-Log2",
+        "SMPTE 240M",
+        "ARIB STD-B67",
+        "Blackmagic Film Generation 5",
+        "ST 428-1",
     ];
 
     /// A transfer function by name; `"gamma 2.2"`-style names give a pure power.
@@ -146,6 +166,11 @@ impl Transfer {
                 ("ALEXA Log C", ArriLogC3),
                 ("S-Log", SLog),
                 ("S-Log2", SLog2),
+                ("SMPTE 240M", Smpte240m),
+                ("ARIB STD-B67", AribStdB67),
+                ("Blackmagic Film Generation 5", BlackmagicFilmGen5),
+                ("ST 428-1", St428),
+                ("ITU-T H.273 ST.428-1", St428),
             ],
             &[&Self::NAMES[..], &["gamma <g>"]].concat(),
         )
@@ -213,6 +238,29 @@ impl Transfer {
             Transfer::SLog => super::curves::CameraLog::SLog.encode(x, Default::default()),
             Transfer::SLog2 => super::curves::CameraLog::SLog2.encode(x, Default::default()),
             Transfer::VLog => super::curves::CameraLog::VLog.encode(x, Default::default()),
+            Transfer::Smpte240m => {
+                if x < 0.0228 {
+                    4.0 * x
+                } else {
+                    1.1115 * x.powf(0.45) - 0.1115
+                }
+            }
+            Transfer::AribStdB67 => {
+                if x <= 1.0 {
+                    // 0.5·√E, mirrored for negatives (colour-science's "mirror" gamma).
+                    mirror(x, |x| 0.5 * x.sqrt())
+                } else {
+                    ARIB_A * (x - ARIB_B).ln() + ARIB_C
+                }
+            }
+            Transfer::BlackmagicFilmGen5 => {
+                if x < BMD5_LIN_CUT {
+                    BMD5_D * x + BMD5_E
+                } else {
+                    BMD5_A * (x + BMD5_B).ln() + BMD5_C
+                }
+            }
+            Transfer::St428 => mirror(x, |x| (x * 48.0 / 52.37).powf(1.0 / 2.6)),
         }
     }
 
@@ -285,6 +333,32 @@ impl Transfer {
                     10f64.powf((y - VLOG_D) / VLOG_C) - VLOG_B
                 }
             }
+            // The branches of the OETF miss each other (4·0.0228 = 0.0912 against 0.0912590):
+            // the inverse switches where the power branch starts, as for BT.709.
+            Transfer::Smpte240m => {
+                if y < 1.1115 * 0.0228f64.powf(0.45) - 0.1115 {
+                    y / 4.0
+                } else {
+                    ((y + 0.1115) / 1.1115).powf(1.0 / 0.45)
+                }
+            }
+            Transfer::AribStdB67 => {
+                // The switch at the OETF's value at E = 1 by its square-root branch, 0.5 (the log
+                // branch gives 0.5 there only to the constants' eight decimals).
+                if y <= 0.5 {
+                    mirror(y, |y| (y / 0.5) * (y / 0.5))
+                } else {
+                    ((y - ARIB_C) / ARIB_A).exp() + ARIB_B
+                }
+            }
+            Transfer::BlackmagicFilmGen5 => {
+                if y < BMD5_D * BMD5_LIN_CUT + BMD5_E {
+                    (y - BMD5_E) / BMD5_D
+                } else {
+                    ((y - BMD5_C) / BMD5_A).exp() - BMD5_B
+                }
+            }
+            Transfer::St428 => mirror(y, |y| 52.37 / 48.0 * y.powf(2.6)),
         }
     }
 }
@@ -352,6 +426,20 @@ const DI_LIN_CUT: f64 = 0.002_624_09;
 const DI_LOG_CUT: f64 = 0.027_406_68;
 
 // Panasonic V-Log/V-Gamut reference manual constants.
+// ARIB STD-B67 (2015) Table 1.
+const ARIB_A: f64 = 0.178_832_77;
+const ARIB_B: f64 = 0.284_668_92;
+const ARIB_C: f64 = 0.559_910_73;
+
+// Blackmagic Film Generation 5 (Blackmagic Generation 5 Color Science whitepaper, the
+// constants as colour-science 0.4.7 quotes them).
+const BMD5_A: f64 = 0.086_928_760_654_912_24;
+const BMD5_B: f64 = 0.005_494_072_432_257_808;
+const BMD5_C: f64 = 0.530_013_339_229_193_9;
+const BMD5_D: f64 = 8.283_605_932_402_494;
+const BMD5_E: f64 = 0.092_465_753_424_657_53;
+const BMD5_LIN_CUT: f64 = 0.005;
+
 const VLOG_B: f64 = 0.008_73;
 const VLOG_C: f64 = 0.241_514;
 const VLOG_D: f64 = 0.598_206;
@@ -410,6 +498,20 @@ mod tests {
         assert!((Transfer::ArriLogC4.encode(0.18) - 0.2784).abs() < 5e-5);
         // DaVinci Intermediate: 18 % grey → 0.336 (Blackmagic whitepaper).
         assert!((Transfer::DavinciIntermediate.encode(0.18) - 0.336).abs() < 5e-4);
+        // SMPTE 240M: 1.1115·0.0228^0.45 − 0.1115 = 0.0912590 at the switch of SMPTE
+        // 240M-1999 (the linear branch reaches 0.0912).
+        assert!((Transfer::Smpte240m.encode(0.0228) - 0.091_259_003_526).abs() < 1e-11);
+        // ARIB STD-B67: E = 1 → 0.5 by both branches (Table 1's constants), E = 12 → 1.0.
+        assert!((Transfer::AribStdB67.encode(1.0) - 0.5).abs() < 1e-15);
+        assert!((ARIB_A * (1.0f64 - ARIB_B).ln() + ARIB_C - 0.5).abs() < 1e-8);
+        assert!((Transfer::AribStdB67.encode(12.0) - 1.0).abs() < 1e-7);
+        // Blackmagic Film Generation 5: the toe and the logarithm meet at 0.005 (to 1e-6).
+        let toe = BMD5_D * BMD5_LIN_CUT + BMD5_E;
+        assert!((toe - (BMD5_A * (BMD5_LIN_CUT + BMD5_B).ln() + BMD5_C)).abs() < 1e-6);
+        // ST 428-1: 52.37 cd/m² (X′ = 1) is 52.37/48 of the reference white; 48 cd/m² codes as
+        // (48/52.37)^(1/2.6).
+        assert!((Transfer::St428.decode(1.0) - 52.37 / 48.0).abs() < 1e-15);
+        assert!((Transfer::St428.encode(1.0) - (48.0f64 / 52.37).powf(1.0 / 2.6)).abs() < 1e-15);
         // (Python tests compare every curve with colour-science's implementation to 1e-12.)
     }
 
