@@ -772,6 +772,7 @@ OOTFS: tuple[str, ...] = ("ITU-R BT.2100 HLG", "ITU-R BT.2100 PQ")
 """The BT.2100 reference OOTFs `ootf` and `ootf_inverse` take."""
 
 _BT1886 = 1.0 / 2.4
+_HLG_OPTIONS: dict[str, Any] = {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}
 
 
 def _curve(values: ArrayLike, name: str, encode: bool) -> NDArray[np.float64]:
@@ -844,7 +845,7 @@ def eotf(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> ND
         o = _options(kwargs, {"L_p": 10000.0} if name == "ST 2084" else {}, name)
         return float(o.get("L_p", 10000.0)) * _curve(np.maximum(V, 0.0), "ST 2084", False)
     if name == "ITU-R BT.2100 HLG":
-        o = _options(kwargs, {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}, name)
+        o = _options(kwargs, _HLG_OPTIONS, name)
         if _hlg_revision(o["method"]) == "ITU-R BT.2100-2":
             beta = _hlg_beta(o["L_B"], o["L_W"], o["gamma"])
             V = (1.0 - beta) * V + beta
@@ -881,7 +882,7 @@ def eotf_inverse(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: An
         o = _options(kwargs, {"L_p": 10000.0} if name == "ST 2084" else {}, name)
         return _curve(L / o.get("L_p", 10000.0), "ST 2084", True)
     if name == "ITU-R BT.2100 HLG":
-        o = _options(kwargs, {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}, name)
+        o = _options(kwargs, _HLG_OPTIONS, name)
         E = _curve(ootf_inverse_BT2100_HLG(L, o["L_B"], o["L_W"], o["gamma"], o["method"]), "HLG", True)
         if _hlg_revision(o["method"]) == "ITU-R BT.2100-2":
             beta = _hlg_beta(o["L_B"], o["L_W"], o["gamma"])
@@ -980,12 +981,7 @@ def ootf(value: ArrayLike, function: str = "ITU-R BT.2100 PQ", **kwargs: Any) ->
     >>> float(chromata.ootf(0.1, 'ITU-R BT.2100 PQ').round(6))  # colour-science: 779.988361
     779.988361
     """
-    name = _resolve(function, OOTFS, "OOTF")
-    if name == "ITU-R BT.2100 PQ":
-        _options(kwargs, {}, name)
-        return ootf_BT2100_PQ(value)
-    o = _options(kwargs, {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}, name)
-    return ootf_BT2100_HLG(value, o["L_B"], o["L_W"], o["gamma"], o["method"])
+    return _ootf(value, function, kwargs, False)
 
 
 def ootf_inverse(value: ArrayLike, function: str = "ITU-R BT.2100 PQ", **kwargs: Any) -> NDArray[np.float64]:
@@ -997,9 +993,14 @@ def ootf_inverse(value: ArrayLike, function: str = "ITU-R BT.2100 PQ", **kwargs:
     >>> float(chromata.ootf_inverse(779.98836, 'ITU-R BT.2100 PQ').round(6))
     0.1
     """
+    return _ootf(value, function, kwargs, True)
+
+
+def _ootf(value: ArrayLike, function: str, kwargs: dict[str, Any], inverse: bool) -> NDArray[np.float64]:
     name = _resolve(function, OOTFS, "OOTF")
     if name == "ITU-R BT.2100 PQ":
         _options(kwargs, {}, name)
-        return ootf_inverse_BT2100_PQ(value)
-    o = _options(kwargs, {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}, name)
-    return ootf_inverse_BT2100_HLG(value, o["L_B"], o["L_W"], o["gamma"], o["method"])
+        return ootf_inverse_BT2100_PQ(value) if inverse else ootf_BT2100_PQ(value)
+    o = _options(kwargs, _HLG_OPTIONS, name)
+    hlg = ootf_inverse_BT2100_HLG if inverse else ootf_BT2100_HLG
+    return hlg(value, o["L_B"], o["L_W"], o["gamma"], o["method"])
