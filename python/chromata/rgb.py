@@ -771,7 +771,6 @@ OETFS: tuple[str, ...] = (
 OOTFS: tuple[str, ...] = ("ITU-R BT.2100 HLG", "ITU-R BT.2100 PQ")
 """The BT.2100 reference OOTFs `ootf` and `ootf_inverse` take."""
 
-_BT1886 = 1.0 / 2.4
 _HLG_OPTIONS: dict[str, Any] = {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}
 
 
@@ -791,11 +790,6 @@ def _options(kwargs: dict[str, Any], allowed: dict[str, Any], function: str) -> 
         takes = ", ".join(allowed) or "no options"
         raise TypeError(f"{function!r} takes {takes}; got {', '.join(unknown)}{hint}")
     return {**allowed, **kwargs}
-
-
-def _bt1886_ab(L_B: float, L_W: float) -> tuple[float, float]:
-    n = float(L_W) ** _BT1886 - float(L_B) ** _BT1886
-    return n**2.4, float(L_B) ** _BT1886 / n
 
 
 def _resolve(function: str, known: tuple[str, ...], kind: str) -> str:
@@ -839,8 +833,7 @@ def eotf(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> ND
         return _curve(V, "SMPTE 240M", False)
     if name == "ITU-R BT.1886":
         o = _options(kwargs, {"L_B": 0.0, "L_W": 1.0}, name)
-        a, b = _bt1886_ab(o["L_B"], o["L_W"])
-        return a * _curve(np.maximum(V + b, 0.0), "BT.1886", False)
+        return _core.bt1886(V, float(o["L_B"]), float(o["L_W"]), False)
     if name in ("ST 2084", "ITU-R BT.2100 PQ"):
         o = _options(kwargs, {"L_p": 10000.0} if name == "ST 2084" else {}, name)
         return float(o.get("L_p", 10000.0)) * _curve(np.maximum(V, 0.0), "ST 2084", False)
@@ -876,8 +869,7 @@ def eotf_inverse(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: An
         return _curve(L, "ST 428-1" if name == "ITU-T H.273 ST.428-1" else name, True)
     if name == "ITU-R BT.1886":
         o = _options(kwargs, {"L_B": 0.0, "L_W": 1.0}, name)
-        a, b = _bt1886_ab(o["L_B"], o["L_W"])
-        return _curve(L / a, "BT.1886", True) - b
+        return _core.bt1886(L, float(o["L_B"]), float(o["L_W"]), True)
     if name in ("ST 2084", "ITU-R BT.2100 PQ"):
         o = _options(kwargs, {"L_p": 10000.0} if name == "ST 2084" else {}, name)
         return _curve(L / o.get("L_p", 10000.0), "ST 2084", True)

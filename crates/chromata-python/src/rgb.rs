@@ -118,21 +118,38 @@ fn curve<'py>(
         (None, None) if curves::H273Log::from_name(name).is_some() => {
             let c = curves::H273Log::from_name(name).expect("matched just above");
             if encode {
-                per_value(move |x| c.encode(x))
+                Box::new(move |x, out| c.encode_slice(x, out))
             } else {
-                per_value(move |y| c.decode(y))
+                Box::new(move |y, out| c.decode_slice(y, out))
             }
         }
         (None, None) => {
             let t = Transfer::from_name(name).map_err(to_py_err)?;
             if encode {
-                per_value(move |x| t.encode(x))
+                Box::new(move |x, out| t.encode_slice(x, out))
             } else {
-                per_value(move |y| t.decode(y))
+                Box::new(move |y, out| t.decode_slice(y, out))
             }
         }
     };
     let out = detach(py, || map_chunks(a.data(), 1, 1, |src, dst| kernel(src, dst)));
+    output(py, out, a.shape(), None)
+}
+
+/// The BT.1886 EOTF (or its inverse) of a display with black `l_b` and white `l_w`.
+#[pyfunction]
+fn bt1886<'py>(py: Python<'py>, values: PyReadonlyArrayDyn<'py, f64>, l_b: f64, l_w: f64, inverse: bool) -> Out<'py> {
+    let curve = chromata::rgb::curves::Bt1886::new(l_b, l_w).map_err(to_py_err)?;
+    let a = input(&values, None, "values")?;
+    let out = detach(py, || {
+        map_chunks(a.data(), 1, 1, |src, dst| {
+            if inverse {
+                curve.eotf_inverse_slice(src, dst)
+            } else {
+                curve.eotf_slice(src, dst)
+            }
+        })
+    });
     output(py, out, a.shape(), None)
 }
 
@@ -481,6 +498,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(transfer_names, m)?)?;
     m.add_function(wrap_pyfunction!(curve, m)?)?;
     m.add_function(wrap_pyfunction!(gamma_function, m)?)?;
+    m.add_function(wrap_pyfunction!(bt1886, m)?)?;
     m.add_function(wrap_pyfunction!(ootf, m)?)?;
     m.add_function(wrap_pyfunction!(primaries_whitepoint, m)?)?;
     m.add_function(wrap_pyfunction!(published_matrices, m)?)?;

@@ -270,25 +270,54 @@ pub(crate) use avx2_twin;
 /// loops compiled for AVX2 where the CPU has it (only AVX2, no fused multiply-adds: the same
 /// roundings).
 pub fn map_ln(x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
+    map_staged(x, out, arg, ln_in_place, finish)
+}
+
+/// `out[i] = finish(x[i], f(arg(x[i])))` with `f` one of this module's slice kernels, run in
+/// place on a block (`ln_in_place`, `exp_in_place`, `|b| powf_in_place(b, p)`): the same bits
+/// as the scalar composition, as `map_ln`.
+pub fn map_staged(
+    x: &[f64],
+    out: &mut [f64],
+    arg: impl Fn(f64) -> f64,
+    kernel: impl Fn(&mut [f64]),
+    finish: impl Fn(f64, f64) -> f64,
+) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2 (checked just above).
-        unsafe { avx2::map_ln(x, out, arg, finish) };
+        unsafe { avx2::map_staged(x, out, arg, kernel, finish) };
         return;
     }
-    map_ln_blocks(x, out, arg, finish);
+    map_staged_blocks(x, out, arg, kernel, finish);
 }
 
 #[inline(always)]
-fn map_ln_blocks(x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
+fn map_staged_blocks(
+    x: &[f64],
+    out: &mut [f64],
+    arg: impl Fn(f64) -> f64,
+    kernel: impl Fn(&mut [f64]),
+    finish: impl Fn(f64, f64) -> f64,
+) {
     for (xs, os) in x.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
         for (o, &v) in os.iter_mut().zip(xs) {
             *o = arg(v);
         }
-        ln_in_place(os);
+        kernel(os);
         for (o, &v) in os.iter_mut().zip(xs) {
             *o = finish(v, *o);
         }
+    }
+}
+
+/// `values[i] = powf(values[i], p)` (the same bits), by `powf_slice` a block at a time.
+pub fn powf_in_place(values: &mut [f64], p: f64) {
+    let mut a = [0.0f64; BLOCK];
+    for block in values.chunks_mut(BLOCK) {
+        let a = &mut a[..block.len()];
+        a.copy_from_slice(block);
+        powf_slice(a, p, block);
     }
 }
 
@@ -650,8 +679,14 @@ mod avx2 {
     }
 
     #[target_feature(enable = "avx2")]
-    pub(super) fn map_ln(x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
-        super::map_ln_blocks(x, out, arg, finish)
+    pub(super) fn map_staged(
+        x: &[f64],
+        out: &mut [f64],
+        arg: impl Fn(f64) -> f64,
+        kernel: impl Fn(&mut [f64]),
+        finish: impl Fn(f64, f64) -> f64,
+    ) {
+        super::map_staged_blocks(x, out, arg, kernel, finish)
     }
 
     #[target_feature(enable = "avx2")]

@@ -10,6 +10,7 @@
 //! - ACEScc (Academy S-2014-003) and ACESproxy (S-2013-001) 10- and 12-bit codes.
 //! - ARRI LogC3 (ALEXA Log C): every exposure index, firmware (SUP 2.x/3.x) and method of ARRI's
 //!   "ALEXA Log C Curve – Usage in VFX" (2017) tables; the named transfer is EI 800, SUP 3.x.
+//! - ITU-R BT.1886's EOTF with a display's black and white luminances (Annex 1).
 //! - ITU-T H.273's logarithmic OETFs (transfer characteristics 9 and 10, "Log" and "Log Sqrt").
 //! - The BT.2100 reference OOTFs: PQ (G1886(G709(59.5208 E)) × 100) and HLG
 //!   (F_D = (L_W − L_B) Y_S^(γ−1) E + L_B of BT.2100-1, L_B = 0 in BT.2100-2,
@@ -673,6 +674,82 @@ pub fn ootf_hlg_inverse_slice(rgb: &[f64], l_w: f64, l_b: f64, gamma: f64, out: 
     hlg_rows(rgb, p, out, |c| hlg_inverse_base(c, l_w, l_b), |c, pw| hlg_inverse_row(c, pw, l_w, l_b));
 }
 
+/// The ITU-R BT.1886 EOTF with its display's black and white luminances (Annex 1):
+/// L = a·max(V + b, 0)^2.4 with a = (L_W^(1/2.4) − L_B^(1/2.4))^2.4 and
+/// b = L_B^(1/2.4)/(L_W^(1/2.4) − L_B^(1/2.4)); the inverse V = (L/a)^(1/2.4) − b, the power
+/// mirrored for negative L (as colour-science's `eotf_inverse_BT1886`). NaN stays NaN.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bt1886 {
+    a: f64,
+    b: f64,
+}
+
+impl Bt1886 {
+    /// The EOTF of a display with black `l_b` and white `l_w` (cd/m², or relative): finite,
+    /// 0 ≤ l_b < l_w.
+    pub fn new(l_b: f64, l_w: f64) -> Result<Self> {
+        if !(l_b.is_finite() && l_w.is_finite() && 0.0 <= l_b && l_b < l_w) {
+            return Err(invalid!("BT.1886 needs finite luminances with 0 ≤ L_B < L_W, got L_B = {l_b}, L_W = {l_w}"));
+        }
+        let g = 1.0 / 2.4;
+        let n = l_w.powf(g) - l_b.powf(g);
+        Ok(Bt1886 { a: n.powf(2.4), b: l_b.powf(g) / n })
+    }
+
+    /// V → L.
+    pub fn eotf(self, v: f64) -> f64 {
+        self.eotf_with(v, fastmath::powf(self.eotf_arg(v), 2.4))
+    }
+
+    #[inline(always)]
+    fn eotf_arg(self, v: f64) -> f64 {
+        // max(V + b, 0), NaN kept (f64::max would make it 0).
+        let s = v + self.b;
+        if s > 0.0 || s.is_nan() {
+            s
+        } else {
+            0.0
+        }
+    }
+
+    #[inline(always)]
+    fn eotf_with(self, _v: f64, pow: f64) -> f64 {
+        self.a * pow
+    }
+
+    /// L → V.
+    pub fn eotf_inverse(self, l: f64) -> f64 {
+        self.inverse_with(l, fastmath::powf((l / self.a).abs(), 1.0 / 2.4))
+    }
+
+    #[inline(always)]
+    fn inverse_with(self, l: f64, pow: f64) -> f64 {
+        (if l < 0.0 { -pow } else { pow }) - self.b
+    }
+
+    /// `eotf` of every value (the powers vectorised; the same bits).
+    pub fn eotf_slice(self, v: &[f64], out: &mut [f64]) {
+        fastmath::map_staged(
+            v,
+            out,
+            |v| self.eotf_arg(v),
+            |b| fastmath::powf_in_place(b, 2.4),
+            |v, p| self.eotf_with(v, p),
+        )
+    }
+
+    /// `eotf_inverse` of every value (the same bits).
+    pub fn eotf_inverse_slice(self, l: &[f64], out: &mut [f64]) {
+        fastmath::map_staged(
+            l,
+            out,
+            |l| (l / self.a).abs(),
+            |b| fastmath::powf_in_place(b, 1.0 / 2.4),
+            |l, p| self.inverse_with(l, p),
+        )
+    }
+}
+
 /// The logarithmic OETFs of ITU-T H.273 (transfer characteristics 9 and 10): V = 1 +
 /// log10(L)/2 over a 100:1 range (L ≥ 0.01), or 1 + log10(L)/2.5 over 100·√10:1 (L ≥
 /// √10/1000), and 0 below; NaN stays NaN.
@@ -702,11 +779,17 @@ impl H273Log {
         }
     }
 
-    /// Linear L → V.
+    /// Linear L → V (log10 as `fastmath::ln` × log10 e, so that `encode_slice` gives the same
+    /// bits).
     pub fn encode(self, l: f64) -> f64 {
+        self.encode_with(l, fastmath::ln(l))
+    }
+
+    #[inline(always)]
+    fn encode_with(self, l: f64, ln: f64) -> f64 {
         let (cut, k) = self.constants();
         if l >= cut {
-            1.0 + l.log10() / k
+            1.0 + ln * LOG10_E / k
         } else if l.is_nan() {
             l
         } else {
@@ -717,14 +800,33 @@ impl H273Log {
     /// V → L: 10^((V − 1)·k) from V = 0 (the code of the lowest L) up, 0 below (the OETF is
     /// not invertible there).
     pub fn decode(self, v: f64) -> f64 {
-        let (_, k) = self.constants();
+        self.decode_with(v, fastmath::exp(self.decode_arg(v)))
+    }
+
+    #[inline(always)]
+    fn decode_arg(self, v: f64) -> f64 {
+        (v - 1.0) * self.constants().1 * std::f64::consts::LN_10
+    }
+
+    #[inline(always)]
+    fn decode_with(self, v: f64, exp: f64) -> f64 {
         if v >= 0.0 {
-            10f64.powf((v - 1.0) * k)
+            exp
         } else if v.is_nan() {
             v
         } else {
             0.0
         }
+    }
+
+    /// `encode` of every value (the logarithms vectorised; the same bits).
+    pub fn encode_slice(self, l: &[f64], out: &mut [f64]) {
+        fastmath::map_ln(l, out, |l| l, |l, ln| self.encode_with(l, ln))
+    }
+
+    /// `decode` of every value (the exponentials vectorised; the same bits).
+    pub fn decode_slice(self, v: &[f64], out: &mut [f64]) {
+        fastmath::map_staged(v, out, |v| self.decode_arg(v), fastmath::exp_in_place, |v, e| self.decode_with(v, e))
     }
 }
 
@@ -849,6 +951,33 @@ mod tests {
     }
 
     #[test]
+    fn bt1886_with_a_black_level() {
+        // BT.1886 Annex 1 with L_B = 0, L_W = 1: a pure 2.4 power; with a black level, V = 0
+        // gives L_B and V = 1 gives L_W.
+        let pure = Bt1886::new(0.0, 1.0).unwrap();
+        assert!((pure.eotf(0.5) - 0.5f64.powf(2.4)).abs() < 1e-15);
+        let d = Bt1886::new(0.1, 100.0).unwrap();
+        assert!((d.eotf(0.0) - 0.1).abs() < 1e-13 && (d.eotf(1.0) - 100.0).abs() < 1e-12);
+        assert_eq!(d.eotf(-1.0), 0.0);
+        assert!(d.eotf(f64::NAN).is_nan() && d.eotf_inverse(f64::NAN).is_nan());
+        for x in [0.0, 0.01, 0.18, 0.5, 1.0] {
+            assert!((d.eotf_inverse(d.eotf(x)) - x).abs() < 1e-13);
+        }
+        assert!(
+            Bt1886::new(1.0, 1.0).is_err() && Bt1886::new(-0.1, 1.0).is_err() && Bt1886::new(0.0, f64::NAN).is_err()
+        );
+        let x: Vec<f64> =
+            (0..1001).map(|i| -0.3 + 1.6 * i as f64 / 1000.0).chain([f64::NAN, f64::INFINITY, -0.0]).collect();
+        let (mut e, mut i) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        d.eotf_slice(&x, &mut e);
+        d.eotf_inverse_slice(&x, &mut i);
+        for (k, &v) in x.iter().enumerate() {
+            assert_eq!(e[k].to_bits(), d.eotf(v).to_bits(), "{v}");
+            assert_eq!(i[k].to_bits(), d.eotf_inverse(v).to_bits(), "{v}");
+        }
+    }
+
+    #[test]
     fn h273_log_curves() {
         // ITU-T H.273 (2016) Table 3, characteristics 9 and 10: 1 + log10(L)/2 for 1 ≥ L ≥ 0.01,
         // 1 + log10(L)/2.5 for 1 ≥ L ≥ √10/1000, 0 below.
@@ -866,6 +995,16 @@ mod tests {
             assert_eq!(curve.decode(-0.1), 0.0);
             for x in [0.02, 0.18, 0.5, 1.0, 4.0] {
                 assert!((curve.decode(curve.encode(x)) - x).abs() < 1e-14 * x);
+            }
+            // The slice kernels give the scalar bits.
+            let x: Vec<f64> =
+                (0..1001).map(|i| -0.2 + 1.5 * i as f64 / 1000.0).chain([f64::NAN, f64::INFINITY]).collect();
+            let (mut e, mut d) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+            curve.encode_slice(&x, &mut e);
+            curve.decode_slice(&x, &mut d);
+            for (k, &v) in x.iter().enumerate() {
+                assert_eq!(e[k].to_bits(), curve.encode(v).to_bits(), "{v}");
+                assert_eq!(d[k].to_bits(), curve.decode(v).to_bits(), "{v}");
             }
         }
     }

@@ -14,6 +14,7 @@
 //! the log curves continue their own linear toe, which their standards define for negatives.
 
 use crate::error::Result;
+use crate::fastmath;
 use crate::invalid;
 
 /// A transfer function (the encoding of linear light, "gamma"): `encode` is the OETF or inverse
@@ -238,29 +239,12 @@ impl Transfer {
             Transfer::SLog => super::curves::CameraLog::SLog.encode(x, Default::default()),
             Transfer::SLog2 => super::curves::CameraLog::SLog2.encode(x, Default::default()),
             Transfer::VLog => super::curves::CameraLog::VLog.encode(x, Default::default()),
-            Transfer::Smpte240m => {
-                if x < 0.0228 {
-                    4.0 * x
-                } else {
-                    1.1115 * x.powf(0.45) - 0.1115
-                }
-            }
-            Transfer::AribStdB67 => {
-                if x <= 1.0 {
-                    // 0.5·√E, mirrored for negatives (colour-science's "mirror" gamma).
-                    mirror(x, |x| 0.5 * x.sqrt())
-                } else {
-                    ARIB_A * (x - ARIB_B).ln() + ARIB_C
-                }
-            }
-            Transfer::BlackmagicFilmGen5 => {
-                if x < BMD5_LIN_CUT {
-                    BMD5_D * x + BMD5_E
-                } else {
-                    BMD5_A * (x + BMD5_B).ln() + BMD5_C
-                }
-            }
-            Transfer::St428 => mirror(x, |x| (x * 48.0 / 52.37).powf(1.0 / 2.6)),
+            // The curves from here on use `fastmath`'s power, logarithm and exponential, so
+            // that `encode_slice` / `decode_slice` (vectorised) give the same bits.
+            Transfer::Smpte240m => smpte240m_encode(x, fastmath::powf(x, 0.45)),
+            Transfer::AribStdB67 => arib_encode(x, fastmath::ln(x - ARIB_B)),
+            Transfer::BlackmagicFilmGen5 => bmd5_encode(x, fastmath::ln(x + BMD5_B)),
+            Transfer::St428 => with_sign(x, fastmath::powf(st428_encode_arg(x), 1.0 / 2.6)),
         }
     }
 
@@ -335,31 +319,151 @@ impl Transfer {
             }
             // The branches of the OETF miss each other (4·0.0228 = 0.0912 against 0.0912590):
             // the inverse switches where the power branch starts, as for BT.709.
-            Transfer::Smpte240m => {
-                if y < 1.1115 * 0.0228f64.powf(0.45) - 0.1115 {
-                    y / 4.0
-                } else {
-                    ((y + 0.1115) / 1.1115).powf(1.0 / 0.45)
-                }
-            }
-            Transfer::AribStdB67 => {
-                // The switch at the OETF's value at E = 1 by its square-root branch, 0.5 (the log
-                // branch gives 0.5 there only to the constants' eight decimals).
-                if y <= 0.5 {
-                    mirror(y, |y| (y / 0.5) * (y / 0.5))
-                } else {
-                    ((y - ARIB_C) / ARIB_A).exp() + ARIB_B
-                }
-            }
-            Transfer::BlackmagicFilmGen5 => {
-                if y < BMD5_D * BMD5_LIN_CUT + BMD5_E {
-                    (y - BMD5_E) / BMD5_D
-                } else {
-                    ((y - BMD5_C) / BMD5_A).exp() - BMD5_B
-                }
-            }
-            Transfer::St428 => mirror(y, |y| 52.37 / 48.0 * y.powf(2.6)),
+            Transfer::Smpte240m => smpte240m_decode(y, fastmath::powf(smpte240m_decode_arg(y), 1.0 / 0.45)),
+            Transfer::AribStdB67 => arib_decode(y, fastmath::exp(arib_decode_arg(y))),
+            Transfer::BlackmagicFilmGen5 => bmd5_decode(y, fastmath::exp(bmd5_decode_arg(y))),
+            Transfer::St428 => with_sign(y, 52.37 / 48.0 * fastmath::powf(y.abs(), 2.6)),
         }
+    }
+}
+
+impl Transfer {
+    /// `encode` of every value of `x` into `out`, the same bits: the powers, logarithms and
+    /// exponentials of SMPTE 240M, ARIB STD-B67, Blackmagic Film Generation 5 and ST 428-1
+    /// vectorised (`fastmath`, a block at a time), the other curves value by value.
+    pub fn encode_slice(&self, x: &[f64], out: &mut [f64]) {
+        use crate::fastmath::{map_ln, map_staged, powf_in_place};
+        match *self {
+            Transfer::Smpte240m => map_staged(x, out, |x| x, |b| powf_in_place(b, 0.45), smpte240m_encode),
+            Transfer::AribStdB67 => map_ln(x, out, |x| x - ARIB_B, arib_encode),
+            Transfer::BlackmagicFilmGen5 => map_ln(x, out, |x| x + BMD5_B, bmd5_encode),
+            Transfer::St428 => map_staged(x, out, st428_encode_arg, |b| powf_in_place(b, 1.0 / 2.6), with_sign),
+            _ => {
+                for (o, &v) in out.iter_mut().zip(x) {
+                    *o = self.encode(v);
+                }
+            }
+        }
+    }
+
+    /// `decode` of every value of `y` into `out`, the same bits (as `encode_slice`).
+    pub fn decode_slice(&self, y: &[f64], out: &mut [f64]) {
+        use crate::fastmath::{exp_in_place, map_staged, powf_in_place};
+        match *self {
+            Transfer::Smpte240m => {
+                map_staged(y, out, smpte240m_decode_arg, |b| powf_in_place(b, 1.0 / 0.45), smpte240m_decode)
+            }
+            Transfer::AribStdB67 => map_staged(y, out, arib_decode_arg, exp_in_place, arib_decode),
+            Transfer::BlackmagicFilmGen5 => map_staged(y, out, bmd5_decode_arg, exp_in_place, bmd5_decode),
+            Transfer::St428 => {
+                map_staged(y, out, f64::abs, |b| powf_in_place(b, 2.6), |y, p| with_sign(y, 52.37 / 48.0 * p))
+            }
+            _ => {
+                for (o, &v) in out.iter_mut().zip(y) {
+                    *o = self.decode(v);
+                }
+            }
+        }
+    }
+}
+
+// Each new curve as (the argument of its power, logarithm or exponential) and (the branch
+// choice given that function's value), shared by the scalar and slice paths.
+
+/// SMPTE 240M: 4·x below 0.0228, 1.1115·x^0.45 − 0.1115 above (`pow` = x^0.45).
+#[inline(always)]
+fn smpte240m_encode(x: f64, pow: f64) -> f64 {
+    if x < 0.0228 {
+        4.0 * x
+    } else {
+        1.1115 * pow - 0.1115
+    }
+}
+
+#[inline(always)]
+fn smpte240m_decode_arg(y: f64) -> f64 {
+    (y + 0.1115) / 1.1115
+}
+
+/// The inverse; its branches miss each other (4·0.0228 = 0.0912 against 0.0912590), so it
+/// switches where the power branch starts, as for BT.709 (`pow` = the argument^(1/0.45)).
+#[inline(always)]
+fn smpte240m_decode(y: f64, pow: f64) -> f64 {
+    if y < SMPTE240M_SWITCH {
+        y / 4.0
+    } else {
+        pow
+    }
+}
+
+/// 1.1115·0.0228^0.45 − 0.1115, the encoded value where the power branch starts.
+const SMPTE240M_SWITCH: f64 = 0.091_259_003_526_327_61;
+
+/// ARIB STD-B67: 0.5·√E up to E = 1 (mirrored for negatives, colour-science's "mirror"
+/// gamma), a·ln(E − b) + c above (`ln` = ln(E − b)).
+#[inline(always)]
+fn arib_encode(x: f64, ln: f64) -> f64 {
+    if x <= 1.0 {
+        mirror(x, |x| 0.5 * x.sqrt())
+    } else {
+        ARIB_A * ln + ARIB_C
+    }
+}
+
+#[inline(always)]
+fn arib_decode_arg(y: f64) -> f64 {
+    (y - ARIB_C) / ARIB_A
+}
+
+/// The inverse, switching at the OETF's value at E = 1 by its square-root branch, 0.5 (the log
+/// branch gives 0.5 there only to the constants' eight decimals); `exp` = e^((y − c)/a).
+#[inline(always)]
+fn arib_decode(y: f64, exp: f64) -> f64 {
+    if y <= 0.5 {
+        mirror(y, |y| (y / 0.5) * (y / 0.5))
+    } else {
+        exp + ARIB_B
+    }
+}
+
+/// Blackmagic Film Generation 5: a linear toe below 0.005, A·ln(x + B) + C above.
+#[inline(always)]
+fn bmd5_encode(x: f64, ln: f64) -> f64 {
+    if x < BMD5_LIN_CUT {
+        BMD5_D * x + BMD5_E
+    } else {
+        BMD5_A * ln + BMD5_C
+    }
+}
+
+#[inline(always)]
+fn bmd5_decode_arg(y: f64) -> f64 {
+    (y - BMD5_C) / BMD5_A
+}
+
+#[inline(always)]
+fn bmd5_decode(y: f64, exp: f64) -> f64 {
+    if y < BMD5_D * BMD5_LIN_CUT + BMD5_E {
+        (y - BMD5_E) / BMD5_D
+    } else {
+        exp - BMD5_B
+    }
+}
+
+/// ST 428-1's power argument, 48·|x|/52.37.
+#[inline(always)]
+fn st428_encode_arg(x: f64) -> f64 {
+    x.abs() * 48.0 / 52.37
+}
+
+/// `magnitude` with the sign of `x` (negative x only: −0 and NaN keep it as it is), the mirror
+/// of the odd curves.
+#[inline(always)]
+fn with_sign(x: f64, magnitude: f64) -> f64 {
+    if x < 0.0 {
+        -magnitude
+    } else {
+        magnitude
     }
 }
 
@@ -513,6 +617,26 @@ mod tests {
         assert!((Transfer::St428.decode(1.0) - 52.37 / 48.0).abs() < 1e-15);
         assert!((Transfer::St428.encode(1.0) - (48.0f64 / 52.37).powf(1.0 / 2.6)).abs() < 1e-15);
         // (Python tests compare every curve with colour-science's implementation to 1e-12.)
+    }
+
+    #[test]
+    fn slices_give_the_scalar_bits() {
+        // Every curve's slice kernels against its scalar functions, bit for bit, over values
+        // that cross every branch, with ±0, ±∞, NaN and a length that is not a multiple of the
+        // vector or the block.
+        let mut x: Vec<f64> = (0..3001).map(|i| -1.5 + 15.0 * i as f64 / 3000.0).collect();
+        x.extend([0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 0.0228, SMPTE240M_SWITCH, 0.5, 1.0, 1e-300]);
+        for tf in Transfer::NAMED {
+            let (mut enc, mut dec) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+            tf.encode_slice(&x, &mut enc);
+            tf.decode_slice(&x, &mut dec);
+            for (k, &v) in x.iter().enumerate() {
+                assert_eq!(enc[k].to_bits(), tf.encode(v).to_bits(), "{tf:?} encode {v}");
+                assert_eq!(dec[k].to_bits(), tf.decode(v).to_bits(), "{tf:?} decode {v}");
+            }
+        }
+        // The SMPTE 240M switch is the power branch's value at 0.0228 (libm's power).
+        assert_eq!(SMPTE240M_SWITCH, 1.1115 * 0.0228f64.powf(0.45) - 0.1115);
     }
 
     #[test]
