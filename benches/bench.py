@@ -629,13 +629,26 @@ def bench_models(n: int = 100_000) -> None:
     rgb = np.abs(XYZ)
     pair("ootf_BT2100_HLG 10⁵ RGB", lambda: ch.ootf_BT2100_HLG(rgb), lambda: M.ootf_BT2100_HLG(rgb), rtol=1e-12)
     pair("gamma_function Preserve 10⁵", lambda: ch.gamma_function(x, 2.2, "Preserve"), lambda: M.gamma_function(x, 2.2, "Preserve"))
-    # colour's EOTF / OETF dispatchers, on curves new in chromata's core (2026-12-24).
-    pair("eotf ITU-R BT.1886 L_B, L_W 10⁵", lambda: ch.eotf(E, "ITU-R BT.1886", L_B=0.01, L_W=120.0),
-         lambda: colour.eotf(E, "ITU-R BT.1886", L_B=0.01, L_W=120.0), rtol=1e-12)
-    pair("oetf SMPTE 240M 10⁵", lambda: ch.oetf(E, "SMPTE 240M"), lambda: colour.oetf(E, "SMPTE 240M"), rtol=1e-12)
-    E12 = 10.0 * E
-    pair("oetf ARIB STD-B67 10⁵", lambda: ch.oetf(E12, "ARIB STD-B67"), lambda: colour.oetf(E12, "ARIB STD-B67"), rtol=1e-12)
-    pair("eotf ITU-R BT.2100 HLG 10⁵ RGB", lambda: ch.eotf(rgb, "ITU-R BT.2100 HLG"), lambda: colour.eotf(rgb, "ITU-R BT.2100 HLG"), rtol=1e-12)
+    # colour's EOTF / OETF dispatchers, every name both ways (2026-12-24): signals in [0, 1],
+    # light over each curve's range (cd/m² for PQ, DCDM and HLG displays; E in [0, 12] for ARIB).
+    high = {"ARIB STD-B67": 12.0, "ST 2084": 10000.0, "ITU-R BT.2100 PQ": 10000.0, "DCDM": 52.37, "ITU-R BT.2100 HLG": 1000.0}
+    signal = rng.uniform(0.0, 1.0, n)
+    for direction, names in (("eotf", ch.EOTFS), ("oetf", ch.OETFS)):
+        for name in names:
+            light = signal * high.get(name, 1.0)
+            # (input of the forward function, of the inverse)
+            fwd, inv = (signal, light) if direction == "eotf" else ((light if name == "ARIB STD-B67" else signal), signal)
+            if name == "ITU-R BT.2100 HLG" and direction == "eotf":
+                fwd, inv = (np.stack([v, 0.8 * v, 0.3 * v], -1)[: n // 3] for v in (fwd, inv))
+            for suffix, values in (("", fwd), ("_inverse", inv)):
+                ours, theirs = getattr(ch, direction + suffix), getattr(colour, direction + suffix)
+                if name == "SMPTE 240M" and suffix:
+                    # colour has no inverse entries for it: its EOTF is the OETF's inverse.
+                    other = M.oetf_SMPTE240M if direction == "eotf" else M.eotf_SMPTE240M
+                    theirs = lambda v, _name, other=other: other(v)
+                size = "10⁵ / 3 RGB" if values.ndim == 2 else "10⁵"
+                pair(f"{direction}{suffix} {name} {size}", lambda o=ours, v=values, nm=name: o(v, nm),
+                     lambda t=theirs, v=values, nm=name: t(v, nm), rtol=1e-12, atol=1e-12)
     T = rng.uniform(2000, 14000, n)
     pair("CCT_to_mired 10⁵", lambda: ch.CCT_to_mired(T), lambda: colour.temperature.CCT_to_mired(T))
     peaks, widths = rng.uniform(420, 680, (1000, 3)), rng.uniform(10, 40, (1000, 3))

@@ -779,6 +779,19 @@ def _curve(values: ArrayLike, name: str, encode: bool) -> NDArray[np.float64]:
     return _core.curve(as_float64(values, "value"), name, encode)
 
 
+def _scaled(fresh: NDArray[np.float64], k: float) -> NDArray[np.float64]:
+    # `fresh` (a new array of the core's) times k in place: no second array in fresh pages.
+    if k != 1.0:
+        np.multiply(fresh, k, out=fresh)
+    return fresh
+
+
+def _clamp_negatives(V: NDArray[np.float64]) -> NDArray[np.float64]:
+    # colour's ST 2084 EOTF gives 0 for negative signals (chromata's PQ curve mirrors them);
+    # a copy only when there is one (fmin skips NaN, which stays NaN).
+    return np.maximum(V, 0.0) if V.size and np.fmin.reduce(V, axis=None) < 0 else V
+
+
 def _options(kwargs: dict[str, Any], allowed: dict[str, Any], function: str) -> dict[str, Any]:
     # colour drops keywords a function does not take; a misspelt L_w silently ignored would give
     # a wrong picture, so chromata names it.
@@ -836,18 +849,19 @@ def eotf(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> ND
         return _core.bt1886(V, float(o["L_B"]), float(o["L_W"]), False)
     if name in ("ST 2084", "ITU-R BT.2100 PQ"):
         o = _options(kwargs, {"L_p": 10000.0} if name == "ST 2084" else {}, name)
-        return float(o.get("L_p", 10000.0)) * _curve(np.maximum(V, 0.0), "ST 2084", False)
+        return _scaled(_curve(_clamp_negatives(V), "ST 2084", False), float(o.get("L_p", 10000.0)))
     if name == "ITU-R BT.2100 HLG":
         o = _options(kwargs, _HLG_OPTIONS, name)
         if _hlg_revision(o["method"]) == "ITU-R BT.2100-2":
             beta = _hlg_beta(o["L_B"], o["L_W"], o["gamma"])
-            V = (1.0 - beta) * V + beta
+            if beta != 0.0:
+                V = (1.0 - beta) * V + beta
         return ootf_BT2100_HLG(_curve(V, "HLG", False), o["L_B"], o["L_W"], o["gamma"], o["method"])
     if name == "DCDM":
         o = _options(kwargs, {"in_int": False}, name)
         if o["in_int"]:
             V = V / 4095.0
-        return 48.0 * _curve(V, "ST 428-1", False)
+        return _scaled(_curve(V, "ST 428-1", False), 48.0)
     _options(kwargs, {}, name)  # ITU-T H.273 ST.428-1
     return _curve(V, "ST 428-1", False)
 
@@ -878,7 +892,8 @@ def eotf_inverse(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: An
         E = _curve(ootf_inverse_BT2100_HLG(L, o["L_B"], o["L_W"], o["gamma"], o["method"]), "HLG", True)
         if _hlg_revision(o["method"]) == "ITU-R BT.2100-2":
             beta = _hlg_beta(o["L_B"], o["L_W"], o["gamma"])
-            E = (E - beta) / (1.0 - beta)
+            if beta != 0.0:
+                E = (E - beta) / (1.0 - beta)
         return E
     o = _options(kwargs, {"out_int": False}, name)  # DCDM
     X = _curve(L / 48.0, "ST 428-1", True)
@@ -940,7 +955,7 @@ def oetf(value: ArrayLike, function: str = "ITU-R BT.709", **kwargs: Any) -> NDA
     E = as_float64(value, "value")
     if name == "ITU-R BT.2100 PQ":
         _options(kwargs, {}, name)
-        return _curve(ootf_BT2100_PQ(E) / 10000.0, "ST 2084", True)
+        return _curve(_scaled(ootf_BT2100_PQ(E), 1.0 / 10000.0), "ST 2084", True)
     _oetf_options(name, kwargs)
     return _curve(E, _OETF_CURVES[name], True)
 
@@ -958,7 +973,7 @@ def oetf_inverse(value: ArrayLike, function: str = "ITU-R BT.709", **kwargs: Any
     V = as_float64(value, "value")
     if name == "ITU-R BT.2100 PQ":
         _options(kwargs, {}, name)
-        return ootf_inverse_BT2100_PQ(10000.0 * _curve(np.maximum(V, 0.0), "ST 2084", False))
+        return ootf_inverse_BT2100_PQ(_scaled(_curve(_clamp_negatives(V), "ST 2084", False), 10000.0))
     _oetf_options(name, kwargs)
     return _curve(V, _OETF_CURVES[name], False)
 

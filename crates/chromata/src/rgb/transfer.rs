@@ -9,6 +9,13 @@
 //! STD-B67, Blackmagic Film Generation 5, SMPTE ST 428-1 (`curves` has the log curves' coding
 //! options, ACESproxy, the BT.2100 OOTFs, ITU-T H.273's logarithmic OETFs).
 //!
+//! The curves built on one power, logarithm or exponential (sRGB, BT.709, BT.2020, BT.1886,
+//! gammas, PQ, HLG, ROMM, DaVinci Intermediate and the four above from SMPTE 240M) evaluate it
+//! with `fastmath` (within ~1e-14 relative of libm's; see its notes), through one definition
+//! (`staged`) for a value and for a slice, so that `encode_slice` / `decode_slice` run it
+//! vectorised and give the same bits as `encode` / `decode` (`cctf_encoding("sRGB")` of 10⁵
+//! values: ~0.85 ms with libm value by value, ~0.2 ms now; docs/benchmarks.md).
+//!
 //! Negative values: the power-law curves (sRGB, BT.709, BT.2020, BT.1886, ROMM, gammas, PQ,
 //! HLG) mirror them, f(−x) = −f(x), as extended-range sRGB and OpenColorIO's mirrored curves do;
 //! the log curves continue their own linear toe, which their standards define for negatives.
@@ -192,25 +199,14 @@ impl Transfer {
     pub fn encode(&self, x: f64) -> f64 {
         match *self {
             Transfer::Linear => x,
-            Transfer::Srgb => mirror(x, |x| if x <= 0.0031308 { 12.92 * x } else { 1.055 * x.powf(1.0 / 2.4) - 0.055 }),
-            Transfer::Bt709 => mirror(x, |x| if x < 0.018 { 4.5 * x } else { 1.099 * x.powf(0.45) - 0.099 }),
-            Transfer::Bt2020 => {
-                mirror(
-                    x,
-                    |x| {
-                        if x < BT2020_BETA {
-                            4.5 * x
-                        } else {
-                            BT2020_ALPHA * x.powf(0.45) - (BT2020_ALPHA - 1.0)
-                        }
-                    },
-                )
-            }
-            Transfer::Bt1886 => mirror(x, |x| x.powf(1.0 / 2.4)),
-            Transfer::Gamma(g) => mirror(x, |x| x.powf(1.0 / g)),
-            Transfer::Pq => mirror(x, pq_encode),
-            Transfer::Hlg => mirror(x, hlg_encode),
-            Transfer::Romm => mirror(x, |x| if x < 1.0 / 512.0 { 16.0 * x } else { x.powf(1.0 / 1.8) }),
+            Transfer::Srgb
+            | Transfer::Bt709
+            | Transfer::Bt2020
+            | Transfer::Bt1886
+            | Transfer::Gamma(_)
+            | Transfer::Pq
+            | Transfer::Hlg
+            | Transfer::Romm => self.staged(true, Scalar(x)).unwrap_or(f64::NAN),
             Transfer::AcesCct => {
                 if x <= 0.0078125 {
                     10.540_237_741_654_5 * x + 0.072_905_534_195_835_5
@@ -218,13 +214,7 @@ impl Transfer {
                     (x.log2() + 9.72) / 17.52
                 }
             }
-            Transfer::DavinciIntermediate => {
-                if x <= DI_LIN_CUT {
-                    x * DI_M
-                } else {
-                    ((x + DI_A).log2() + DI_B) * DI_C
-                }
-            }
+            Transfer::DavinciIntermediate => self.staged(true, Scalar(x)).unwrap_or(f64::NAN),
             Transfer::ArriLogC4 => {
                 let (a, b, c, s, t) = logc4_constants();
                 if x >= t {
@@ -239,12 +229,9 @@ impl Transfer {
             Transfer::SLog => super::curves::CameraLog::SLog.encode(x, Default::default()),
             Transfer::SLog2 => super::curves::CameraLog::SLog2.encode(x, Default::default()),
             Transfer::VLog => super::curves::CameraLog::VLog.encode(x, Default::default()),
-            // The curves from here on use `fastmath`'s power, logarithm and exponential, so
-            // that `encode_slice` / `decode_slice` (vectorised) give the same bits.
-            Transfer::Smpte240m => smpte240m_encode(x, fastmath::powf(x, 0.45)),
-            Transfer::AribStdB67 => arib_encode(x, fastmath::ln(x - ARIB_B)),
-            Transfer::BlackmagicFilmGen5 => bmd5_encode(x, fastmath::ln(x + BMD5_B)),
-            Transfer::St428 => with_sign(x, fastmath::powf(st428_encode_arg(x), 1.0 / 2.6)),
+            Transfer::Smpte240m | Transfer::AribStdB67 | Transfer::BlackmagicFilmGen5 | Transfer::St428 => {
+                self.staged(true, Scalar(x)).unwrap_or(f64::NAN)
+            }
         }
     }
 
@@ -252,29 +239,17 @@ impl Transfer {
     pub fn decode(&self, y: f64) -> f64 {
         match *self {
             Transfer::Linear => y,
-            Transfer::Srgb => mirror(y, |y| if y <= 0.04045 { y / 12.92 } else { ((y + 0.055) / 1.055).powf(2.4) }),
-            // The branches of BT.709's OETF miss each other (4.5·0.018 = 0.081, but the power
-            // branch gives 0.081243 at 0.018); the inverse switches where the power branch starts,
-            // so that decode(encode(x)) = x everywhere (as colour-science does).
-            Transfer::Bt709 => mirror(y, |y| {
-                if y < 1.099 * 0.018f64.powf(0.45) - 0.099 {
-                    y / 4.5
-                } else {
-                    ((y + 0.099) / 1.099).powf(1.0 / 0.45)
-                }
-            }),
-            Transfer::Bt2020 => mirror(y, |y| {
-                if y < BT2020_ALPHA * BT2020_BETA.powf(0.45) - (BT2020_ALPHA - 1.0) {
-                    y / 4.5
-                } else {
-                    ((y + (BT2020_ALPHA - 1.0)) / BT2020_ALPHA).powf(1.0 / 0.45)
-                }
-            }),
-            Transfer::Bt1886 => mirror(y, |y| y.powf(2.4)),
-            Transfer::Gamma(g) => mirror(y, |y| y.powf(g)),
-            Transfer::Pq => mirror(y, pq_decode),
-            Transfer::Hlg => mirror(y, hlg_decode),
-            Transfer::Romm => mirror(y, |y| if y < 16.0 / 512.0 { y / 16.0 } else { y.powf(1.8) }),
+            // BT.709's (and BT.2020's) OETF branches miss each other (4.5·0.018 = 0.081, but the
+            // power branch gives 0.081243 at 0.018); the inverse switches where the power branch
+            // starts, so that decode(encode(x)) = x everywhere (as colour-science does).
+            Transfer::Srgb
+            | Transfer::Bt709
+            | Transfer::Bt2020
+            | Transfer::Bt1886
+            | Transfer::Gamma(_)
+            | Transfer::Pq
+            | Transfer::Hlg
+            | Transfer::Romm => self.staged(false, Scalar(y)).unwrap_or(f64::NAN),
             Transfer::AcesCct => {
                 if y <= 0.155_251_141_552_511 {
                     (y - 0.072_905_534_195_835_5) / 10.540_237_741_654_5
@@ -284,13 +259,7 @@ impl Transfer {
                     2f64.powf(y * 17.52 - 9.72)
                 }
             }
-            Transfer::DavinciIntermediate => {
-                if y <= DI_LOG_CUT {
-                    y / DI_M
-                } else {
-                    2f64.powf(y / DI_C - DI_B) - DI_A
-                }
-            }
+            Transfer::DavinciIntermediate => self.staged(false, Scalar(y)).unwrap_or(f64::NAN),
             Transfer::ArriLogC4 => {
                 let (a, b, c, s, t) = logc4_constants();
                 if y >= 0.0 {
@@ -319,51 +288,256 @@ impl Transfer {
             }
             // The branches of the OETF miss each other (4·0.0228 = 0.0912 against 0.0912590):
             // the inverse switches where the power branch starts, as for BT.709.
-            Transfer::Smpte240m => smpte240m_decode(y, fastmath::powf(smpte240m_decode_arg(y), 1.0 / 0.45)),
-            Transfer::AribStdB67 => arib_decode(y, fastmath::exp(arib_decode_arg(y))),
-            Transfer::BlackmagicFilmGen5 => bmd5_decode(y, fastmath::exp(bmd5_decode_arg(y))),
-            Transfer::St428 => with_sign(y, 52.37 / 48.0 * fastmath::powf(y.abs(), 2.6)),
+            Transfer::Smpte240m | Transfer::AribStdB67 | Transfer::BlackmagicFilmGen5 | Transfer::St428 => {
+                self.staged(false, Scalar(y)).unwrap_or(f64::NAN)
+            }
         }
     }
 }
 
 impl Transfer {
-    /// `encode` of every value of `x` into `out`, the same bits: the powers, logarithms and
-    /// exponentials of SMPTE 240M, ARIB STD-B67, Blackmagic Film Generation 5 and ST 428-1
-    /// vectorised (`fastmath`, a block at a time), the other curves value by value.
+    /// `encode` of every value of `x` into `out`, the same bits as `encode`: the curves built
+    /// on a power, logarithm or exponential (`staged`) run them vectorised (`fastmath`, a block
+    /// at a time), the others value by value.
     pub fn encode_slice(&self, x: &[f64], out: &mut [f64]) {
-        use crate::fastmath::{map_ln, map_staged, powf_in_place};
-        match *self {
-            Transfer::Smpte240m => map_staged(x, out, |x| x, |b| powf_in_place(b, 0.45), smpte240m_encode),
-            Transfer::AribStdB67 => map_ln(x, out, |x| x - ARIB_B, arib_encode),
-            Transfer::BlackmagicFilmGen5 => map_ln(x, out, |x| x + BMD5_B, bmd5_encode),
-            Transfer::St428 => map_staged(x, out, st428_encode_arg, |b| powf_in_place(b, 1.0 / 2.6), with_sign),
-            _ => {
-                for (o, &v) in out.iter_mut().zip(x) {
-                    *o = self.encode(v);
-                }
+        if *self == Transfer::Linear {
+            let n = x.len().min(out.len());
+            out[..n].copy_from_slice(&x[..n]);
+        } else if self.staged(true, Slice(x, &mut *out)).is_none() {
+            for (o, &v) in out.iter_mut().zip(x) {
+                *o = self.encode(v);
             }
         }
     }
 
-    /// `decode` of every value of `y` into `out`, the same bits (as `encode_slice`).
+    /// `decode` of every value of `y` into `out`, the same bits as `decode` (as `encode_slice`).
     pub fn decode_slice(&self, y: &[f64], out: &mut [f64]) {
-        use crate::fastmath::{exp_in_place, map_staged, powf_in_place};
-        match *self {
-            Transfer::Smpte240m => {
-                map_staged(y, out, smpte240m_decode_arg, |b| powf_in_place(b, 1.0 / 0.45), smpte240m_decode)
-            }
-            Transfer::AribStdB67 => map_staged(y, out, arib_decode_arg, exp_in_place, arib_decode),
-            Transfer::BlackmagicFilmGen5 => map_staged(y, out, bmd5_decode_arg, exp_in_place, bmd5_decode),
-            Transfer::St428 => {
-                map_staged(y, out, f64::abs, |b| powf_in_place(b, 2.6), |y, p| with_sign(y, 52.37 / 48.0 * p))
-            }
-            _ => {
-                for (o, &v) in out.iter_mut().zip(y) {
-                    *o = self.decode(v);
-                }
+        if *self == Transfer::Linear {
+            let n = y.len().min(out.len());
+            out[..n].copy_from_slice(&y[..n]);
+        } else if self.staged(false, Slice(y, &mut *out)).is_none() {
+            for (o, &v) in out.iter_mut().zip(y) {
+                *o = self.decode(v);
             }
         }
+    }
+
+    /// The curve (its encoding, or its decoding) as three stages, run by `run` on one value or
+    /// a slice: an argument of the input, one elementary function of it (`Stage`), and a
+    /// finish of the input and that function's value, which picks the branch. One definition
+    /// for the scalar and the vectorised paths, so both give the same bits. None for the
+    /// curves not written this way (they run value by value).
+    fn staged<R: Run>(&self, encode: bool, run: R) -> Option<R::Out> {
+        use Stage::{Exp, Ln, Pow};
+        Some(match (*self, encode) {
+            // IEC 61966-2-1.
+            (Transfer::Srgb, true) => run.run(f64::abs, Pow(1.0 / 2.4), |x, p| {
+                if x.abs() <= 0.0031308 {
+                    12.92 * x
+                } else {
+                    with_sign(x, 1.055 * p - 0.055)
+                }
+            }),
+            (Transfer::Srgb, false) => run.run(
+                |y| (y.abs() + 0.055) / 1.055,
+                Pow(2.4),
+                |y, p| {
+                    if y.abs() <= 0.04045 {
+                        y / 12.92
+                    } else {
+                        with_sign(y, p)
+                    }
+                },
+            ),
+            (Transfer::Bt709, _) => toe_power(run, encode, 0.018, 1.099),
+            (Transfer::Bt2020, _) => toe_power(run, encode, BT2020_BETA, BT2020_ALPHA),
+            (Transfer::Bt1886, true) => run.run(f64::abs, Pow(1.0 / 2.4), with_sign),
+            (Transfer::Bt1886, false) => run.run(f64::abs, Pow(2.4), with_sign),
+            (Transfer::Gamma(g), true) => run.run(f64::abs, Pow(1.0 / g), with_sign),
+            (Transfer::Gamma(g), false) => run.run(f64::abs, Pow(g), with_sign),
+            (Transfer::Pq, true) => run.run(f64::abs, Stage::PqEncode, with_sign),
+            (Transfer::Pq, false) => run.run(f64::abs, Stage::PqDecode, with_sign),
+            // ITU-R BT.2100-2 Table 5: √(3E) up to E = 1/12, a·ln(12E − b) + c above.
+            (Transfer::Hlg, true) => {
+                let c = hlg_c();
+                run.run(
+                    |x| 12.0 * x.abs() - HLG_B,
+                    Ln,
+                    move |x, l| {
+                        if x.abs() <= 1.0 / 12.0 {
+                            mirror(x, |e| (3.0 * e).sqrt())
+                        } else {
+                            with_sign(x, HLG_A * l + c)
+                        }
+                    },
+                )
+            }
+            (Transfer::Hlg, false) => {
+                let c = hlg_c();
+                run.run(
+                    move |y| (y.abs() - c) / HLG_A,
+                    Exp,
+                    |y, e| {
+                        if y.abs() <= 0.5 {
+                            mirror(y, |e| e * e / 3.0)
+                        } else {
+                            with_sign(y, (e + HLG_B) / 12.0)
+                        }
+                    },
+                )
+            }
+            // ISO 22028-2: 16·x below 1/512, x^(1/1.8) above.
+            (Transfer::Romm, true) => {
+                run.run(f64::abs, Pow(1.0 / 1.8), |x, p| if x.abs() < 1.0 / 512.0 { 16.0 * x } else { with_sign(x, p) })
+            }
+            (Transfer::Romm, false) => {
+                run.run(f64::abs, Pow(1.8), |y, p| if y.abs() < 16.0 / 512.0 { y / 16.0 } else { with_sign(y, p) })
+            }
+            // DaVinci Intermediate: a linear toe, then (log2(x + A) + B)·C; its inverse by 2^t as
+            // e^(t·ln 2).
+            (Transfer::DavinciIntermediate, true) => run.run(
+                |x| x + DI_A,
+                Ln,
+                |x, l| {
+                    if x <= DI_LIN_CUT {
+                        x * DI_M
+                    } else {
+                        (l * std::f64::consts::LOG2_E + DI_B) * DI_C
+                    }
+                },
+            ),
+            (Transfer::DavinciIntermediate, false) => run.run(
+                |y| (y / DI_C - DI_B) * std::f64::consts::LN_2,
+                Exp,
+                |y, e| {
+                    if y <= DI_LOG_CUT {
+                        y / DI_M
+                    } else {
+                        e - DI_A
+                    }
+                },
+            ),
+            (Transfer::Smpte240m, true) => run.run(|x| x, Pow(0.45), smpte240m_encode),
+            (Transfer::Smpte240m, false) => run.run(smpte240m_decode_arg, Pow(1.0 / 0.45), smpte240m_decode),
+            (Transfer::AribStdB67, true) => run.run(|x| x - ARIB_B, Ln, arib_encode),
+            (Transfer::AribStdB67, false) => run.run(arib_decode_arg, Exp, arib_decode),
+            (Transfer::BlackmagicFilmGen5, true) => run.run(|x| x + BMD5_B, Ln, bmd5_encode),
+            (Transfer::BlackmagicFilmGen5, false) => run.run(bmd5_decode_arg, Exp, bmd5_decode),
+            (Transfer::St428, true) => run.run(st428_encode_arg, Pow(1.0 / 2.6), with_sign),
+            (Transfer::St428, false) => run.run(f64::abs, Pow(2.6), |y, p| with_sign(y, 52.37 / 48.0 * p)),
+            _ => return None,
+        })
+    }
+}
+
+/// BT.709 / BT.2020's OETF (4.5·x below β, α·x^0.45 − (α − 1) above) or its inverse, which
+/// switches where the power branch starts.
+fn toe_power<R: Run>(run: R, encode: bool, beta: f64, alpha: f64) -> R::Out {
+    if encode {
+        run.run(f64::abs, Stage::Pow(0.45), move |x, p| {
+            if x.abs() < beta {
+                4.5 * x
+            } else {
+                with_sign(x, alpha * p - (alpha - 1.0))
+            }
+        })
+    } else {
+        let switch = alpha * beta.powf(0.45) - (alpha - 1.0);
+        run.run(
+            move |y| (y.abs() + (alpha - 1.0)) / alpha,
+            Stage::Pow(1.0 / 0.45),
+            move |y, p| {
+                if y.abs() < switch {
+                    y / 4.5
+                } else {
+                    with_sign(y, p)
+                }
+            },
+        )
+    }
+}
+
+/// The elementary function in the middle of a staged curve.
+#[derive(Clone, Copy)]
+enum Stage {
+    /// a^p (`fastmath::powf`).
+    Pow(f64),
+    /// ln a.
+    Ln,
+    /// e^a.
+    Exp,
+    /// SMPTE ST 2084's encoding of |x|: ((c1 + c2·a^m1)/(1 + c3·a^m1))^m2.
+    PqEncode,
+    /// Its inverse: (max(a^(1/m2) − c1, 0)/(c2 − c3·a^(1/m2)))^(1/m1).
+    PqDecode,
+}
+
+#[inline(always)]
+fn pq_encode_ratio(p: f64) -> f64 {
+    (PQ_C1 + PQ_C2 * p) / (1.0 + PQ_C3 * p)
+}
+
+#[inline(always)]
+fn pq_decode_ratio(p: f64) -> f64 {
+    (p - PQ_C1).max(0.0) / (PQ_C2 - PQ_C3 * p)
+}
+
+impl Stage {
+    #[inline(always)]
+    fn scalar(self, a: f64) -> f64 {
+        match self {
+            Stage::Pow(p) => fastmath::powf(a, p),
+            Stage::Ln => fastmath::ln(a),
+            Stage::Exp => fastmath::exp(a),
+            Stage::PqEncode => fastmath::powf(pq_encode_ratio(fastmath::powf(a, PQ_M1)), PQ_M2),
+            Stage::PqDecode => fastmath::powf(pq_decode_ratio(fastmath::powf(a, 1.0 / PQ_M2)), 1.0 / PQ_M1),
+        }
+    }
+
+    #[inline(always)]
+    fn slice(self, b: &mut [f64]) {
+        use crate::fastmath::{exp_in_place, ln_in_place, powf_in_place};
+        match self {
+            Stage::Pow(p) => powf_in_place(b, p),
+            Stage::Ln => ln_in_place(b),
+            Stage::Exp => exp_in_place(b),
+            Stage::PqEncode | Stage::PqDecode => {
+                let (first, ratio, second): (f64, fn(f64) -> f64, f64) = match self {
+                    Stage::PqEncode => (PQ_M1, pq_encode_ratio, PQ_M2),
+                    _ => (1.0 / PQ_M2, pq_decode_ratio, 1.0 / PQ_M1),
+                };
+                powf_in_place(b, first);
+                for v in b.iter_mut() {
+                    *v = ratio(*v);
+                }
+                powf_in_place(b, second);
+            }
+        }
+    }
+}
+
+/// What runs a staged curve: on one value (`Scalar`) or on a slice into another (`Slice`).
+trait Run {
+    type Out;
+    fn run(self, arg: impl Fn(f64) -> f64, stage: Stage, finish: impl Fn(f64, f64) -> f64) -> Self::Out;
+}
+
+struct Scalar(f64);
+
+impl Run for Scalar {
+    type Out = f64;
+    #[inline(always)]
+    fn run(self, arg: impl Fn(f64) -> f64, stage: Stage, finish: impl Fn(f64, f64) -> f64) -> f64 {
+        finish(self.0, stage.scalar(arg(self.0)))
+    }
+}
+
+struct Slice<'a>(&'a [f64], &'a mut [f64]);
+
+impl Run for Slice<'_> {
+    type Out = ();
+    fn run(self, arg: impl Fn(f64) -> f64, stage: Stage, finish: impl Fn(f64, f64) -> f64) {
+        crate::fastmath::map_staged(self.0, self.1, arg, |b| stage.slice(b), finish)
     }
 }
 
@@ -488,37 +662,11 @@ const PQ_C1: f64 = 3424.0 / 4096.0;
 const PQ_C2: f64 = 2413.0 / 4096.0 * 32.0;
 const PQ_C3: f64 = 2392.0 / 4096.0 * 32.0;
 
-fn pq_encode(y: f64) -> f64 {
-    let p = y.powf(PQ_M1);
-    ((PQ_C1 + PQ_C2 * p) / (1.0 + PQ_C3 * p)).powf(PQ_M2)
-}
-
-fn pq_decode(e: f64) -> f64 {
-    let p = e.powf(1.0 / PQ_M2);
-    ((p - PQ_C1).max(0.0) / (PQ_C2 - PQ_C3 * p)).powf(1.0 / PQ_M1)
-}
-
 // ITU-R BT.2100-2 Table 5: the HLG OETF on scene linear E ∈ [0, 1].
 const HLG_A: f64 = 0.178_832_77;
 const HLG_B: f64 = 1.0 - 4.0 * HLG_A;
 fn hlg_c() -> f64 {
     0.5 - HLG_A * (4.0 * HLG_A).ln()
-}
-
-fn hlg_encode(e: f64) -> f64 {
-    if e <= 1.0 / 12.0 {
-        (3.0 * e).sqrt()
-    } else {
-        HLG_A * (12.0 * e - HLG_B).ln() + hlg_c()
-    }
-}
-
-fn hlg_decode(e: f64) -> f64 {
-    if e <= 0.5 {
-        e * e / 3.0
-    } else {
-        (((e - hlg_c()) / HLG_A).exp() + HLG_B) / 12.0
-    }
 }
 
 // Blackmagic DaVinci Wide Gamut / Intermediate whitepaper constants.
@@ -529,7 +677,6 @@ const DI_M: f64 = 10.444_268_55;
 const DI_LIN_CUT: f64 = 0.002_624_09;
 const DI_LOG_CUT: f64 = 0.027_406_68;
 
-// Panasonic V-Log/V-Gamut reference manual constants.
 // ARIB STD-B67 (2015) Table 1.
 const ARIB_A: f64 = 0.178_832_77;
 const ARIB_B: f64 = 0.284_668_92;
@@ -544,6 +691,7 @@ const BMD5_D: f64 = 8.283_605_932_402_494;
 const BMD5_E: f64 = 0.092_465_753_424_657_53;
 const BMD5_LIN_CUT: f64 = 0.005;
 
+// Panasonic V-Log/V-Gamut reference manual constants.
 const VLOG_B: f64 = 0.008_73;
 const VLOG_C: f64 = 0.241_514;
 const VLOG_D: f64 = 0.598_206;
