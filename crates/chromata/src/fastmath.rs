@@ -311,16 +311,6 @@ fn map_staged_blocks(
     }
 }
 
-/// `values[i] = powf(values[i], p)` (the same bits), by `powf_slice` a block at a time.
-pub fn powf_in_place(values: &mut [f64], p: f64) {
-    let mut a = [0.0f64; BLOCK];
-    for block in values.chunks_mut(BLOCK) {
-        let a = &mut a[..block.len()];
-        a.copy_from_slice(block);
-        powf_slice(a, p, block);
-    }
-}
-
 /// `f` of every row of `N` values into rows of `M` (written into `dst`, which may be new
 /// memory), the loop compiled for AVX2 where the CPU has it (the same bits: Rust never fuses
 /// plain arithmetic), so that simple arithmetic runs four lanes wide.
@@ -470,6 +460,20 @@ lanes_fn! {
             }, |v| powf(v, p));
         } else {
             map_lanes_staged(a, out, |x| x.ln_times(p), |_, t| t.exp(), |v| powf(v, p));
+        }
+    }
+}
+
+lanes_fn! {
+    /// `values[i] = powf(values[i], p)` in place (the same bits as `powf_slice`).
+    pub fn powf_in_place(values: &mut [f64], p: f64) {
+        if not_an_integer(p) {
+            map_lanes_staged_in_place(values, |x| x.abs().ln_times(p), |x, t| {
+                let (power, ok) = t.exp();
+                (x.lt(x.splat(0.0)).select(x.splat(f64::NAN), power), ok)
+            }, |v| powf(v, p));
+        } else {
+            map_lanes_staged_in_place(values, |x| x.ln_times(p), |_, t| t.exp(), |v| powf(v, p));
         }
     }
 }

@@ -265,8 +265,10 @@ unsafe fn staged_avx2(
     second: impl Fn(Lanes, Lanes) -> (Lanes, Mask),
     scalar: impl Fn(f64) -> f64,
 ) {
-    let mut between = [0.0f64; STAGE_BLOCK];
-    let t = between.as_mut_ptr();
+    // Not zeroed (a 4 KiB memset a call, 9 % of a 512-value power): the second pass reads only
+    // the 8·steps values the first pass has just written.
+    let mut between = std::mem::MaybeUninit::<[f64; STAGE_BLOCK]>::uninit();
+    let t = between.as_mut_ptr() as *mut f64;
     let mut start = 0;
     while start < n {
         let len = STAGE_BLOCK.min(n - start);
