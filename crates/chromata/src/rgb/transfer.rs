@@ -10,11 +10,12 @@
 //! options, ACESproxy, the BT.2100 OOTFs, ITU-T H.273's logarithmic OETFs).
 //!
 //! The curves built on one power, logarithm or exponential (sRGB, BT.709, BT.2020, BT.1886,
-//! gammas, PQ, HLG, ROMM, DaVinci Intermediate and the four above from SMPTE 240M) evaluate it
-//! with `fastmath` (within ~1e-14 relative of libm's; see its notes), through one definition
-//! (`staged`) for a value and for a slice, so that `encode_slice` / `decode_slice` run it
-//! vectorised and give the same bits as `encode` / `decode` (`cctf_encoding("sRGB")` of 10⁵
-//! values: ~0.85 ms with libm value by value, ~0.2 ms now; docs/benchmarks.md).
+//! gammas, PQ, HLG, ROMM, ACEScct, DaVinci Intermediate, ARRI LogC4, the S-Log3 and V-Log
+//! decodings, and the four above from SMPTE 240M) evaluate it with `fastmath` (within ~1e-14
+//! relative of libm's; see its notes), through one definition (`staged`) for a value and for a
+//! slice, so that `encode_slice` / `decode_slice` run it vectorised and give the same bits as
+//! `encode` / `decode` (`cctf_encoding("sRGB")` of 10⁵ values: ~0.85 ms with libm value by
+//! value, ~0.2 ms now; docs/benchmarks.md).
 //!
 //! Negative values: the power-law curves (sRGB, BT.709, BT.2020, BT.1886, ROMM, gammas, PQ,
 //! HLG) mirror them, f(−x) = −f(x), as extended-range sRGB and OpenColorIO's mirrored curves do;
@@ -207,21 +208,8 @@ impl Transfer {
             | Transfer::Pq
             | Transfer::Hlg
             | Transfer::Romm => self.staged(true, Scalar(x)).unwrap_or(f64::NAN),
-            Transfer::AcesCct => {
-                if x <= 0.0078125 {
-                    10.540_237_741_654_5 * x + 0.072_905_534_195_835_5
-                } else {
-                    (x.log2() + 9.72) / 17.52
-                }
-            }
-            Transfer::DavinciIntermediate => self.staged(true, Scalar(x)).unwrap_or(f64::NAN),
-            Transfer::ArriLogC4 => {
-                let (a, b, c, s, t) = logc4_constants();
-                if x >= t {
-                    ((a * x + 64.0).log2() - 6.0) / 14.0 * b + c
-                } else {
-                    (x - t) / s
-                }
+            Transfer::AcesCct | Transfer::DavinciIntermediate | Transfer::ArriLogC4 => {
+                self.staged(true, Scalar(x)).unwrap_or(f64::NAN)
             }
             Transfer::SLog3 => super::curves::CameraLog::SLog3.encode(x, Default::default()),
             Transfer::AcesCc => super::curves::acescc_encode(x),
@@ -250,44 +238,15 @@ impl Transfer {
             | Transfer::Pq
             | Transfer::Hlg
             | Transfer::Romm => self.staged(false, Scalar(y)).unwrap_or(f64::NAN),
-            Transfer::AcesCct => {
-                if y <= 0.155_251_141_552_511 {
-                    (y - 0.072_905_534_195_835_5) / 10.540_237_741_654_5
-                } else {
-                    // No cap: the Academy's CTL (CSC.Academy.ACEScct_to_ACES, ACEScsc.ACEScct_to_ACES)
-                    // has none (the 65504 cap is ACEScc's, S-2014-003), and NaN stays NaN.
-                    2f64.powf(y * 17.52 - 9.72)
-                }
-            }
-            Transfer::DavinciIntermediate => self.staged(false, Scalar(y)).unwrap_or(f64::NAN),
-            Transfer::ArriLogC4 => {
-                let (a, b, c, s, t) = logc4_constants();
-                if y >= 0.0 {
-                    (2f64.powf(14.0 * (y - c) / b + 6.0) - 64.0) / a
-                } else {
-                    y * s + t
-                }
-            }
-            Transfer::SLog3 => {
-                if y >= 171.210_294_692_9 / 1023.0 {
-                    10f64.powf((y * 1023.0 - 420.0) / 261.5) * (0.18 + 0.01) - 0.01
-                } else {
-                    (y * 1023.0 - 95.0) * 0.011_25 / (171.210_294_692_9 - 95.0)
-                }
-            }
+            Transfer::AcesCct
+            | Transfer::DavinciIntermediate
+            | Transfer::ArriLogC4
+            | Transfer::SLog3
+            | Transfer::VLog => self.staged(false, Scalar(y)).unwrap_or(f64::NAN),
             Transfer::AcesCc => super::curves::acescc_decode(y),
             Transfer::ArriLogC3 => super::curves::logc3_decode(y),
             Transfer::SLog => super::curves::CameraLog::SLog.decode(y, Default::default()),
             Transfer::SLog2 => super::curves::CameraLog::SLog2.decode(y, Default::default()),
-            Transfer::VLog => {
-                if y < 0.181 {
-                    (y - 0.125) / 5.6
-                } else {
-                    10f64.powf((y - VLOG_D) / VLOG_C) - VLOG_B
-                }
-            }
-            // The branches of the OETF miss each other (4·0.0228 = 0.0912 against 0.0912590):
-            // the inverse switches where the power branch starts, as for BT.709.
             Transfer::Smpte240m | Transfer::AribStdB67 | Transfer::BlackmagicFilmGen5 | Transfer::St428 => {
                 self.staged(false, Scalar(y)).unwrap_or(f64::NAN)
             }
@@ -328,6 +287,7 @@ impl Transfer {
     /// for the scalar and the vectorised paths, so both give the same bits. None for the
     /// curves not written this way (they run value by value).
     fn staged<R: Run>(&self, encode: bool, run: R) -> Option<R::Out> {
+        use std::f64::consts::{LN_10, LN_2, LOG2_E};
         use Stage::{Exp, Ln, Pow};
         Some(match (*self, encode) {
             // IEC 61966-2-1.
@@ -393,6 +353,85 @@ impl Transfer {
             (Transfer::Romm, false) => {
                 run.run(f64::abs, Pow(1.8), |y, p| if y.abs() < 16.0 / 512.0 { y / 16.0 } else { with_sign(y, p) })
             }
+            // ACEScct (S-2016-001): a linear toe, then (log2 x + 9.72)/17.52; its inverse
+            // 2^(17.52 y − 9.72) as e^(t·ln 2), with no cap (the Academy's CTL,
+            // CSC.Academy.ACEScct_to_ACES, has none; the 65504 cap is ACEScc's), NaN kept.
+            (Transfer::AcesCct, true) => run.run(
+                |x| x,
+                Ln,
+                |x, l| {
+                    if x <= 0.0078125 {
+                        10.540_237_741_654_5 * x + 0.072_905_534_195_835_5
+                    } else {
+                        (l * LOG2_E + 9.72) / 17.52
+                    }
+                },
+            ),
+            (Transfer::AcesCct, false) => run.run(
+                |y| (y * 17.52 - 9.72) * LN_2,
+                Exp,
+                |y, e| {
+                    if y <= 0.155_251_141_552_511 {
+                        (y - 0.072_905_534_195_835_5) / 10.540_237_741_654_5
+                    } else {
+                        e
+                    }
+                },
+            ),
+            // ARRI LogC4: ((log2(a·x + 64) − 6)/14)·b + c from t up, (x − t)/s below.
+            (Transfer::ArriLogC4, true) => {
+                let (a, b, c, s, t) = logc4_constants();
+                run.run(
+                    move |x| a * x + 64.0,
+                    Ln,
+                    move |x, l| {
+                        if x >= t {
+                            (l * LOG2_E - 6.0) / 14.0 * b + c
+                        } else {
+                            (x - t) / s
+                        }
+                    },
+                )
+            }
+            (Transfer::ArriLogC4, false) => {
+                let (a, b, c, s, t) = logc4_constants();
+                run.run(
+                    move |y| (14.0 * (y - c) / b + 6.0) * LN_2,
+                    Exp,
+                    move |y, e| {
+                        if y >= 0.0 {
+                            (e - 64.0) / a
+                        } else {
+                            y * s + t
+                        }
+                    },
+                )
+            }
+            // S-Log3's inverse (Sony's technical summary): 10^((1023 y − 420)/261.5)·0.19 − 0.01
+            // from code 171.2102946929 up, linear below.
+            (Transfer::SLog3, false) => run.run(
+                |y| (y * 1023.0 - 420.0) / 261.5 * LN_10,
+                Exp,
+                |y, e| {
+                    if y >= 171.210_294_692_9 / 1023.0 {
+                        e * (0.18 + 0.01) - 0.01
+                    } else {
+                        (y * 1023.0 - 95.0) * 0.011_25 / (171.210_294_692_9 - 95.0)
+                    }
+                },
+            ),
+            // V-Log's inverse: 10^((y − d)/c) − b from 0.181 up, (y − 0.125)/5.6 below.
+            (Transfer::VLog, false) => run.run(
+                |y| (y - VLOG_D) / VLOG_C * LN_10,
+                Exp,
+                |y, e| {
+                    if y < 0.181 {
+                        (y - 0.125) / 5.6
+                    } else {
+                        e - VLOG_B
+                    }
+                },
+            ),
             // DaVinci Intermediate: a linear toe, then (log2(x + A) + B)·C; its inverse by 2^t as
             // e^(t·ln 2).
             (Transfer::DavinciIntermediate, true) => run.run(
