@@ -436,6 +436,8 @@ def _random_signal(rng, name, n=N):
     # Inputs over each curve's own domain, with its edges: ARIB STD-B67 takes E in [0, 12];
     # display light in cd/m² for the PQ curves, DCDM and HLG; relative light otherwise.
     hi = {"ARIB STD-B67": 12.0, "ST 2084": 10000.0, "ITU-R BT.2100 PQ": 10000.0, "DCDM": 52.37, "ITU-R BT.2100 HLG": 1000.0}
+    if name == "DICOM GSDF":  # its range, 0.05–3993 cd/m²
+        return rng.uniform(0.05, 3990.0, n)
     x = rng.uniform(0.0, hi.get(name, 1.0), n)
     x[:4] = [0.0, hi.get(name, 1.0), 1e-6, 0.5]
     return x
@@ -459,6 +461,8 @@ def test_eotf_oetf_ootf_dispatchers(rng, direction):
             # the curve's range.
             signal = rng.uniform(0.0, 1.0, N)
             signal[:3] = [0.0, 1.0, 0.5]
+            if name == "DICOM GSDF":  # JND indices 1…1023, ÷ 1023
+                signal = rng.uniform(1.0, 1023.0, N) / 1023.0
             light = _random_signal(rng, name) * (kw.get("L_W", 1.0) if name == "ITU-R BT.1886" else 1.0)
             if direction == "oetf":
                 fwd_in, inv_in = (light if name == "ARIB STD-B67" else signal), signal
@@ -484,8 +488,6 @@ def test_eotf_oetf_ootf_dispatchers(rng, direction):
 
 
 def test_dispatchers_refuse_what_they_do_not_have():
-    with pytest.raises(ValueError, match="DICOM GSDF"):
-        c.eotf(0.5, "DICOM GSDF")
     with pytest.raises(ValueError, match="12-bit"):
         c.oetf(0.5, "ITU-R BT.2020", is_12_bits_system=True)
     with pytest.raises(ValueError, match="r = 0.5"):
@@ -496,3 +498,5 @@ def test_dispatchers_refuse_what_they_do_not_have():
     with pytest.raises(ValueError, match='did you mean "SMPTE 240M"'):
         c.oetf(0.5, "SMPTE 204M")
     assert c.eotf_inverse(0.18, "DCDM", out_int=True) == 462  # colour's test_dcdm value
+    assert c.eotf_inverse(130.0662, "DICOM GSDF", out_int=True) == 512  # colour's test_dicom_gsdf
+    assert abs(c.eotf(512, "DICOM GSDF", in_int=True) - 130.0662) < 1e-3  # DICOM PS3.14 Annex B

@@ -741,6 +741,7 @@ def primaries_whitepoint(npm: ArrayLike) -> tuple[NDArray[np.float64], NDArray[n
 
 EOTFS: tuple[str, ...] = (
     "DCDM",
+    "DICOM GSDF",
     "ITU-R BT.1886",
     "ITU-R BT.2100 HLG",
     "ITU-R BT.2100 PQ",
@@ -749,8 +750,7 @@ EOTFS: tuple[str, ...] = (
     "ST 2084",
     "sRGB",
 )
-"""The display curves `eotf` and `eotf_inverse` take (colour-science's `EOTFS` keys but
-"DICOM GSDF", which chromata does not have)."""
+"""The display curves `eotf` and `eotf_inverse` take (colour-science's `EOTFS` keys)."""
 
 OETFS: tuple[str, ...] = (
     "ARIB STD-B67",
@@ -808,8 +808,6 @@ def _options(kwargs: dict[str, Any], allowed: dict[str, Any], function: str) -> 
 def _resolve(function: str, known: tuple[str, ...], kind: str) -> str:
     from ._util import resolve_name
 
-    if isinstance(function, str) and function.replace(" ", "").lower() == "dicomgsdf":
-        raise ValueError("the DICOM GSDF curve (DICOM PS 3.14) is not implemented in chromata")
     return resolve_name(function, known, kind)
 
 
@@ -825,8 +823,10 @@ def eotf(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> ND
     relative; "ITU-R BT.1886" (`L_B=0, L_W=1`: L = a·max(V + b, 0)^2.4); "ST 2084"
     (`L_p=10000`) and "ITU-R BT.2100 PQ" in cd/m²; "ITU-R BT.2100 HLG" (`L_B=0, L_W=1000,
     gamma=None, method="ITU-R BT.2100-2"`, the OOTF of the inverse OETF, on RGB `(..., 3)` or a
-    grey); "DCDM" (`in_int=False`: 12-bit codes) in cd/m², X = 52.37·X′^2.6; "ITU-T H.273
-    ST.428-1" relative to 48 cd/m². Unknown keywords are refused (colour ignores them).
+    grey); "DCDM" (`in_int=False`: 12-bit codes) in cd/m², X = 52.37·X′^2.6; "DICOM GSDF"
+    (`in_int=False`: JND indices 1…1023 rather than ÷ 1023) in cd/m², DICOM PS3.14 Eq. 7-1;
+    "ITU-T H.273 ST.428-1" relative to 48 cd/m². Unknown keywords are refused (colour ignores
+    them).
 
     Examples
     --------
@@ -857,6 +857,9 @@ def eotf(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> ND
             if beta != 0.0:
                 V = (1.0 - beta) * V + beta
         return ootf_BT2100_HLG(_curve(V, "HLG", False), o["L_B"], o["L_W"], o["gamma"], o["method"])
+    if name == "DICOM GSDF":
+        o = _options(kwargs, {"in_int": False}, name)
+        return _core.dicom_gsdf(V, False, 1.0 if o["in_int"] else 1023.0)
     if name == "DCDM":
         o = _options(kwargs, {"in_int": False}, name)
         if o["in_int"]:
@@ -867,8 +870,9 @@ def eotf(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> ND
 
 
 def eotf_inverse(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> NDArray[Any]:
-    """The inverse of `eotf` (display light → signal), same names and options ("DCDM" takes
-    `out_int=False`: 12-bit codes, rounded, as integers).
+    """The inverse of `eotf` (display light → signal), same names and options ("DCDM" and
+    "DICOM GSDF" take `out_int=False`: 12-bit codes or JND indices, rounded, as integers;
+    DICOM's inverse is PS3.14's own fit, Eq. 7-2, which inverts Eq. 7-1 to ~0.001 JND).
 
     Examples
     --------
@@ -895,6 +899,11 @@ def eotf_inverse(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: An
             if beta != 0.0:
                 E = (E - beta) / (1.0 - beta)
         return E
+    if name == "DICOM GSDF":
+        o = _options(kwargs, {"out_int": False}, name)
+        if o["out_int"]:
+            return np.round(_core.dicom_gsdf(L, True, 1.0)).astype(np.int64)
+        return _core.dicom_gsdf(L, True, 1023.0)
     o = _options(kwargs, {"out_int": False}, name)  # DCDM
     X = _curve(L / 48.0, "ST 428-1", True)
     return np.round(4095.0 * X).astype(np.int64) if o["out_int"] else X

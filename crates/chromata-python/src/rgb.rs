@@ -153,6 +153,22 @@ fn bt1886<'py>(py: Python<'py>, values: PyReadonlyArrayDyn<'py, f64>, l_b: f64, 
     output(py, out, a.shape(), None)
 }
 
+/// The DICOM GSDF: luminance of JND index `values`·`scale`, or (inverse) the JND index of
+/// luminance `values`, ÷ `scale`.
+#[pyfunction]
+fn dicom_gsdf<'py>(py: Python<'py>, values: PyReadonlyArrayDyn<'py, f64>, inverse: bool, scale: f64) -> Out<'py> {
+    use chromata::rgb::curves::dicom_gsdf::{jnd_index, luminance};
+    let a = input(&values, None, "values")?;
+    let out = detach(py, || {
+        map_chunks(a.data(), 1, 1, |src, dst| {
+            for (o, &v) in dst.iter_mut().zip(src) {
+                *o = if inverse { jnd_index(v) / scale } else { luminance(v * scale) };
+            }
+        })
+    });
+    output(py, out, a.shape(), None)
+}
+
 /// a^p elementwise with a negative-number handling; `p` of the shape of `a`, or one exponent.
 #[pyfunction]
 fn gamma_function<'py>(
@@ -499,6 +515,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(curve, m)?)?;
     m.add_function(wrap_pyfunction!(gamma_function, m)?)?;
     m.add_function(wrap_pyfunction!(bt1886, m)?)?;
+    m.add_function(wrap_pyfunction!(dicom_gsdf, m)?)?;
     m.add_function(wrap_pyfunction!(ootf, m)?)?;
     m.add_function(wrap_pyfunction!(primaries_whitepoint, m)?)?;
     m.add_function(wrap_pyfunction!(published_matrices, m)?)?;

@@ -11,6 +11,7 @@
 //! - ARRI LogC3 (ALEXA Log C): every exposure index, firmware (SUP 2.x/3.x) and method of ARRI's
 //!   "ALEXA Log C Curve – Usage in VFX" (2017) tables; the named transfer is EI 800, SUP 3.x.
 //! - ITU-R BT.1886's EOTF with a display's black and white luminances (Annex 1).
+//! - The DICOM Grayscale Standard Display Function (PS3.14).
 //! - ITU-T H.273's logarithmic OETFs (transfer characteristics 9 and 10, "Log" and "Log Sqrt").
 //! - The BT.2100 reference OOTFs: PQ (G1886(G709(59.5208 E)) × 100) and HLG
 //!   (F_D = (L_W − L_B) Y_S^(γ−1) E + L_B of BT.2100-1, L_B = 0 in BT.2100-2,
@@ -674,6 +675,42 @@ pub fn ootf_hlg_inverse_slice(rgb: &[f64], l_w: f64, l_b: f64, gamma: f64, out: 
     hlg_rows(rgb, p, out, |c| hlg_inverse_base(c, l_w, l_b), |c, pw| hlg_inverse_row(c, pw, l_w, l_b));
 }
 
+/// The DICOM Grayscale Standard Display Function (DICOM PS3.14, §7): display luminance
+/// (cd/m²) of JND index j = 1…1023 by the standard's Eq. 7-1, a rational function of ln j, L =
+/// 10^((a + c·x + e·x² + g·x³ + m·x⁴)/(1 + b·x + d·x² + f·x³ + h·x⁴ + k·x⁵)), x = ln j; and its
+/// inverse by Eq. 7-2, j = A + B·y + C·y² + … + I·y⁸, y = log10 L (the two are each other's
+/// inverse only to the fit's precision, ~0.001 JND). Coefficients of PS3.14 Tables 7-1 and 7-2.
+pub mod dicom_gsdf {
+    const NUM: [f64; 5] = [-1.301_187_7, 8.024_263_6e-2, 1.364_669_9e-1, -2.546_840_4e-2, 1.363_533_4e-3];
+    const DEN: [f64; 6] = [1.0, -2.584_019_1e-2, -1.032_022_9e-1, 2.874_562_0e-2, -3.197_897_7e-3, 1.299_263_4e-4];
+    const INV: [f64; 9] = [
+        71.498_068,
+        94.593_053,
+        41.912_053,
+        9.824_700_4,
+        0.281_754_07,
+        -1.187_845_5,
+        -0.180_143_49,
+        0.147_108_99,
+        -0.017_046_845,
+    ];
+
+    fn horner(c: &[f64], x: f64) -> f64 {
+        c.iter().rev().fold(0.0, |acc, &k| acc * x + k)
+    }
+
+    /// Luminance (cd/m²) of JND index `j` (1…1023; others as the formula gives, NaN below 0).
+    pub fn luminance(j: f64) -> f64 {
+        let x = j.ln();
+        10f64.powf(horner(&NUM, x) / horner(&DEN, x))
+    }
+
+    /// JND index of luminance `l` (cd/m², 0.05…3990 the standard's range).
+    pub fn jnd_index(l: f64) -> f64 {
+        horner(&INV, l.log10())
+    }
+}
+
 /// The ITU-R BT.1886 EOTF with its display's black and white luminances (Annex 1):
 /// L = a·max(V + b, 0)^2.4 with a = (L_W^(1/2.4) − L_B^(1/2.4))^2.4 and
 /// b = L_B^(1/2.4)/(L_W^(1/2.4) − L_B^(1/2.4)); the inverse V = (L/a)^(1/2.4) − b, the power
@@ -948,6 +985,17 @@ mod tests {
         // BT.2100: E = 1 → F_D = 10000 cd/m² … the PQ OOTF's reference white: 59.5208·E with E = 1
         // gives G709 = 1.099·59.5208^0.45 − 0.099 and F_D = 100·that^2.4.
         assert!((ootf_pq(1.0) - 100.0 * (1.099 * 59.5208f64.powf(0.45) - 0.099).powf(2.4)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn dicom_gsdf_published_points() {
+        // DICOM PS3.14 Annex B (the GSDF table): j = 1 → 0.0500 cd/m², j = 512 → 130.0662,
+        // j = 1023 → 3993.4040.
+        for (j, l) in [(1.0, 0.0500), (512.0, 130.0662), (1023.0, 3993.4040)] {
+            assert!((dicom_gsdf::luminance(j) - l).abs() < 5e-5 * l.max(1.0), "{j}");
+            assert!((dicom_gsdf::jnd_index(l) - j).abs() < 0.2, "{l}");
+        }
+        assert!(dicom_gsdf::luminance(-1.0).is_nan() && dicom_gsdf::jnd_index(f64::NAN).is_nan());
     }
 
     #[test]
