@@ -649,6 +649,20 @@ def bench_models(n: int = 100_000) -> None:
                 size = "10⁵ / 3 RGB" if values.ndim == 2 else "10⁵"
                 pair(f"{direction}{suffix} {name} {size}", lambda o=ours, v=values, nm=name: o(v, nm),
                      lambda t=theirs, v=values, nm=name: t(v, nm), rtol=1e-12, atol=1e-12)
+    # colour-science's Planck's law and sRGB functions (2026-12-24, fourth session); colour's c1
+    # passed so that the two agree to 1e-12.
+    wl_m = rng.uniform(300e-9, 1000e-9, 1000)
+    Tp = rng.uniform(1000.0, 25000.0, n // 1000)
+    pair("planck_law 10³ λ × 10² T", lambda: ch.planck_law(wl_m, Tp, 3.741771e-16), lambda: colour.colorimetry.planck_law(wl_m, Tp), rtol=1e-12)
+    pair("rayleigh_jeans_law 10³ λ × 10² T", lambda: ch.rayleigh_jeans_law(wl_m, Tp) * (1.38065 / 1.380649),
+         lambda: colour.colorimetry.rayleigh_jeans_law(wl_m, Tp), rtol=1e-12)
+    srgb = colour.RGB_COLOURSPACES["sRGB"].copy()
+    srgb.use_derived_transformation_matrices(True)
+    d50 = np.array([0.3457, 0.3585])
+    pair("XYZ_to_sRGB 10⁵ (D50 XYZ, CAT02)", lambda: ch.XYZ_to_sRGB(XYZ, d50), lambda: colour.XYZ_to_RGB(XYZ, srgb, d50, "CAT02", apply_cctf_encoding=True),
+         note="colour with derived matrices (as chromata's); its XYZ_to_sRGB uses IEC's rounded ones", mask=(colour.XYZ_to_RGB(XYZ, srgb, d50) >= 0))
+    rgb01 = rng.uniform(0.0, 1.0, (n, 3))
+    pair("sRGB_to_XYZ 10⁵ (to D50, CAT02)", lambda: ch.sRGB_to_XYZ(rgb01, d50), lambda: colour.RGB_to_XYZ(rgb01, srgb, d50, "CAT02", apply_cctf_decoding=True))
     T = rng.uniform(2000, 14000, n)
     pair("CCT_to_mired 10⁵", lambda: ch.CCT_to_mired(T), lambda: colour.temperature.CCT_to_mired(T))
     peaks, widths = rng.uniform(420, 680, (1000, 3)), rng.uniform(10, 40, (1000, 3))

@@ -332,3 +332,67 @@ def test_no_warnings_on_clean_paths():
         warnings.simplefilter("error")
         c.sd_to_XYZ(c.illuminant("D65"))
         c.daylight(6500)
+
+
+# --- Planck's law with colour-science's signature (planck_law, sd_blackbody, Rayleigh–Jeans) ---
+
+
+def test_planck_law_is_colours_with_cie_constants():
+    """colour's planck_law with our defaults is the reference (its formula, numpy); chromata's
+    default c1 is CIE 015:2018's 3.74177185e-16 where colour's is 3.741771e-16, so the default
+    results are in exactly that ratio."""
+    colour = pytest.importorskip("colour")
+    rng = np.random.default_rng(7)
+    wl = rng.uniform(100e-9, 20000e-9, 100)
+    t = rng.uniform(500.0, 30000.0, 100)
+    ours = c.planck_law(wl, t)
+    theirs = colour.colorimetry.planck_law(wl, t)
+    assert ours.shape == (100, 100)
+    np.testing.assert_allclose(ours / theirs, 3.74177185 / 3.741771, rtol=1e-12)
+    for n in (1.0, 1.00028, 1.5):
+        np.testing.assert_allclose(c.planck_law(wl, t, 3.741771e-16, 1.4388e-2, n), colour.colorimetry.planck_law(wl, t, n=n), rtol=1e-12)
+    # colour's layout: raveled, then squeezed; a float for one of each.
+    assert isinstance(c.planck_law(500e-9, 5500), float)
+    assert c.planck_law(np.full((2, 3), 500e-9), [5000, 6000]).shape == (6, 2)
+
+
+def test_planck_law_bad_elements_are_nan_and_bad_constants_are_refused():
+    out = c.planck_law([500e-9, 0.0, -1e-9, np.nan, 600e-9], [5500.0])
+    assert np.isfinite(out[[0, 4]]).all() and np.isnan(out[1:4]).all()
+    assert np.isnan(c.planck_law(500e-9, [0.0, -1.0, np.inf])).all()
+    for bad in (dict(c1=0.0), dict(c2=-1.0), dict(n=np.nan)):
+        with pytest.raises(ValueError, match="must be finite and positive"):
+            c.planck_law(500e-9, 5500, **bad)
+
+
+def test_sd_blackbody_is_blackbody_and_its_medium():
+    bb = c.blackbody([2856.0, 6504.0])
+    sd = c.sd_blackbody([2856.0, 6504.0])
+    assert np.array_equal(sd.wavelengths, bb.wavelengths) and np.array_equal(sd.values, bb.values)
+    # n³·L₁(nλ): the radiance in a medium from vacuum's (the exponent c2/(nλT) is vacuum's at nλ).
+    n = 1.33
+    inside = c.sd_blackbody(5000.0, (400, 700, 10), n=n).values
+    vacuum = c.planck_law(np.arange(400, 701, 10) * 1e-9 * n, 5000.0) * 1e-9 * n**3
+    np.testing.assert_allclose(inside, vacuum, rtol=1e-13)
+
+
+def test_rayleigh_jeans_against_colour_and_planck():
+    colour = pytest.importorskip("colour")
+    rng = np.random.default_rng(8)
+    wl, t = rng.uniform(1e-7, 1e-3, 200), rng.uniform(100.0, 3e4, 50)
+    # colour uses k_B = 1.38065e-23; the SI's exact value is 1.380649e-23.
+    np.testing.assert_allclose(c.rayleigh_jeans_law(wl, t) * (1.38065 / 1.380649), colour.colorimetry.rayleigh_jeans_law(wl, t), rtol=1e-12)
+    # Planck's long-wavelength limit: ratio → c2/(hc/k) (CIE's c2 is ITS-90's 1.4388e-2) at λT ≫ c2.
+    hc_over_k = 6.62607015e-34 * 299792458.0 / 1.380649e-23
+    ratio = c.rayleigh_jeans_law(1.0, 1e4) / c.planck_law(1.0, 1e4)
+    assert abs(ratio / (1.4388e-2 / hc_over_k * (2 * np.pi * 6.62607015e-34 * 299792458.0**2 / 3.74177185e-16)) - 1) < 1e-6
+    sd = c.sd_rayleigh_jeans([3000.0, 6000.0], (500, 600, 50))
+    assert sd.shape == (2,) and sd.values.shape == (2, 3)
+    np.testing.assert_allclose(sd.values[1], c.rayleigh_jeans_law(np.array([500, 550, 600]) * 1e-9, 6000.0) * 1e-9, rtol=1e-15)
+
+
+def test_sd_CIE_standard_illuminant_A_is_the_formula():
+    # CIE 015:2018 Table 1 (illuminant A at 5 nm, formula values): 380 nm 9.7951, 780 nm 241.675.
+    sd = c.sd_CIE_standard_illuminant_A((380, 780, 400))
+    np.testing.assert_allclose(sd.values, [9.7951, 241.675], atol=5e-4)
+    assert c.sd_CIE_standard_illuminant_A().wavelengths[[0, -1]].tolist() == [360.0, 830.0]

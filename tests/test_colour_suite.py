@@ -138,7 +138,31 @@ def _xyz(astm=True):
     return adapted
 
 
+# colour's radiation constant c1 (CODATA 2000) and Boltzmann constant, where chromata uses CIE
+# 015:2018's c1 and the exact SI k_B (docs/accuracy.md): colour's tables are made with its own.
+COLOUR_C1 = 3.741771e-16
+COLOUR_K_B_RATIO = 1.38065e-23 / 1.380649e-23
+
+
+def _rayleigh_jeans_sd(temperature, shape=None):
+    sd = c.sd_rayleigh_jeans(temperature, _shape(shape))
+    return c.Spectrum(sd.wavelengths, sd.values * COLOUR_K_B_RATIO).to_colour()
+
+
+def _adapted_primaries(primaries, whitepoint_t, whitepoint_r, transform="CAT02"):
+    try:
+        return c.chromatically_adapted_primaries(primaries, whitepoint_t, whitepoint_r, transform)
+    except ValueError:  # a non-finite white: refused (a parameter), where colour gives NaN
+        return np.full((3, 2), np.nan)
+
+
 ADAPTERS = {
+    "planck_law": lambda wavelength, temperature, c1=COLOUR_C1, c2=1.4388e-2, n=1: c.planck_law(wavelength, temperature, c1, c2, n),
+    "sd_blackbody": lambda temperature, shape=None, c1=COLOUR_C1, c2=1.4388e-2, n=1: c.sd_blackbody(temperature, _shape(shape), c1, c2, n).to_colour(),
+    "rayleigh_jeans_law": lambda wavelength, temperature: np.asarray(c.rayleigh_jeans_law(wavelength, temperature)) * COLOUR_K_B_RATIO,
+    "sd_rayleigh_jeans": _rayleigh_jeans_sd,
+    "sd_CIE_standard_illuminant_A": lambda shape=None: c.sd_CIE_standard_illuminant_A(_shape(shape)).to_colour(),
+    "chromatically_adapted_primaries": _adapted_primaries,
     "generate_pulse_waves": c.generate_pulse_waves,
     "XYZ_outer_surface": lambda cmfs=None, illuminant=None, point_order="Bins", filter_jagged_points=False, **kw: c.XYZ_outer_surface(
         _observer(cmfs),
@@ -443,11 +467,19 @@ CASES = [
     ("colour.colorimetry.tests.test_generation", "TestSdMultiLeds", ["test_sd_multi_leds"], ["sd_multi_leds"]),
     ("colour.colorimetry.tests.test_lefs", "TestSdMesopicLuminousEfficiencyFunction", ["test_sd_mesopic_luminous_efficiency_function"], ["sd_mesopic_luminous_efficiency_function"]),
     ("colour.colorimetry.tests.test_illuminants", "TestDaylightLocusFunction", ["test_daylight_locus_function", "test_n_dimensional_daylight_locus_function", "test_nan_daylight_locus_function"], ["daylight_locus_function"]),
+    ("colour.colorimetry.tests.test_blackbody", "TestPlanckLaw", ["test_planck_law", "test_n_dimensional_planck_law", "test_nan_planck_law"], ["planck_law"]),
+    ("colour.colorimetry.tests.test_blackbody", "TestSdBlackbody", ["test_sd_blackbody"], ["sd_blackbody"]),
+    ("colour.colorimetry.tests.test_blackbody", "TestRayleighJeansLaw", ["test_rayleigh_jeans_law", "test_n_dimensional_rayleigh_jeans_law", "test_nan_rayleigh_jeans_law"], ["rayleigh_jeans_law"]),
+    ("colour.colorimetry.tests.test_blackbody", "TestSdRayleighJeans", ["test_sd_rayleigh_jeans"], ["sd_rayleigh_jeans"]),
+    ("colour.colorimetry.tests.test_illuminants", "TestSdCIEStandardIlluminantA", ["test_sd_CIE_standard_illuminant_A"], ["sd_CIE_standard_illuminant_A"]),
+    ("colour.models.rgb.tests.test_derivation", "TestChromaticallyAdaptedPrimaries", ["test_chromatically_adapted_primaries", "test_nan_chromatically_adapted_primaries"], ["chromatically_adapted_primaries"]),
     ("colour.temperature.tests.test_kang2002", "TestXy_to_CCT_Kang2002", ["test_xy_to_CCT_Kang2002", "test_n_dimensional_xy_to_CCT_Kang2002", "test_nan_xy_to_CCT_Kang2002"], ["xy_to_CCT_Kang2002"]),
     ("colour.temperature.tests.test_krystek1985", "TestUv_to_CCT_Krystek1985", ["test_uv_to_CCT_Krystek1985", "test_n_dimensional_uv_to_CCT_Krystek1985", "test_nan_uv_to_CCT_Krystek1985"], ["uv_to_CCT_Krystek1985"]),
 ]
 
 SKIPPED = {
+    "TestPlanckLaw::test_raise_exception_planck_law": "colour raises for a wavelength ≤ 0 or NaN; chromata gives NaN for "
+    "that element (a per-element problem), tested in tests/test_colorimetry.py",
     "TestSd_to_XYZ_ASTME308::test_sd_to_XYZ_ASTME308_mi_10nm / _mi_20nm": "each mixes in 401–701 nm data at 10 and 20 nm, "
     "which E308 does not define (colour warns and resamples it; chromata refuses it); their other values are checked in "
     "test_astm_e308_colour_vectors below",

@@ -347,3 +347,72 @@ def test_gamma_function_one_exponent_matches_an_exponent_per_value():
     # colour-science 0.4.7's vectors (colour/models/rgb/transfer_functions/tests/test_gamma.py).
     assert abs(float(c.gamma_function(0.18, 2.2)) - 0.022993204992707) < 1e-12
     assert float(c.gamma_function(-0.18, 2.0)) == pytest.approx(0.0324, abs=1e-12)
+
+
+# --- colour-science's XYZ_to_sRGB / sRGB_to_XYZ / matrix_RGB_to_RGB / normalised_primary_matrix ---
+
+
+def _colour_derived(colour, name):
+    """colour's space with its matrices derived from primaries and white, as chromata's are
+    (colour's sRGB otherwise uses IEC 61966-2-1's four-decimal matrices)."""
+    cs = colour.RGB_COLOURSPACES[name].copy()
+    cs.use_derived_transformation_matrices(True)
+    return cs
+
+
+@pytest.mark.parametrize("illuminant", [(0.3127, 0.3290), (0.3457, 0.3585), (0.44757, 0.40745)])
+@pytest.mark.parametrize("cat", ["CAT02", "Bradford", None])
+def test_XYZ_to_sRGB_against_colour(illuminant, cat):
+    colour = pytest.importorskip("colour")
+    XYZ = np.random.default_rng(11).uniform(0, 1, (10_000, 3))
+    srgb = _colour_derived(colour, "sRGB")
+    for encode in (True, False):
+        ours = c.XYZ_to_sRGB(XYZ, np.array(illuminant), cat, encode)
+        theirs = colour.XYZ_to_RGB(XYZ, srgb, np.array(illuminant), cat, apply_cctf_encoding=encode)
+        # Negative linear values: colour extends the curve's linear toe (−0.5 → −6.46), chromata
+        # mirrors the curve (−0.5 → −0.735; guide's table): compared through the decoding.
+        linear = colour.XYZ_to_RGB(XYZ, srgb, np.array(illuminant), cat)
+        neg = linear < 0
+        assert 0.01 < neg.mean() < 0.5
+        np.testing.assert_allclose(ours[~neg], theirs[~neg], rtol=1e-12, atol=1e-12)
+        expected_neg = -colour.cctf_encoding(-linear[neg], "sRGB") if encode else linear[neg]
+        np.testing.assert_allclose(ours[neg], expected_neg, rtol=1e-12, atol=1e-12)
+        back = c.sRGB_to_XYZ(ours, np.array(illuminant), cat, encode)
+        np.testing.assert_allclose(back, XYZ, atol=1e-12)
+        rgb = np.random.default_rng(12).uniform(0, 1, (10_000, 3))
+        np.testing.assert_allclose(
+            c.sRGB_to_XYZ(rgb, np.array(illuminant), cat, encode),
+            colour.RGB_to_XYZ(rgb, srgb, np.array(illuminant), cat, apply_cctf_decoding=encode),
+            rtol=1e-12, atol=1e-12,
+        )
+
+
+def test_XYZ_to_sRGB_colours_published_values():
+    """colour's own expectations (colour/models/rgb/tests/test_common.py), made with IEC
+    61966-2-1's rounded matrices: chromata's derived matrix lands within 2·10⁻⁴ of them."""
+    cases = [
+        (([0.20654008, 0.12197225, 0.05136952],), [0.70573936, 0.19248266, 0.22354169]),
+        (([0.14222010, 0.23042768, 0.10495772],), [0.25847003, 0.58276102, 0.29718877]),
+        (([0.07818780, 0.06157201, 0.28099326], [0.34570, 0.35850]), [0.09838967, 0.25404426, 0.65130925]),
+        (([0.20654008, 0.12197225, 0.05136952], [0.44757, 0.40745], "Bradford"), [0.60873814, 0.23259548, 0.43714892]),
+        (([0.20654008, 0.12197225, 0.05136952], (0.3127, 0.3290), "CAT02", False), [0.45620520, 0.03081070, 0.04091953]),
+    ]
+    for args, expected in cases:
+        np.testing.assert_allclose(c.XYZ_to_sRGB(*args), expected, atol=2e-4)
+    np.testing.assert_allclose(c.sRGB_to_XYZ([0.70573936, 0.19248266, 0.22354169]), [0.20654290, 0.12197943, 0.05137140], atol=2e-4)
+    assert np.array_equal(c.XYZ_to_sRGB([[0.0, 0.0, 0.0]], "A"), [[0.0, 0.0, 0.0]])
+
+
+@pytest.mark.parametrize("pair", [("sRGB", "Display P3"), ("ITU-R BT.2020", "sRGB"), ("ACES2065-1", "ProPhoto RGB"), ("Adobe RGB (1998)", "ITU-R BT.709")])
+@pytest.mark.parametrize("cat", ["CAT02", "Bradford", "Von Kries", None])
+def test_matrix_RGB_to_RGB_against_colour(pair, cat):
+    colour = pytest.importorskip("colour")
+    a, b = (_colour_derived(colour, name) for name in pair)
+    ours = c.matrix_RGB_to_RGB(pair[0], pair[1], cat)
+    if cat == "Von Kries":  # colour's HPE is normalised to D65, chromata's to E (guide's table)
+        return
+    np.testing.assert_allclose(ours, colour.matrix_RGB_to_RGB(a, b, cat), atol=1e-13)
+
+
+def test_normalised_primary_matrix_is_the_same_function():
+    assert c.normalised_primary_matrix is c.normalized_primary_matrix

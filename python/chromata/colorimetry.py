@@ -27,6 +27,15 @@ __all__ = [
     "daylight",
     "sd_CIE_illuminant_D_series",
     "blackbody",
+    "planck_law",
+    "blackbody_spectral_radiance",
+    "rayleigh_jeans_law",
+    "sd_blackbody",
+    "sd_CIE_standard_illuminant_A",
+    "sd_rayleigh_jeans",
+    "CONSTANT_C1",
+    "CONSTANT_C2",
+    "CONSTANT_N",
     "sd_to_XYZ",
     "sd_white_point",
     "white_point",
@@ -241,6 +250,118 @@ def blackbody(T: ArrayLike, wavelengths: ArrayLike | None = None) -> Spectrum:
         raise ValueError(f"wavelengths must be 1-D, got shape {wl.shape}")
     values = _core.blackbody(as_float64(T, "T"), wl.tolist())
     return Spectrum(wl, values)
+
+
+#: CIE 015:2018's radiation constants (W·m² and m·K) and refractive index (vacuum).
+CONSTANT_C1 = 3.74177185e-16
+CONSTANT_C2 = 1.4388e-2
+CONSTANT_N = 1.0
+
+
+def _ravel(values: ArrayLike, what: str) -> NDArray[np.float64]:
+    return np.ascontiguousarray(as_float64(values, what).ravel())
+
+
+def planck_law(
+    wavelength: ArrayLike, temperature: ArrayLike, c1: float = CONSTANT_C1, c2: float = CONSTANT_C2, n: float = CONSTANT_N
+) -> NDArray[np.float64] | float:
+    """Planck's law as colour-science's `planck_law`: the spectral radiance in W·sr⁻¹·m⁻³ (per
+    metre of wavelength) of a black body at `wavelength` in **metres** and `temperature` in K,
+    in a medium of refractive index `n`: c1/(n²π) · λ⁻⁵ / (exp(c2/(nλT)) − 1).
+
+    As colour's, both inputs are raveled and the result is the table `(wavelengths, temperatures)`
+    with length-1 axes squeezed (a float for one of each). Defaults: CIE 015:2018's
+    c1 = 3.74177185e-16 W·m² and c2 = 1.4388e-2 m·K, n = 1 (colour's c1 is 3.741771e-16, its
+    2000 CODATA value, 2.3·10⁻⁷ lower). A wavelength or temperature that is not finite and positive
+    gives NaN there (colour raises for a wavelength ≤ 0 or NaN, and gives ∞ for T = ∞).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> round(float(chromata.planck_law(500e-9, 5500)) / 1e13, 6)  # W·sr⁻¹·m⁻³
+    2.047271
+    """
+    values = _core.planck_law(_ravel(wavelength, "wavelength"), _ravel(temperature, "temperature"), float(c1), float(c2), float(n))
+    return _squeeze(values)
+
+
+#: colour-science's other name for `planck_law`.
+blackbody_spectral_radiance = planck_law
+
+
+def _squeeze(values: NDArray[np.float64]) -> NDArray[np.float64] | float:
+    out = np.squeeze(values)
+    return float(out) if out.ndim == 0 else out
+
+
+def rayleigh_jeans_law(wavelength: ArrayLike, temperature: ArrayLike) -> NDArray[np.float64] | float:
+    """The Rayleigh–Jeans law, Planck's law in the limit of long wavelengths: 2ck_BT/λ⁴ in
+    W·sr⁻¹·m⁻³ at `wavelength` in metres and `temperature` in K, laid out as `planck_law`.
+
+    c = 299 792 458 m/s and k_B = 1.380649e-23 J/K, both exact in the SI (colour-science uses
+    k_B = 1.38065e-23, 7.3·10⁻⁷ higher). NaN where an input is not finite and positive.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> round(float(chromata.rayleigh_jeans_law(500e-9, 5500)) / 1e14, 5)
+    7.28478
+    """
+    return _squeeze(_core.rayleigh_jeans_law(_ravel(wavelength, "wavelength"), _ravel(temperature, "temperature")))
+
+
+def sd_blackbody(
+    temperature: ArrayLike,
+    shape: Sequence[float] | None = None,
+    c1: float = CONSTANT_C1,
+    c2: float = CONSTANT_C2,
+    n: float = CONSTANT_N,
+) -> Spectrum:
+    """colour-science's `sd_blackbody`: the black body's spectral radiance in W·sr⁻¹·m⁻²·nm⁻¹ at
+    `temperature` (K; an array gives a batch) on `shape` (start, end, step) in nm, default
+    360–830 nm at 1 nm (colour's 360–780 nm), with `planck_law`'s constants. With the default
+    constants it is `blackbody(T, wavelengths)`, value for value.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> sd = chromata.sd_blackbody(5000, (500, 600, 50))
+    >>> (sd.values / 1e4).round(3).tolist()
+    [1.211, 1.271, 1.276]
+    """
+    w = _grid(shape)
+    values = _core.blackbody(as_float64(temperature, "temperature"), w.tolist(), float(c1), float(c2), float(n))
+    return Spectrum(w, values)
+
+
+def sd_rayleigh_jeans(temperature: ArrayLike, shape: Sequence[float] | None = None) -> Spectrum:
+    """colour-science's `sd_rayleigh_jeans`: `rayleigh_jeans_law` per nm (W·sr⁻¹·m⁻²·nm⁻¹) at
+    `temperature` (K; an array gives a batch) on `shape`, default 360–830 nm at 1 nm.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> (chromata.sd_rayleigh_jeans(5500, (500, 500, 1)).values / 1e5).round(5).tolist()
+    [7.28478]
+    """
+    w = _grid(shape)
+    t = as_float64(temperature, "temperature")
+    table = _core.rayleigh_jeans_law(np.ascontiguousarray(w * 1e-9), np.ascontiguousarray(t.ravel()))
+    return Spectrum(w, np.ascontiguousarray(table.T * 1e-9).reshape(t.shape + w.shape))
+
+
+def sd_CIE_standard_illuminant_A(shape: Sequence[float] | None = None) -> Spectrum:
+    """colour-science's `sd_CIE_standard_illuminant_A`: CIE standard illuminant A from its
+    defining formula (CIE 015:2018 eq. 3.1), 100 at 560 nm, on `shape` (start, end, step) in nm,
+    default 360–830 nm at 1 nm (colour's 360–780 nm). The same values as `illuminant("A", w)`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.sd_CIE_standard_illuminant_A((560, 560, 1)).values.tolist()
+    [100.0]
+    """
+    return illuminant("A", _grid(shape))
 
 
 def _shape(shape: Sequence[float] | None) -> tuple[float, float, float]:

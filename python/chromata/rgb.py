@@ -22,9 +22,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from .adaptation import _is_linear, chromatic_adaptation, matrix_chromatic_adaptation
+from .colorimetry import XYZ_to_xy, xy_to_XYZ
 from ._util import _pipeline, as_float64, same_buffer, warn_if_percent_scale
 
 __all__ = [
+    "normalised_primary_matrix",
+    "matrix_RGB_to_RGB",
+    "chromatically_adapted_primaries",
+    "XYZ_to_sRGB",
+    "sRGB_to_XYZ",
     "COLOR_SPACES",
     "TRANSFER_FUNCTIONS",
     "GAMUT_METHODS",
@@ -91,6 +97,52 @@ def normalized_primary_matrix(primaries: ArrayLike, white: ArrayLike) -> NDArray
         raise ValueError(f"primaries must have shape (3, 2) (x, y of red, green, blue), got {p.shape}")
     w = _white_xyz(white)
     return np.array(_core.normalized_primary_matrix(p.tolist(), w))
+
+
+#: colour-science's spelling of `normalized_primary_matrix`.
+normalised_primary_matrix = normalized_primary_matrix
+
+
+def matrix_RGB_to_RGB(
+    input_colourspace: str | ColorSpace, output_colourspace: str | ColorSpace, chromatic_adaptation_transform: Any = "CAT02"
+) -> NDArray[np.float64]:
+    """colour-science's `matrix_RGB_to_RGB`: the 3×3 matrix from linear RGB of one space to
+    another, M_out⁻¹ · M_cat · M_in, adapting the input space's white to the output's by
+    `chromatic_adaptation_transform` (default CAT02 as colour; None: no adaptation).
+    `RGB_to_RGB` applies the same with Bradford by default, and curves.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> (chromata.matrix_RGB_to_RGB("sRGB", "Display P3").round(4) + 0.0).tolist()
+    [[0.8225, 0.1775, 0.0], [0.0332, 0.9668, 0.0], [0.0171, 0.0724, 0.9105]]
+    """
+    a, b = color_space(input_colourspace), color_space(output_colourspace)
+    m = a.matrix_RGB_to_XYZ
+    if chromatic_adaptation_transform is not None:
+        m = matrix_chromatic_adaptation(a.white, b.white, chromatic_adaptation_transform) @ m
+    return np.asarray(b.matrix_XYZ_to_RGB @ m)
+
+
+def chromatically_adapted_primaries(
+    primaries: ArrayLike, whitepoint_t: ArrayLike | str, whitepoint_r: ArrayLike | str, chromatic_adaptation_transform: Any = "CAT02"
+) -> NDArray[np.float64]:
+    """colour-science's `chromatically_adapted_primaries`: the xy `(3, 2)` of `primaries` (six values) seen
+    under the test white `whitepoint_t` once adapted to the reference white `whitepoint_r` by
+    `chromatic_adaptation_transform` (each white xy, XYZ or a name).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.chromatically_adapted_primaries([[0.64, 0.33], [0.30, 0.60], [0.15, 0.06]], "D65", "D50", "Bradford").round(4).tolist()
+    [[0.6484, 0.3309], [0.3211, 0.5979], [0.1559, 0.066]]
+    """
+    p = as_float64(primaries, "primaries")
+    if p.size != 6:
+        raise ValueError(f"primaries must be 6 values, shape (3, 2) (x, y of red, green, blue), got shape {p.shape}")
+    p = p.reshape(3, 2)
+    m = matrix_chromatic_adaptation(whitepoint_t, whitepoint_r, chromatic_adaptation_transform)
+    return XYZ_to_xy(xy_to_XYZ(p) @ m.T)
 
 
 def _white_xyz(white: Any) -> list[float]:
@@ -479,6 +531,65 @@ def XYZ_to_RGB(XYZ: ArrayLike, space: str | ColorSpace, encode: bool = False) ->
     a = _as_float(XYZ)
     warn_if_percent_scale(a, 1.0, "XYZ_to_RGB")
     return np.asarray(pipe.apply(a))
+
+
+#: colour-science's default illuminant of `XYZ_to_sRGB` / `sRGB_to_XYZ`: D65 as sRGB gives it.
+_SRGB_ILLUMINANT = (0.3127, 0.3290)
+
+
+def XYZ_to_sRGB(
+    XYZ: ArrayLike,
+    illuminant: ArrayLike | str = _SRGB_ILLUMINANT,
+    chromatic_adaptation_transform: Any = "CAT02",
+    apply_cctf_encoding: bool = True,
+) -> NDArray[Any]:
+    """colour-science's `XYZ_to_sRGB`: CIE XYZ `(..., 3)` (Y = 1 for white) seen under
+    `illuminant` (xy, XYZ or a name; default D65 as sRGB's (0.3127, 0.3290)) → sRGB, adapted to
+    sRGB's white by `chromatic_adaptation_transform` (any of `CHROMATIC_ADAPTATION_TRANSFORMS`;
+    None: no adaptation) and encoded by the sRGB curve when `apply_cctf_encoding`. One fused
+    matrix and the curve, in the core.
+
+    chromata's sRGB matrix is derived from the primaries and white (IEC 61966-2-1's are rounded
+    to four decimals; colour uses those, so results differ by up to ~2·10⁻⁴).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_sRGB([0.20654008, 0.12197225, 0.05136952]).round(4).tolist()
+    [0.7058, 0.1923, 0.2235]
+    """
+    cs = color_space("sRGB")
+    m = cs.matrix_XYZ_to_RGB
+    if chromatic_adaptation_transform is not None:
+        m = m @ matrix_chromatic_adaptation(illuminant, cs.white, chromatic_adaptation_transform)
+    pipe = _pipeline("linear", tuple(map(tuple, m.tolist())), cs.transfer if apply_cctf_encoding else "linear", None, None)
+    a = _as_float(XYZ)
+    warn_if_percent_scale(a, 1.0, "XYZ_to_sRGB")
+    return np.asarray(pipe.apply(a))
+
+
+def sRGB_to_XYZ(
+    RGB: ArrayLike,
+    illuminant: ArrayLike | str = _SRGB_ILLUMINANT,
+    chromatic_adaptation_transform: Any = "CAT02",
+    apply_cctf_decoding: bool = True,
+) -> NDArray[Any]:
+    """colour-science's `sRGB_to_XYZ`, the inverse of `XYZ_to_sRGB`: sRGB `(..., 3)` (decoded by
+    the sRGB curve when `apply_cctf_decoding`) → CIE XYZ under `illuminant`, adapted from sRGB's
+    white by `chromatic_adaptation_transform` (None: no adaptation).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.sRGB_to_XYZ([0.70573936, 0.19248266, 0.22354169]).round(4).tolist()
+    [0.2065, 0.122, 0.0514]
+    """
+    cs = color_space("sRGB")
+    m = cs.matrix_RGB_to_XYZ
+    if chromatic_adaptation_transform is not None:
+        m = matrix_chromatic_adaptation(cs.white, illuminant, chromatic_adaptation_transform) @ m
+    pipe = _pipeline(cs.transfer if apply_cctf_decoding else "linear", tuple(map(tuple, m.tolist())), "linear", None, None)
+    return np.asarray(pipe.apply(_as_float(RGB)))
 
 
 def gamut_map(RGB: ArrayLike, method: str = "clip", space: str | ColorSpace = "sRGB") -> NDArray[Any]:

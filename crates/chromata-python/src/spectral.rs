@@ -5,6 +5,7 @@ use crate::arrays::{input, output, to_py_err};
 use crate::{detach, Out};
 use chromata::spectral::illuminant as ill;
 use chromata::spectral::interpolation::{Extrapolation, Interpolation, Resampler};
+use chromata::spectral::planck;
 use chromata::Observer;
 use numpy::{PyArrayDyn, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
@@ -129,19 +130,52 @@ fn daylight_from_xy<'py>(
     Ok((wl, output(py, values, lead, Some(n))?))
 }
 
-/// Planck radiance (W·sr⁻¹·m⁻²·nm⁻¹) for each temperature: `(..., n)`.
+/// Planck radiance (W·sr⁻¹·m⁻²·nm⁻¹) for each temperature: `(..., n)`; `(c1, c2, n)` the
+/// radiation constants and refractive index (CIE 015:2018's by default).
 #[pyfunction]
-fn blackbody<'py>(py: Python<'py>, t: PyReadonlyArrayDyn<'py, f64>, wavelengths: Vec<f64>) -> Out<'py> {
+#[pyo3(signature = (t, wavelengths, c1=planck::C1, c2=planck::C2, n=1.0))]
+fn blackbody<'py>(
+    py: Python<'py>,
+    t: PyReadonlyArrayDyn<'py, f64>,
+    wavelengths: Vec<f64>,
+    c1: f64,
+    c2: f64,
+    n: f64,
+) -> Out<'py> {
     chromata::spectral::interpolation::validate_wavelengths(&wavelengths).map_err(to_py_err)?;
+    let k = planck::PlanckConstants::new(c1, c2, n).map_err(to_py_err)?;
     let temps = input(&t, None, "T")?;
-    let out = detach(py, || {
-        temps
-            .data()
-            .iter()
-            .flat_map(|&tt| wavelengths.iter().map(move |&w| chromata::spectral::planck::spectral_radiance(w, tt)))
-            .collect::<Vec<f64>>()
-    });
+    let out = detach(py, || planck::spectra(temps.data(), &wavelengths, &k));
     output(py, out, temps.shape(), Some(wavelengths.len()))
+}
+
+/// Planck's law in colour-science's layout: radiance (W·sr⁻¹·m⁻³) of every wavelength in metres
+/// (rows) at every temperature (columns), both raveled: `(len(wavelengths), len(T))`.
+#[pyfunction]
+fn planck_law<'py>(
+    py: Python<'py>,
+    wavelengths: PyReadonlyArrayDyn<'py, f64>,
+    t: PyReadonlyArrayDyn<'py, f64>,
+    c1: f64,
+    c2: f64,
+    n: f64,
+) -> Out<'py> {
+    let k = planck::PlanckConstants::new(c1, c2, n).map_err(to_py_err)?;
+    let (w, temps) = (input(&wavelengths, None, "wavelength")?, input(&t, None, "temperature")?);
+    let out = detach(py, || planck::radiance_table(w.data(), temps.data(), &k));
+    output(py, out, &[w.data().len()], Some(temps.data().len()))
+}
+
+/// The Rayleigh–Jeans law in the same layout as `planck_law`.
+#[pyfunction]
+fn rayleigh_jeans_law<'py>(
+    py: Python<'py>,
+    wavelengths: PyReadonlyArrayDyn<'py, f64>,
+    t: PyReadonlyArrayDyn<'py, f64>,
+) -> Out<'py> {
+    let (w, temps) = (input(&wavelengths, None, "wavelength")?, input(&t, None, "temperature")?);
+    let out = detach(py, || planck::rayleigh_jeans_table(w.data(), temps.data()));
+    output(py, out, &[w.data().len()], Some(temps.data().len()))
 }
 
 /// (names, wavelengths, values (k, n)) from a spectral CSV file.
@@ -186,6 +220,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(daylight, m)?)?;
     m.add_function(wrap_pyfunction!(daylight_from_xy, m)?)?;
     m.add_function(wrap_pyfunction!(blackbody, m)?)?;
+    m.add_function(wrap_pyfunction!(planck_law, m)?)?;
+    m.add_function(wrap_pyfunction!(rayleigh_jeans_law, m)?)?;
     m.add_function(wrap_pyfunction!(read_spectral_csv, m)?)?;
     m.add_function(wrap_pyfunction!(write_spectral_csv, m)?)?;
     Ok(())

@@ -527,6 +527,13 @@ impl Pipeline {
     #[inline]
     pub fn apply_pixel(&self, rgb: [f64; 3]) -> [f64; 3] {
         let lin = rgb.map(|v| self.decode.decode(v));
+        self.mix(lin).map(|v| self.encode.encode(v))
+    }
+
+    /// A linear pixel through the matrix, the highlight blend and the gamut mapping: what lies
+    /// between the two curves.
+    #[inline]
+    fn mix(&self, lin: [f64; 3]) -> [f64; 3] {
         let mut mixed = if self.identity { lin } else { self.matrix.mul_vec(lin) };
         if let Some(h) = self.highlights {
             // The weight in float32 (it only shapes a blend); the blend itself in float64.
@@ -535,8 +542,26 @@ impl Pipeline {
                 mixed = [0, 1, 2].map(|k| mixed[k] + w * (lin[k] - mixed[k]));
             }
         }
-        let out = self.gamut.apply(mixed);
-        out.map(|v| self.encode.encode(v))
+        self.gamut.apply(mixed)
+    }
+
+    /// `apply_pixel` of every pixel of `src` into `dst` (the same length), a block at a time
+    /// through `lin`: the curves through their slice kernels (`Transfer::decode_slice` /
+    /// `encode_slice`, the same bits as per value), so that powers and logarithms run
+    /// vectorised. `src` and `dst` may be the same memory (`None` for `src`: `dst` is read).
+    fn apply_blocks_f64(&self, src: Option<&[f64]>, dst: &mut [f64]) {
+        let mut lin = [0.0f64; 3 * BLOCK];
+        for (k, d) in dst.chunks_mut(3 * BLOCK).enumerate() {
+            let l = &mut lin[..d.len()];
+            match src {
+                Some(s) => self.decode.decode_slice(&s[k * 3 * BLOCK..][..d.len()], l),
+                None => self.decode.decode_slice(d, l),
+            }
+            for px in l.chunks_exact_mut(3) {
+                px.copy_from_slice(&self.mix([px[0], px[1], px[2]]));
+            }
+            self.encode.encode_slice(l, d);
+        }
     }
 
     /// float64 pixels `(n, 3)` row-major into `dst`.
@@ -562,9 +587,7 @@ impl Pipeline {
                 }
                 return;
             }
-            for (a, b) in s.chunks_exact(3).zip(d.chunks_exact_mut(3)) {
-                b.copy_from_slice(&self.apply_pixel([a[0], a[1], a[2]]));
-            }
+            self.apply_blocks_f64(Some(s), d);
         };
         if src.len() < 3 * PIXELS_PER_TASK {
             run(src, dst);
@@ -576,12 +599,7 @@ impl Pipeline {
 
     /// `apply_f64` over its own input: each pixel is read before it is written.
     pub fn apply_f64_in_place(&self, data: &mut [f64]) {
-        let run = |d: &mut [f64]| {
-            for b in d.chunks_exact_mut(3) {
-                let out = self.apply_pixel([b[0], b[1], b[2]]);
-                b.copy_from_slice(&out);
-            }
-        };
+        let run = |d: &mut [f64]| self.apply_blocks_f64(None, d);
         if data.len() < 3 * PIXELS_PER_TASK {
             run(data);
         } else {
@@ -1110,6 +1128,41 @@ const BLOCK: usize = 1024;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn float64_blocks_give_the_per_pixel_bits() {
+        // apply_f64 and apply_f64_in_place run the curves through their slice kernels a block
+        // at a time: the same bits as apply_pixel, for vectorised curves (sRGB, PQ, a log) and
+        // value-by-value ones, with highlights and gamut mapping, negatives, NaN and a length
+        // spanning several blocks and tasks.
+        let m = Mat3([[1.2, -0.1, 0.0], [0.0, 0.9, 0.1], [0.05, 0.0, 1.1]]);
+        let pipes = [
+            Pipeline::new(Transfer::Srgb, m, Gamut::Keep, Transfer::Srgb),
+            Pipeline::new(Transfer::Srgb, m, Gamut::Keep, Transfer::Srgb).preserving_highlights(),
+            Pipeline::new(Transfer::Pq, m, Gamut::Clip, Transfer::Bt709),
+            Pipeline::new(Transfer::Linear, m, Gamut::Keep, Transfer::from_name("ACEScct").unwrap()),
+            Pipeline::new(Transfer::from_name("S-Log3").unwrap(), m, Gamut::Keep, Transfer::Linear),
+        ];
+        let n = PIXELS_PER_TASK + 3 * BLOCK + 7;
+        let src: Vec<f64> = (0..3 * n)
+            .map(|i| match i % 101 {
+                0 => f64::NAN,
+                1 => -0.25,
+                _ => ((i as f64) * 0.618_033_988_75).fract() * 1.3 - 0.05,
+            })
+            .collect();
+        for p in &pipes {
+            let expected: Vec<f64> = src.chunks_exact(3).flat_map(|a| p.apply_pixel([a[0], a[1], a[2]])).collect();
+            let mut out = vec![0.0; src.len()];
+            p.apply_f64(&src, &mut out);
+            let mut inplace = src.clone();
+            p.apply_f64_in_place(&mut inplace);
+            for (k, ((&e, &o), &q)) in expected.iter().zip(&out).zip(&inplace).enumerate() {
+                assert!(e.to_bits() == o.to_bits() || (e.is_nan() && o.is_nan()), "{k}: {e} {o}");
+                assert!(e.to_bits() == q.to_bits() || (e.is_nan() && q.is_nan()), "{k}: {e} {q}");
+            }
+        }
+    }
 
     #[test]
     fn rgb_fast_path_matches_the_general_path() {

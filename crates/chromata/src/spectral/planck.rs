@@ -19,6 +19,143 @@ pub fn spectral_radiance(wavelength_nm: f64, t: f64) -> f64 {
     C1 / std::f64::consts::PI / lambda.powi(5) / (C2 / (lambda * t)).exp_m1() * 1e-9
 }
 
+/// The constants of Planck's law in a medium: the first and second radiation constants and the
+/// medium's refractive index (colour-science's `planck_law(..., c1, c2, n)`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanckConstants {
+    /// First radiation constant c1 = 2πhc², W·m².
+    pub c1: f64,
+    /// Second radiation constant c2 = hc/k, m·K.
+    pub c2: f64,
+    /// Refractive index of the medium (CIE 015:2018 uses 1).
+    pub n: f64,
+}
+
+impl PlanckConstants {
+    /// CIE 015:2018's constants, in vacuum.
+    pub const CIE: PlanckConstants = PlanckConstants { c1: C1, c2: C2, n: 1.0 };
+
+    /// The constants, or an error naming the first that is not finite and positive.
+    pub fn new(c1: f64, c2: f64, n: f64) -> crate::Result<PlanckConstants> {
+        for (name, v) in [("c1", c1), ("c2", c2), ("n", n)] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(crate::Error::Invalid(format!("{name} must be finite and positive, got {v}")));
+            }
+        }
+        Ok(PlanckConstants { c1, c2, n })
+    }
+
+    /// Spectral radiance in W·sr⁻¹·m⁻³ (per metre of wavelength) at `wavelength_m` (m) for
+    /// temperature `t` (K): c1/(n²π) · λ⁻⁵ / (exp(c2/(nλT)) − 1). A wavelength or temperature
+    /// that is not finite and positive gives NaN.
+    #[inline]
+    pub fn radiance(&self, wavelength_m: f64, t: f64) -> f64 {
+        if !(t > 0.0 && t.is_finite() && wavelength_m > 0.0 && wavelength_m.is_finite()) {
+            return f64::NAN;
+        }
+        // exp_m1 keeps the long-wavelength / high-temperature end accurate.
+        self.c1
+            / (self.n * self.n)
+            / std::f64::consts::PI
+            / wavelength_m.powi(5)
+            / (self.c2 / (self.n * wavelength_m * t)).exp_m1()
+    }
+}
+
+/// Spectral radiance in W·sr⁻¹·m⁻²·nm⁻¹ of a black body at each temperature (rows) and each
+/// wavelength in nm (columns): `temperatures.len() × wavelengths_nm.len()` values, in parallel
+/// for large tables. With `PlanckConstants::CIE` each value is `spectral_radiance`'s.
+pub fn spectra(temperatures: &[f64], wavelengths_nm: &[f64], k: &PlanckConstants) -> Vec<f64> {
+    by_rows(temperatures, wavelengths_nm.len(), |t, row| {
+        for (o, &w) in row.iter_mut().zip(wavelengths_nm) {
+            *o = per_nm(k, w, t);
+        }
+    })
+}
+
+/// Planck's law in colour-science's layout: the radiance (W·sr⁻¹·m⁻³) at each wavelength in
+/// metres (rows) and each temperature (columns), `wavelengths_m.len() × temperatures.len()`.
+/// The exponentials run vectorised (`fastmath::exp_in_place`), e^x − 1 taken from them where
+/// x = c2/(nλT) ≥ ln 2 (there the subtraction loses at most a bit: e^x/(e^x − 1) ≤ 2) and
+/// libm's `exp_m1` below; `PlanckConstants::radiance` within a few ulp (tested).
+pub fn radiance_table(wavelengths_m: &[f64], temperatures: &[f64], k: &PlanckConstants) -> Vec<f64> {
+    by_rows(wavelengths_m, temperatures.len(), |w, row| {
+        let exponent = |t: f64| k.c2 / (k.n * w * t);
+        let prefactor = k.c1 / (k.n * k.n) / std::f64::consts::PI / w.powi(5);
+        let valid_w = w > 0.0 && w.is_finite();
+        crate::fastmath::map_staged(temperatures, row, exponent, crate::fastmath::exp_in_place, |t, e| {
+            if !(valid_w && t > 0.0 && t.is_finite()) {
+                return f64::NAN;
+            }
+            let x = exponent(t);
+            prefactor / if x >= std::f64::consts::LN_2 { e - 1.0 } else { x.exp_m1() }
+        });
+    })
+}
+
+/// The Rayleigh–Jeans law in `radiance_table`'s layout (wavelengths in metres as rows).
+pub fn rayleigh_jeans_table(wavelengths_m: &[f64], temperatures: &[f64]) -> Vec<f64> {
+    by_rows(wavelengths_m, temperatures.len(), |w, row| {
+        let f = rayleigh_jeans_factor(w);
+        for (o, &t) in row.iter_mut().zip(temperatures) {
+            *o = rayleigh_jeans_at(f, t);
+        }
+    })
+}
+
+/// A table of `rows.len() × columns` values, `fill(row value, its output row)` for each row,
+/// rows in parallel for large tables.
+fn by_rows(rows: &[f64], columns: usize, fill: impl Fn(f64, &mut [f64]) + Sync) -> Vec<f64> {
+    crate::parallel::map_chunks(rows, 1, columns, |rs, out| {
+        for (&r, row) in rs.iter().zip(out.chunks_exact_mut(columns.max(1))) {
+            fill(r, row);
+        }
+    })
+}
+
+/// The radiance per nm at `wavelength_nm`: with CIE's constants exactly `spectral_radiance`.
+#[inline]
+fn per_nm(k: &PlanckConstants, wavelength_nm: f64, t: f64) -> f64 {
+    if *k == PlanckConstants::CIE {
+        spectral_radiance(wavelength_nm, t)
+    } else {
+        k.radiance(wavelength_nm * 1e-9, t) * 1e-9
+    }
+}
+
+/// Boltzmann's constant, J/K (exact in the SI since 2019; CODATA 2018).
+pub const BOLTZMANN: f64 = 1.380_649e-23;
+/// The speed of light in vacuum, m/s (exact).
+pub const LIGHT_SPEED: f64 = 299_792_458.0;
+
+/// The Rayleigh–Jeans law, Planck's long-wavelength limit: 2ckT/λ⁴ in W·sr⁻¹·m⁻³ at
+/// `wavelength_m` (m) and `t` (K); NaN where either is not finite and positive.
+#[inline]
+pub fn rayleigh_jeans(wavelength_m: f64, t: f64) -> f64 {
+    rayleigh_jeans_at(rayleigh_jeans_factor(wavelength_m), t)
+}
+
+/// 2ck/λ⁴, the Rayleigh–Jeans radiance per kelvin at `wavelength_m`; NaN where the wavelength
+/// is not finite and positive.
+#[inline]
+fn rayleigh_jeans_factor(wavelength_m: f64) -> f64 {
+    if wavelength_m > 0.0 && wavelength_m.is_finite() {
+        2.0 * LIGHT_SPEED * BOLTZMANN / wavelength_m.powi(4)
+    } else {
+        f64::NAN
+    }
+}
+
+/// The radiance from the factor at temperature `t` (branch-free, so that a row vectorises).
+#[inline]
+fn rayleigh_jeans_at(factor: f64, t: f64) -> f64 {
+    if t > 0.0 && t.is_finite() {
+        factor * t
+    } else {
+        f64::NAN
+    }
+}
+
 /// Radiance and its first two derivatives with respect to temperature, for Newton's method on
 /// the Planckian locus: (L, ∂L/∂T, ∂²L/∂T²).
 #[inline]
@@ -48,6 +185,44 @@ mod tests {
         assert!(spectral_radiance(500.0, 0.0).is_nan());
         assert!(spectral_radiance(500.0, -5.0).is_nan());
         assert!(spectral_radiance(500.0, f64::INFINITY).is_nan());
+    }
+
+    #[test]
+    fn constants_in_a_medium_and_the_cie_values() {
+        let k = PlanckConstants::CIE;
+        // The same bits as the per-nm function with CIE's constants.
+        let s = spectra(&[2856.0, 6504.0], &[380.0, 555.0, 780.0], &k);
+        assert_eq!(s[1], spectral_radiance(555.0, 2856.0));
+        assert_eq!(s[5], spectral_radiance(780.0, 6504.0));
+        // In a medium of index n: L_n(λ) = n³·L_1(nλ) (the exponent's c2/(nλT) is vacuum's at
+        // nλ; (nλ)⁻⁵ against λ⁻⁵ is n⁻⁵, the prefactor's n⁻² makes n³).
+        let m = PlanckConstants::new(C1, C2, 1.5).unwrap();
+        let (l, t) = (500e-9, 5000.0);
+        let ratio = m.radiance(l, t) / (k.radiance(1.5 * l, t) * 1.5f64.powi(3));
+        assert!((ratio - 1.0).abs() < 1e-14, "{ratio}");
+        assert!(PlanckConstants::new(0.0, C2, 1.0).is_err());
+        assert!(PlanckConstants::new(C1, f64::NAN, 1.0).is_err());
+        // The vectorised table within 4 ulp of the per-value formula, over both branches of
+        // e^x − 1 (x from 10⁻⁴ to 10³).
+        let ws: Vec<f64> = (0..400).map(|i| 1e-7 * 1.02f64.powi(i)).collect();
+        let ts: Vec<f64> = (0..300).map(|j| 200.0 * 1.013f64.powi(j)).collect();
+        let table = radiance_table(&ws, &ts, &m);
+        for (i, &w) in ws.iter().enumerate() {
+            for (j, &t) in ts.iter().enumerate() {
+                let (a, b) = (table[i * ts.len() + j], m.radiance(w, t));
+                assert!(a == b || ((a - b) / b).abs() < 4.0 * f64::EPSILON, "{w} {t}: {a} {b}");
+            }
+        }
+        let table = radiance_table(&[500e-9, -1.0], &[5500.0, 0.0], &k);
+        assert!(table[0] > 0.0 && table[1].is_nan() && table[2].is_nan() && table[3].is_nan());
+        // Rayleigh–Jeans is Planck's limit at long wavelengths: for x = c2/λT → 0 their ratio is
+        // 2πckc2/c1 = c2/(hc/k) (with c1 = 2πhc²) times 1 + x/2 + …; CIE's c2 = 1.4388·10⁻²
+        // (ITS-90) is 1.6·10⁻⁵ above hc/k. Here x = 1.4·10⁻⁶.
+        let (l, t) = (1.0, 1.0e4);
+        let ratio = rayleigh_jeans(l, t) / k.radiance(l, t);
+        let expected = 2.0 * std::f64::consts::PI * LIGHT_SPEED * BOLTZMANN * C2 / C1;
+        assert!((ratio / expected - 1.0).abs() < 1e-6, "{ratio} {expected}");
+        assert!((expected - 1.0).abs() > 1e-5); // (the constants' difference is seen)
     }
 
     #[test]
