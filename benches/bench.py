@@ -663,6 +663,9 @@ def bench_models(n: int = 100_000) -> None:
          note="colour with derived matrices (as chromata's); its XYZ_to_sRGB uses IEC's rounded ones", mask=(colour.XYZ_to_RGB(XYZ, srgb, d50) >= 0))
     rgb01 = rng.uniform(0.0, 1.0, (n, 3))
     pair("sRGB_to_XYZ 10⁵ (to D50, CAT02)", lambda: ch.sRGB_to_XYZ(rgb01, d50), lambda: colour.RGB_to_XYZ(rgb01, srgb, d50, "CAT02", apply_cctf_decoding=True))
+    cmfs2 = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    lam = rng.uniform(360.0, 830.0, n)
+    pair("wavelength_to_XYZ 10⁵", lambda: ch.wavelength_to_XYZ(lam), lambda: colour.wavelength_to_XYZ(lam, cmfs2), atol=1e-12)
     T = rng.uniform(2000, 14000, n)
     pair("CCT_to_mired 10⁵", lambda: ch.CCT_to_mired(T), lambda: colour.temperature.CCT_to_mired(T))
     peaks, widths = rng.uniform(420, 680, (1000, 3)), rng.uniform(10, 40, (1000, 3))

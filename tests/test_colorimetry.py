@@ -396,3 +396,46 @@ def test_sd_CIE_standard_illuminant_A_is_the_formula():
     sd = c.sd_CIE_standard_illuminant_A((380, 780, 400))
     np.testing.assert_allclose(sd.values, [9.7951, 241.675], atol=5e-4)
     assert c.sd_CIE_standard_illuminant_A().wavelengths[[0, -1]].tolist() == [360.0, 830.0]
+
+
+# --- colour-science's wavelength_to_XYZ and named collections ---
+
+
+@pytest.mark.parametrize("name", ["CIE 1931 2", "CIE 1964 10", "CIE 2015 2", "CIE 2015 10"])
+def test_wavelength_to_XYZ_against_colour(name):
+    colour = pytest.importorskip("colour")
+    cmfs = colour.MSDS_CMFS[f"{name} Degree Standard Observer"]
+    lo, hi = cmfs.shape.start, cmfs.shape.end
+    w = np.random.default_rng(3).uniform(lo, hi, 10_000)
+    np.testing.assert_allclose(c.wavelength_to_XYZ(w, name), colour.wavelength_to_XYZ(w, cmfs), atol=1e-12)
+    np.testing.assert_allclose(c.wavelength_to_XYZ(w, cmfs), colour.wavelength_to_XYZ(w, cmfs), atol=1e-12)  # colour's object
+    out = c.wavelength_to_XYZ([[lo - 1, hi], [np.nan, hi + 0.5]], name)
+    assert out.shape == (2, 2, 3)
+    assert np.isnan(out[0, 0]).all() and np.isfinite(out[0, 1]).all() and np.isnan(out[1]).all()
+
+
+def test_named_collections_are_chromatas_functions_and_colours_data():
+    colour = pytest.importorskip("colour")
+    assert list(c.SDS_ILLUMINANTS) == list(c.ILLUMINANTS) and len(c.MSDS_CMFS) == 4
+    for name in c.ILLUMINANTS:
+        if name == "E":  # chromata's E is 1, colour's 100 (both arbitrary: a relative distribution)
+            continue
+        ours, theirs = c.SDS_ILLUMINANTS[name], colour.SDS_ILLUMINANTS[name]
+        common, i, j = np.intersect1d(ours.wavelengths, theirs.wavelengths, return_indices=True)
+        assert common.size > 50, name
+        # the same CIE tables (colour's C and B carry their CIE 015 values to fewer decimals)
+        np.testing.assert_allclose(ours.values[i], theirs.values[j], rtol=1e-4, atol=1e-3, err_msg=name)
+    np.testing.assert_array_equal(c.MSDS_CMFS["cie_2_1931"].values, c.observer("CIE 1931 2").values)
+    np.testing.assert_array_equal(c.MSDS_CMFS["CIE 1964 10 Degree Standard Observer"].values.T, colour.MSDS_CMFS["cie_10_1964"].values)
+    assert c.CCS_ILLUMINANTS["CIE 1931 2 Degree Standard Observer"]["d65"].tolist() == [0.31272, 0.32903]  # CIE 015 T.3
+    for obs, key in (("CIE 1931 2", "CIE 1931 2 Degree Standard Observer"), ("CIE 1964 10", "CIE 1964 10 Degree Standard Observer")):
+        for name in ("A", "C", "D50", "D55", "D75", "FL2", "FL11"):
+            # (the 10° lamps: chromata sums their spectra at 5 nm as the CIE does; colour's
+            # 10° lamp values, of no stated source, are up to 1.0e-4 away)
+            tol = 2e-4 if obs == "CIE 1964 10" and name.startswith("FL") else 6e-5
+            np.testing.assert_allclose(c.CCS_ILLUMINANTS[obs][name], colour.CCS_ILLUMINANTS[key][name], atol=tol, err_msg=name)
+    assert "FL2" in c.SDS_ILLUMINANTS and "fl 2" in c.SDS_ILLUMINANTS and "D60" not in c.SDS_ILLUMINANTS
+    with pytest.raises(KeyError, match='did you mean "D65"'):
+        c.SDS_ILLUMINANTS["D6"]
+    with pytest.raises(KeyError, match="observer"):
+        c.CCS_ILLUMINANTS["CIE 1931 3"]

@@ -37,7 +37,12 @@ def _observer(cmfs):
     if cmfs is None:
         return "CIE 1931 2"
     name = cmfs.name
-    return {"CIE 1931 2 Degree Standard Observer": "CIE 1931 2", "CIE 1964 10 Degree Standard Observer": "CIE 1964 10"}[name]
+    return {
+        "CIE 1931 2 Degree Standard Observer": "CIE 1931 2",
+        "CIE 1964 10 Degree Standard Observer": "CIE 1964 10",
+        "CIE 2015 2 Degree Standard Observer": "CIE 2015 2",
+        "CIE 2015 10 Degree Standard Observer": "CIE 2015 10",
+    }[name]
 
 
 def _per_white(f):
@@ -163,6 +168,7 @@ ADAPTERS = {
     "sd_rayleigh_jeans": _rayleigh_jeans_sd,
     "sd_CIE_standard_illuminant_A": lambda shape=None: c.sd_CIE_standard_illuminant_A(_shape(shape)).to_colour(),
     "chromatically_adapted_primaries": _adapted_primaries,
+    "wavelength_to_XYZ": lambda wavelength, cmfs=None: c.wavelength_to_XYZ(wavelength, _observer(cmfs)),
     "generate_pulse_waves": c.generate_pulse_waves,
     "XYZ_outer_surface": lambda cmfs=None, illuminant=None, point_order="Bins", filter_jagged_points=False, **kw: c.XYZ_outer_surface(
         _observer(cmfs),
@@ -473,11 +479,14 @@ CASES = [
     ("colour.colorimetry.tests.test_blackbody", "TestSdRayleighJeans", ["test_sd_rayleigh_jeans"], ["sd_rayleigh_jeans"]),
     ("colour.colorimetry.tests.test_illuminants", "TestSdCIEStandardIlluminantA", ["test_sd_CIE_standard_illuminant_A"], ["sd_CIE_standard_illuminant_A"]),
     ("colour.models.rgb.tests.test_derivation", "TestChromaticallyAdaptedPrimaries", ["test_chromatically_adapted_primaries", "test_nan_chromatically_adapted_primaries"], ["chromatically_adapted_primaries"]),
+    ("colour.colorimetry.tests.test_tristimulus_values", "TestWavelength_to_XYZ", ["test_wavelength_to_XYZ", "test_n_dimensional_wavelength_to_XYZ"], ["wavelength_to_XYZ"]),
     ("colour.temperature.tests.test_kang2002", "TestXy_to_CCT_Kang2002", ["test_xy_to_CCT_Kang2002", "test_n_dimensional_xy_to_CCT_Kang2002", "test_nan_xy_to_CCT_Kang2002"], ["xy_to_CCT_Kang2002"]),
     ("colour.temperature.tests.test_krystek1985", "TestUv_to_CCT_Krystek1985", ["test_uv_to_CCT_Krystek1985", "test_n_dimensional_uv_to_CCT_Krystek1985", "test_nan_uv_to_CCT_Krystek1985"], ["uv_to_CCT_Krystek1985"]),
 ]
 
 SKIPPED = {
+    "TestWavelength_to_XYZ::test_raise_exception_wavelength_to_XYZ": "colour raises for a wavelength outside the CMFs; "
+    "chromata gives NaN there (tests/test_colorimetry.py)",
     "TestPlanckLaw::test_raise_exception_planck_law": "colour raises for a wavelength ≤ 0 or NaN; chromata gives NaN for "
     "that element (a per-element problem), tested in tests/test_colorimetry.py",
     "TestSd_to_XYZ_ASTME308::test_sd_to_XYZ_ASTME308_mi_10nm / _mi_20nm": "each mixes in 401–701 nm data at 10 and 20 nm, "

@@ -33,7 +33,11 @@ from .camera import (
     xy_to_camera_neutral,
 )
 from .colorimetry import (
+    CCS_ILLUMINANTS,
     DEFAULT_SHAPE,
+    MSDS_CMFS,
+    SDS_ILLUMINANTS,
+    wavelength_to_XYZ,
     DELTA_E_METHODS,
     ILLUMINANTS,
     OBSERVERS,
@@ -260,6 +264,10 @@ __all__ = [
     "XYZ_to_xy",
     "XYZ_to_xyY",
     "blackbody",
+    "SDS_ILLUMINANTS",
+    "wavelength_to_XYZ",
+    "MSDS_CMFS",
+    "CCS_ILLUMINANTS",
     "blackbody_spectral_radiance",
     "planck_law",
     "rayleigh_jeans_law",

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import functools
 import warnings
-from typing import Any, Sequence
+from typing import Any, Iterator, Mapping, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -27,6 +27,10 @@ __all__ = [
     "daylight",
     "sd_CIE_illuminant_D_series",
     "blackbody",
+    "SDS_ILLUMINANTS",
+    "wavelength_to_XYZ",
+    "MSDS_CMFS",
+    "CCS_ILLUMINANTS",
     "planck_law",
     "blackbody_spectral_radiance",
     "rayleigh_jeans_law",
@@ -582,6 +586,100 @@ def white_point(name: str, observer: str = "CIE 1931 2") -> NDArray[np.float64]:
     if xy is not None:
         return np.array(xy)
     return sd_white_point(illuminant(name), observer, (380.0, 780.0, 5.0))
+
+
+def wavelength_to_XYZ(wavelength: ArrayLike, cmfs: str | Spectrum | Any = "CIE 1931 2") -> NDArray[np.float64]:
+    """colour-science's `wavelength_to_XYZ`: the tristimulus values `(..., 3)` of monochromatic
+    stimuli, the colour-matching functions at `wavelength` (nm, any shape), interpolated as the
+    observer's own (Sprague, CIE 167:2005, for the 1 nm CIE tables). `cmfs`: an observer name,
+    or x̄ȳz̄ as a Spectrum `(3, n)` or colour's MultiSpectralDistributions. A wavelength outside
+    the CMFs' range (or NaN) gives NaN there (colour raises).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.wavelength_to_XYZ(480).round(6).tolist()  # CIE 015:2018 Table 1 at 480 nm
+    [0.09564, 0.13902, 0.81295]
+    """
+    obs = observer(cmfs) if isinstance(cmfs, str) else as_spectrum(cmfs, "cmfs")
+    if obs.shape != (3,):
+        raise ValueError(f"cmfs must hold three functions (x̄, ȳ, z̄), got a batch of shape {obs.shape}")
+    w = as_float64(wavelength, "wavelength")
+    flat = w.ravel()
+    inside = (flat >= obs.wavelengths[0]) & (flat <= obs.wavelengths[-1])  # NaN: outside
+    out = np.full(flat.shape + (3,), np.nan)
+    if inside.any():
+        # Each distinct wavelength resampled once (the resampler takes increasing wavelengths).
+        distinct, where = np.unique(flat[inside], return_inverse=True)
+        out[inside] = obs.interpolate(distinct).values.T[where]
+    return out.reshape(w.shape + (3,))
+
+
+# -- colour-science's named collections -----------------------------------------------------
+
+
+class _Named(Mapping[str, Any]):
+    """A read-only mapping over chromata's canonical `names` whose items are made on first use by
+    `make(name)`: a key is any spelling chromata's lookup takes (case, punctuation, colour's
+    long observer names), an unknown one a KeyError naming the closest."""
+
+    def __init__(self, names: Sequence[str], make: Any, canonical: Any, what: str) -> None:
+        self._names, self._make, self._canonical, self._what = tuple(names), make, canonical, what
+
+    def __getitem__(self, key: str) -> Any:
+        if not isinstance(key, str):
+            raise KeyError(key)
+        try:
+            name = self._canonical(key)
+        except ValueError as e:
+            raise KeyError(str(e)) from None
+        return self._make(name)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._names)
+
+    def __len__(self) -> int:
+        return len(self._names)
+
+    def __contains__(self, key: object) -> bool:
+        try:
+            self[key]  # type: ignore[index]
+        except KeyError:
+            return False
+        return True
+
+    def __repr__(self) -> str:
+        return f"<{self._what}: {', '.join(self._names)}>"
+
+
+def _illuminant_name(name: str) -> str:
+    return str(_core.illuminant(name, [560.0])[0])
+
+
+def _observer_name(name: str) -> str:
+    return str(_core.observer(name)[0])
+
+
+SDS_ILLUMINANTS: Mapping[str, Spectrum] = _Named(ILLUMINANTS, _tabulated_illuminant, _illuminant_name, "CIE illuminant spectra")
+"""colour-science's `SDS_ILLUMINANTS`: each CIE illuminant's spectrum (`illuminant(name)`) by name.
+chromata has no D60, ID50/ID65 or ISO 7589 entries (D60: `daylight(6000 * 1.4388 / 1.4380)`)."""
+
+MSDS_CMFS: Mapping[str, Spectrum] = _Named(OBSERVERS, lambda name: observer(name), _observer_name, "CIE standard observers")
+"""colour-science's `MSDS_CMFS` for the CIE standard observers: x̄ȳz̄ `(3, n)` by name (chromata's,
+colour's "CIE 1931 2 Degree Standard Observer", or its aliases "cie_2_1931", "cie_10_1964").
+The cone fundamentals and RGB CMFs colour also files there are not included."""
+
+
+def _white_points(observer_name: str) -> Mapping[str, NDArray[np.float64]]:
+    return _Named(ILLUMINANTS, lambda name: white_point(name, observer_name), _illuminant_name, f"white points, {observer_name}")
+
+
+CCS_ILLUMINANTS: Mapping[str, Mapping[str, NDArray[np.float64]]] = _Named(
+    OBSERVERS, _white_points, _observer_name, "illuminant chromaticities by observer"
+)
+"""colour-science's `CCS_ILLUMINANTS`: `white_point(name, observer)` as
+`CCS_ILLUMINANTS[observer][name]`. The values are the CIE's tabulated ones (CIE 015:2004 Table
+T.3: D65 2° = (0.31272, 0.32903)), where colour files sRGB's rounded (0.3127, 0.3290) for D65."""
 
 
 # -- chromaticity ----------------------------------------------------------------------------

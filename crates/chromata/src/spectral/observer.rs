@@ -33,8 +33,11 @@ impl Observer {
             &[
                 ("CIE 1931 2", Cie1931_2),
                 ("CIE 1931 2 Degree Standard Observer", Cie1931_2),
+                // colour-science's short aliases of its MSDS_CMFS / CCS_ILLUMINANTS keys.
+                ("cie_2_1931", Cie1931_2),
                 ("CIE 1964 10", Cie1964_10),
                 ("CIE 1964 10 Degree Standard Observer", Cie1964_10),
+                ("cie_10_1964", Cie1964_10),
                 ("CIE 2015 2", Cie2015_2),
                 ("CIE 2015 2 Degree Standard Observer", Cie2015_2),
                 ("CIE 2015 10", Cie2015_10),
