@@ -164,8 +164,9 @@ impl Mask {
     }
 }
 
-/// Defines a function whose body calls [`map_lanes_staged`]: the body compiled for AVX2 and FMA where the
-/// CPU has them, else as written (where the maps run the scalar formula). The kernel's
+/// Defines a function whose body calls [`map_lanes_staged`]: the body compiled for AVX-512
+/// where the CPU has it (on eight lanes, `fastmath::wide`), for AVX2 and FMA where it has
+/// those, else as written (where the maps run the scalar formula). The kernel's
 /// operations on [`Lanes`] become vector instructions only in a closure written inside such a
 /// function (closures take their function's target features; written elsewhere, every
 /// operation is a call: ten times slower). Arguments are plain names with their types; no return
@@ -177,6 +178,21 @@ macro_rules! lanes_fn {
             #[cfg(target_arch = "x86_64")]
             #[target_feature(enable = "avx2,fma")]
             fn vector($($arg: $ty),*) $body
+            // The same body on eight lanes: the staged maps (bare or through `fastmath::`)
+            // are the AVX-512 ones here, and so the closures' lanes (`fastmath::wide`).
+            #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx512f,avx2,fma")]
+            fn vector512($($arg: $ty),*) {
+                #[allow(unused_imports)]
+                use $crate::fastmath::wide::{self as fastmath, map_lanes_staged, map_lanes_staged_in_place};
+                $body
+            }
+            #[cfg(target_arch = "x86_64")]
+            if $crate::fastmath::wide::available() {
+                // SAFETY: the CPU has AVX-512F, AVX2 and FMA (`available` checked them).
+                unsafe { vector512($($arg),*) };
+                return;
+            }
             #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
                 // SAFETY: the CPU has AVX2 and FMA (checked just above).
