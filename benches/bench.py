@@ -654,14 +654,16 @@ def bench_models(n: int = 100_000) -> None:
     wl_m = rng.uniform(300e-9, 1000e-9, 1000)
     Tp = rng.uniform(1000.0, 25000.0, n // 1000)
     pair("planck_law 10³ λ × 10² T", lambda: ch.planck_law(wl_m, Tp, 3.741771e-16), lambda: colour.colorimetry.planck_law(wl_m, Tp), rtol=1e-12)
-    pair("rayleigh_jeans_law 10³ λ × 10² T", lambda: ch.rayleigh_jeans_law(wl_m, Tp) * (1.38065 / 1.380649),
-         lambda: colour.colorimetry.rayleigh_jeans_law(wl_m, Tp), rtol=1e-12)
+    # (colour's k_B is 7.2·10⁻⁷ above the SI's exact value, which chromata uses)
+    pair("rayleigh_jeans_law 10³ λ × 10² T", lambda: ch.rayleigh_jeans_law(wl_m, Tp),
+         lambda: colour.colorimetry.rayleigh_jeans_law(wl_m, Tp), rtol=1e-6)
     srgb = colour.RGB_COLOURSPACES["sRGB"].copy()
     srgb.use_derived_transformation_matrices(True)
     d50 = np.array([0.3457, 0.3585])
-    pair("XYZ_to_sRGB 10⁵ (D50 XYZ, CAT02)", lambda: ch.XYZ_to_sRGB(XYZ, d50), lambda: colour.XYZ_to_RGB(XYZ, srgb, d50, "CAT02", apply_cctf_encoding=True),
-         note="colour with derived matrices (as chromata's); its XYZ_to_sRGB uses IEC's rounded ones", mask=(colour.XYZ_to_RGB(XYZ, srgb, d50) >= 0))
     rgb01 = rng.uniform(0.0, 1.0, (n, 3))
+    XYZs = colour.RGB_to_XYZ(rgb01, srgb, d50, "CAT02")  # inside sRGB (no negatives: the curves' extensions differ)
+    pair("XYZ_to_sRGB 10⁵ (D50 XYZ, CAT02)", lambda: ch.XYZ_to_sRGB(XYZs, d50), lambda: colour.XYZ_to_RGB(XYZs, srgb, d50, "CAT02", apply_cctf_encoding=True),
+         note="colour with derived matrices (as chromata's); its XYZ_to_sRGB uses IEC's rounded ones")
     pair("sRGB_to_XYZ 10⁵ (to D50, CAT02)", lambda: ch.sRGB_to_XYZ(rgb01, d50), lambda: colour.RGB_to_XYZ(rgb01, srgb, d50, "CAT02", apply_cctf_decoding=True))
     cmfs2 = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
     lam = rng.uniform(360.0, 830.0, n)

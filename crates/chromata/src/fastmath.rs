@@ -294,6 +294,12 @@ pub fn map_staged(
     finish: impl Fn(f64, f64) -> f64,
 ) {
     #[cfg(target_arch = "x86_64")]
+    if wide::available() {
+        // SAFETY: the CPU has AVX-512F (checked just above).
+        unsafe { wide::map_staged(x, out, arg, kernel, finish) };
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2 (checked just above).
         unsafe { avx2::map_staged(x, out, arg, kernel, finish) };
@@ -303,7 +309,7 @@ pub fn map_staged(
 }
 
 #[inline(always)]
-fn map_staged_blocks(
+pub(crate) fn map_staged_blocks(
     x: &[f64],
     out: &mut [f64],
     arg: impl Fn(f64) -> f64,

@@ -180,6 +180,19 @@ fn map8(
     }
 }
 
+/// `fastmath::map_staged` with its glue loops compiled for AVX-512F (plain arithmetic, never
+/// fused: the same roundings as the plain build).
+#[target_feature(enable = "avx512f")]
+pub(super) fn map_staged(
+    x: &[f64],
+    out: &mut [f64],
+    arg: impl Fn(f64) -> f64,
+    kernel: impl Fn(&mut [f64]),
+    finish: impl Fn(f64, f64) -> f64,
+) {
+    super::map_staged_blocks(x, out, arg, kernel, finish)
+}
+
 /// `fastmath::ln_in_place` on eight lanes (the caller checks `available`).
 #[target_feature(enable = "avx512f")]
 pub(super) fn ln_in_place(values: &mut [f64]) {

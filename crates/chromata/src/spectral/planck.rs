@@ -76,31 +76,51 @@ pub fn spectra(temperatures: &[f64], wavelengths_nm: &[f64], k: &PlanckConstants
 /// Planck's law in colour-science's layout: the radiance (W·sr⁻¹·m⁻³) at each wavelength in
 /// metres (rows) and each temperature (columns), `wavelengths_m.len() × temperatures.len()`.
 /// The exponentials run vectorised (`fastmath::exp_in_place`), e^x − 1 taken from them where
-/// x = c2/(nλT) ≥ ln 2 (there the subtraction loses at most a bit: e^x/(e^x − 1) ≤ 2) and
-/// libm's `exp_m1` below; `PlanckConstants::radiance` within a few ulp (tested).
+/// x = c2/(nλT) ≥ ln 2 (there the subtraction loses at most a bit: e^x/(e^x − 1) ≤ 2), and
+/// from libm's `exp_m1` in a second pass over the rare temperatures past that (λT above
+/// c2/ln 2 ≈ 0.021 m·K: beyond 25 000 K at 830 nm); `PlanckConstants::radiance` within a few
+/// ulp (tested). The first pass has no branch to stop it running as vectors.
 pub fn radiance_table(wavelengths_m: &[f64], temperatures: &[f64], k: &PlanckConstants) -> Vec<f64> {
     by_rows(wavelengths_m, temperatures.len(), |w, row| {
-        let exponent = |t: f64| k.c2 / (k.n * w * t);
+        let nw = k.n * w;
+        let exponent = |t: f64| k.c2 / (nw * t);
         let prefactor = k.c1 / (k.n * k.n) / std::f64::consts::PI / w.powi(5);
         let valid_w = w > 0.0 && w.is_finite();
         crate::fastmath::map_staged(temperatures, row, exponent, crate::fastmath::exp_in_place, |t, e| {
-            if !(valid_w && t > 0.0 && t.is_finite()) {
-                return f64::NAN;
+            let valid = valid_w && t > 0.0 && t.is_finite();
+            if valid {
+                prefactor / (e - 1.0)
+            } else {
+                f64::NAN
             }
-            let x = exponent(t);
-            prefactor / if x >= std::f64::consts::LN_2 { e - 1.0 } else { x.exp_m1() }
         });
+        // Where x < ln 2, i.e. T > c2/(nλ ln 2) (compared with margin: both branches are
+        // accurate near the switch).
+        let switch = k.c2 / (nw * std::f64::consts::LN_2) * 0.999;
+        if valid_w && temperatures.iter().any(|&t| t > switch) {
+            for (o, &t) in row.iter_mut().zip(temperatures) {
+                let x = exponent(t);
+                if x < std::f64::consts::LN_2 && t > 0.0 && t.is_finite() {
+                    *o = prefactor / x.exp_m1();
+                }
+            }
+        }
     })
 }
 
 /// The Rayleigh–Jeans law in `radiance_table`'s layout (wavelengths in metres as rows).
 pub fn rayleigh_jeans_table(wavelengths_m: &[f64], temperatures: &[f64]) -> Vec<f64> {
-    by_rows(wavelengths_m, temperatures.len(), |w, row| {
-        let f = rayleigh_jeans_factor(w);
+    by_rows(wavelengths_m, temperatures.len(), |w, row| scaled_row(rayleigh_jeans_factor(w), temperatures, row))
+}
+
+crate::fastmath::avx2_twin! {
+    /// `rayleigh_jeans_at(factor, t)` of every temperature into `row` (the loop compiled for
+    /// AVX2 where the CPU has it: a select and a multiply a lane).
+    fn scaled_row(factor: f64, temperatures: &[f64], row: &mut [f64]) {
         for (o, &t) in row.iter_mut().zip(temperatures) {
-            *o = rayleigh_jeans_at(f, t);
+            *o = rayleigh_jeans_at(factor, t);
         }
-    })
+    }
 }
 
 /// A table of `rows.len() × columns` values, `fill(row value, its output row)` for each row,
