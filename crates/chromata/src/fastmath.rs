@@ -263,6 +263,17 @@ macro_rules! avx2_twin {
                 body($($arg),*)
             }
             #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx512f,avx2")]
+            fn avx512($($arg: $ty),*) {
+                body($($arg),*)
+            }
+            #[cfg(target_arch = "x86_64")]
+            if $crate::fastmath::wide::available() {
+                // SAFETY: the CPU has AVX-512F and AVX2 (`available` checked them).
+                unsafe { avx512($($arg),*) };
+                return;
+            }
+            #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU has AVX2 (checked just above).
                 unsafe { avx2($($arg),*) };
@@ -336,6 +347,12 @@ pub fn map_rows_into<const N: usize, const M: usize>(
     f: &impl Fn([f64; N]) -> [f64; M],
 ) {
     #[cfg(target_arch = "x86_64")]
+    if wide::available() {
+        // SAFETY: the CPU has AVX-512F (checked just above).
+        unsafe { wide::map_rows_into(src, dst, f) };
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2 (checked just above).
         unsafe { avx2::map_rows_into(src, dst, f) };
@@ -345,7 +362,7 @@ pub fn map_rows_into<const N: usize, const M: usize>(
 }
 
 #[inline(always)]
-fn rows_loop<const N: usize, const M: usize>(
+pub(crate) fn rows_loop<const N: usize, const M: usize>(
     src: &[f64],
     dst: &mut [MaybeUninit<f64>],
     f: &impl Fn([f64; N]) -> [f64; M],

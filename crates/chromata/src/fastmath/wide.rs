@@ -193,6 +193,16 @@ pub(super) fn map_staged(
     super::map_staged_blocks(x, out, arg, kernel, finish)
 }
 
+/// `fastmath::map_rows_into` with its loop compiled for AVX-512F (the same bits, as there).
+#[target_feature(enable = "avx512f")]
+pub(super) fn map_rows_into<const N: usize, const M: usize>(
+    src: &[f64],
+    dst: &mut [std::mem::MaybeUninit<f64>],
+    f: &impl Fn([f64; N]) -> [f64; M],
+) {
+    super::rows_loop(src, dst, f)
+}
+
 /// `fastmath::ln_in_place` on eight lanes (the caller checks `available`).
 #[target_feature(enable = "avx512f")]
 pub(super) fn ln_in_place(values: &mut [f64]) {
