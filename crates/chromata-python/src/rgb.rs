@@ -157,12 +157,14 @@ fn bt1886<'py>(py: Python<'py>, values: PyReadonlyArrayDyn<'py, f64>, l_b: f64, 
 /// luminance `values`, ÷ `scale`.
 #[pyfunction]
 fn dicom_gsdf<'py>(py: Python<'py>, values: PyReadonlyArrayDyn<'py, f64>, inverse: bool, scale: f64) -> Out<'py> {
-    use chromata::rgb::curves::dicom_gsdf::{jnd_index, luminance};
+    use chromata::rgb::curves::dicom_gsdf::{jnd_index_slice, luminance_slice};
     let a = input(&values, None, "values")?;
     let out = detach(py, || {
         map_chunks(a.data(), 1, 1, |src, dst| {
-            for (o, &v) in dst.iter_mut().zip(src) {
-                *o = if inverse { jnd_index(v) / scale } else { luminance(v * scale) };
+            if inverse {
+                jnd_index_slice(src, scale, dst)
+            } else {
+                luminance_slice(src, scale, dst)
             }
         })
     });

@@ -699,15 +699,42 @@ pub mod dicom_gsdf {
         c.iter().rev().fold(0.0, |acc, &k| acc * x + k)
     }
 
-    /// Luminance (cd/m²) of JND index `j` (1…1023; others as the formula gives, NaN below 0).
+    use crate::fastmath;
+    use std::f64::consts::{LN_10, LOG10_E};
+
+    /// Luminance (cd/m²) of JND index `j` (1…1023; others as the formula gives, NaN below 0):
+    /// 10^r as e^(r·ln 10), both through `fastmath` so that `luminance_slice` gives these bits.
     pub fn luminance(j: f64) -> f64 {
-        let x = j.ln();
-        10f64.powf(horner(&NUM, x) / horner(&DEN, x))
+        fastmath::exp(exponent(fastmath::ln(j)))
+    }
+
+    /// r(x)·ln 10, the exponent of e for x = ln j.
+    #[inline(always)]
+    fn exponent(x: f64) -> f64 {
+        LN_10 * (horner(&NUM, x) / horner(&DEN, x))
     }
 
     /// JND index of luminance `l` (cd/m², 0.05…3990 the standard's range).
     pub fn jnd_index(l: f64) -> f64 {
-        horner(&INV, l.log10())
+        index_of(fastmath::ln(l))
+    }
+
+    #[inline(always)]
+    fn index_of(ln_l: f64) -> f64 {
+        horner(&INV, ln_l * LOG10_E)
+    }
+
+    /// `luminance(j·scale)` of every value into `out` (the same bits), the logarithms and the
+    /// exponentials vectorised.
+    pub fn luminance_slice(j: &[f64], scale: f64, out: &mut [f64]) {
+        fastmath::map_staged(j, out, |v| v * scale, fastmath::ln_in_place, |_, x| exponent(x));
+        fastmath::exp_in_place(out);
+    }
+
+    /// `jnd_index(l) / scale` of every value into `out` (the same bits), the logarithms
+    /// vectorised.
+    pub fn jnd_index_slice(l: &[f64], scale: f64, out: &mut [f64]) {
+        fastmath::map_staged(l, out, |v| v, fastmath::ln_in_place, |_, x| index_of(x) / scale);
     }
 }
 
@@ -996,6 +1023,21 @@ mod tests {
             assert!((dicom_gsdf::jnd_index(l) - j).abs() < 0.2, "{l}");
         }
         assert!(dicom_gsdf::luminance(-1.0).is_nan() && dicom_gsdf::jnd_index(f64::NAN).is_nan());
+        // The slices give the scalar bits (NaN, zero, negatives, the range and past it).
+        let js: Vec<f64> =
+            (0..5000).map(|i| i as f64 * 0.2621 - 3.0).chain([f64::NAN, 0.0, -0.0, f64::INFINITY]).collect();
+        for scale in [1.0, 1023.0] {
+            let mut out = vec![0.0; js.len()];
+            dicom_gsdf::luminance_slice(&js, scale, &mut out);
+            let mut back = vec![0.0; js.len()];
+            dicom_gsdf::jnd_index_slice(&out, scale, &mut back);
+            for (k, &j) in js.iter().enumerate() {
+                let (l, b) =
+                    (dicom_gsdf::luminance(j * scale), dicom_gsdf::jnd_index(dicom_gsdf::luminance(j * scale)) / scale);
+                assert!(l.to_bits() == out[k].to_bits() || (l.is_nan() && out[k].is_nan()), "{j}: {l} {}", out[k]);
+                assert!(b.to_bits() == back[k].to_bits() || (b.is_nan() && back[k].is_nan()), "{j}: {b} {}", back[k]);
+            }
+        }
     }
 
     #[test]
