@@ -521,6 +521,24 @@ fn pq_decode_ratio(p: f64) -> f64 {
     (p - PQ_C1).max(0.0) / (PQ_C2 - PQ_C3 * p)
 }
 
+// The ratios between PQ's two powers, a block at a time, compiled for AVX2 (or AVX-512) where
+// the CPU has it: a call through a function pointer per value was a third of a PQ decoding.
+crate::fastmath::avx2_twin! {
+    fn pq_encode_ratios(b: &mut [f64]) {
+        for v in b.iter_mut() {
+            *v = pq_encode_ratio(*v);
+        }
+    }
+}
+
+crate::fastmath::avx2_twin! {
+    fn pq_decode_ratios(b: &mut [f64]) {
+        for v in b.iter_mut() {
+            *v = pq_decode_ratio(*v);
+        }
+    }
+}
+
 impl Stage {
     #[inline(always)]
     fn scalar(self, a: f64) -> f64 {
@@ -540,16 +558,15 @@ impl Stage {
             Stage::Pow(p) => powf_in_place(b, p),
             Stage::Ln => ln_in_place(b),
             Stage::Exp => exp_in_place(b),
-            Stage::PqEncode | Stage::PqDecode => {
-                let (first, ratio, second): (f64, fn(f64) -> f64, f64) = match self {
-                    Stage::PqEncode => (PQ_M1, pq_encode_ratio, PQ_M2),
-                    _ => (1.0 / PQ_M2, pq_decode_ratio, 1.0 / PQ_M1),
-                };
-                powf_in_place(b, first);
-                for v in b.iter_mut() {
-                    *v = ratio(*v);
-                }
-                powf_in_place(b, second);
+            Stage::PqEncode => {
+                powf_in_place(b, PQ_M1);
+                pq_encode_ratios(b);
+                powf_in_place(b, PQ_M2);
+            }
+            Stage::PqDecode => {
+                powf_in_place(b, 1.0 / PQ_M2);
+                pq_decode_ratios(b);
+                powf_in_place(b, 1.0 / PQ_M1);
             }
         }
     }
