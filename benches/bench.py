@@ -665,6 +665,8 @@ def bench_models(n: int = 100_000) -> None:
     pair("XYZ_to_sRGB 10⁵ (D50 XYZ, CAT02)", lambda: ch.XYZ_to_sRGB(XYZs, d50), lambda: colour.XYZ_to_RGB(XYZs, srgb, d50, "CAT02", apply_cctf_encoding=True),
          note="colour with derived matrices (as chromata's); its XYZ_to_sRGB uses IEC's rounded ones")
     pair("sRGB_to_XYZ 10⁵ (to D50, CAT02)", lambda: ch.sRGB_to_XYZ(rgb01, d50), lambda: colour.RGB_to_XYZ(rgb01, srgb, d50, "CAT02", apply_cctf_decoding=True))
+    pair("XYZ_to_UCS 10⁵", lambda: ch.XYZ_to_UCS(XYZ), lambda: colour.XYZ_to_UCS(XYZ))
+    pair("XYZ_to_CIE1960UCS 10⁵", lambda: ch.XYZ_to_CIE1960UCS(XYZ), lambda: colour.XYZ_to_CIE1960UCS(XYZ))
     cmfs2 = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
     lam = rng.uniform(360.0, 830.0, n)
     pair("wavelength_to_XYZ 10⁵", lambda: ch.wavelength_to_XYZ(lam), lambda: colour.wavelength_to_XYZ(lam, cmfs2), atol=1e-12)

@@ -439,3 +439,28 @@ def test_named_collections_are_chromatas_functions_and_colours_data():
         c.SDS_ILLUMINANTS["D6"]
     with pytest.raises(KeyError, match="observer"):
         c.CCS_ILLUMINANTS["CIE 1931 3"]
+
+
+def test_cie_1960_ucs_against_colour():
+    """colour-science's CIE 1960 UCS functions on 10⁴ random inputs, and round trips."""
+    colour = pytest.importorskip("colour")
+    rng = np.random.default_rng(21)
+    XYZ = rng.uniform(0.01, 1.0, (10_000, 3))
+    uv = rng.uniform(0.05, 0.4, (10_000, 2))
+    pairs = [
+        (c.XYZ_to_UCS(XYZ), colour.XYZ_to_UCS(XYZ)),
+        (c.UCS_to_XYZ(XYZ), colour.UCS_to_XYZ(XYZ)),
+        (c.UCS_to_uv(XYZ), colour.UCS_to_uv(XYZ)),
+        (c.uv_to_UCS(uv, 0.37), colour.uv_to_UCS(uv, 0.37)),
+        (c.XYZ_to_CIE1960UCS(XYZ), colour.XYZ_to_CIE1960UCS(XYZ)),
+        (c.CIE1960UCS_to_XYZ(np.concatenate([uv, XYZ[:, 1:2]], -1)), colour.CIE1960UCS_to_XYZ(np.concatenate([uv, XYZ[:, 1:2]], -1))),
+        (c.UCS_uv_to_xy(uv), colour.UCS_uv_to_xy(uv)),
+        (c.xy_to_UCS_uv(uv), colour.xy_to_UCS_uv(uv)),
+    ]
+    for k, (ours, theirs) in enumerate(pairs):
+        np.testing.assert_allclose(ours, theirs, rtol=1e-12, atol=1e-14, err_msg=str(k))
+    np.testing.assert_allclose(c.UCS_to_XYZ(c.XYZ_to_UCS(XYZ)), XYZ, atol=1e-15)
+    np.testing.assert_allclose(c.CIE1960UCS_to_XYZ(c.XYZ_to_CIE1960UCS(XYZ)), XYZ, rtol=1e-13)
+    # The same uv as the CIE 1960 formula from XYZ directly.
+    np.testing.assert_allclose(c.UCS_to_uv(c.XYZ_to_UCS(XYZ)), c.XYZ_to_uv(XYZ), rtol=1e-14)
+    assert np.isnan(c.UCS_to_uv([0.0, 0.0, 0.0])).all() and np.isnan(c.uv_to_UCS([0.2, 0.0])[[0, 2]]).all()

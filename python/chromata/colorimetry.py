@@ -60,6 +60,14 @@ __all__ = [
     "delta_E",
     "DELTA_E_METHODS",
     "xy_to_z",
+    "XYZ_to_UCS",
+    "UCS_to_XYZ",
+    "UCS_to_uv",
+    "uv_to_UCS",
+    "XYZ_to_CIE1960UCS",
+    "CIE1960UCS_to_XYZ",
+    "UCS_uv_to_xy",
+    "xy_to_UCS_uv",
     "xyY_to_xy",
     "xy_to_xyY",
     "Lab_to_LCHab",
@@ -902,6 +910,87 @@ def delta_E(
 
 
 # -- more chromaticity, CIELUV, CIE 1964 U*V*W*, LCh -----------------------------------------
+
+
+# -- CIE 1960 UCS (colour-science's names) ---------------------------------------------------
+
+
+def XYZ_to_UCS(XYZ: ArrayLike) -> NDArray[np.float64]:
+    """CIE XYZ → CIE 1960 UCS UVW (MacAdam 1937; CIE 015:2018 §8.1): U = ⅔X, V = Y,
+    W = (−X + 3Y + Z)/2.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_UCS([0.3, 0.6, 0.9]).round(6).tolist()
+    [0.2, 0.6, 1.2]
+    """
+    return _core.xyz_to_ucs(as_float64(XYZ, "XYZ"))
+
+
+def UCS_to_XYZ(UVW: ArrayLike) -> NDArray[np.float64]:
+    """CIE 1960 UCS UVW → CIE XYZ: X = 3U/2, Y = V, Z = 3U/2 − 3V + 2W.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.UCS_to_XYZ([0.2, 0.6, 1.2]).round(6).tolist()
+    [0.3, 0.6, 0.9]
+    """
+    return _core.ucs_to_xyz(as_float64(UVW, "UVW"))
+
+
+def UCS_to_uv(UVW: ArrayLike) -> NDArray[np.float64]:
+    """CIE 1960 UCS UVW → uv: u = U/(U + V + W), v = V/(U + V + W); a zero sum gives NaN.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.UCS_to_uv([0.2, 0.6, 1.2]).round(6).tolist()
+    [0.1, 0.3]
+    """
+    return _core.ucs_to_uv(as_float64(UVW, "UVW"))
+
+
+def uv_to_UCS(uv: ArrayLike, V: float = 1.0) -> NDArray[np.float64]:
+    """CIE 1960 uv → UCS UVW at luminance `V`: U = V·u/v, W = −V·(u + v − 1)/v; v = 0 gives NaN.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.uv_to_UCS([0.1, 0.3], V=0.6).round(6).tolist()
+    [0.2, 0.6, 1.2]
+    """
+    return _core.uv_to_ucs(as_float64(uv, "uv"), float(V))
+
+
+def XYZ_to_CIE1960UCS(XYZ: ArrayLike) -> NDArray[np.float64]:
+    """CIE XYZ → CIE 1960 uvV: the chromaticity uv and V = Y (colour-science's name).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_CIE1960UCS([0.3, 0.6, 0.9]).round(6).tolist()
+    [0.1, 0.3, 0.6]
+    """
+    return _core.xyz_to_uvv(as_float64(XYZ, "XYZ"))
+
+
+def CIE1960UCS_to_XYZ(uvV: ArrayLike) -> NDArray[np.float64]:
+    """CIE 1960 uvV → CIE XYZ, the inverse of `XYZ_to_CIE1960UCS`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.CIE1960UCS_to_XYZ([0.1, 0.3, 0.6]).round(6).tolist()
+    [0.3, 0.6, 0.9]
+    """
+    return _core.uvv_to_xyz(as_float64(uvV, "uvV"))
+
+
+#: colour-science's names of `uv_to_xy` and `xy_to_uv` (CIE 1960 uv).
+UCS_uv_to_xy = uv_to_xy
+xy_to_UCS_uv = xy_to_uv
 
 
 def xy_to_z(xy: ArrayLike) -> NDArray[np.float64]:

@@ -38,6 +38,18 @@ pointwise!(xy_to_upvp, "xy", 2, 2, chroma::xy_to_upvp);
 pointwise!(upvp_to_xy, "u'v'", 2, 2, chroma::upvp_to_xy);
 pointwise!(xyz_to_upvp, "XYZ", 3, 2, chroma::xyz_to_upvp);
 pointwise!(xyy_to_xy, "xyY", 3, 2, chroma::xyy_to_xy);
+pointwise!(xyz_to_ucs, "XYZ", 3, 3, chroma::xyz_to_ucs);
+pointwise!(ucs_to_xyz, "UVW", 3, 3, chroma::ucs_to_xyz);
+pointwise!(ucs_to_uv, "UVW", 3, 2, chroma::ucs_to_uv);
+pointwise!(xyz_to_uvv, "XYZ", 3, 3, chroma::xyz_to_uvv);
+pointwise!(uvv_to_xyz, "uvV", 3, 3, chroma::uvv_to_xyz);
+
+#[pyfunction]
+fn uv_to_ucs<'py>(py: Python<'py>, a: PyReadonlyArrayDyn<'py, f64>, big_v: f64) -> Out<'py> {
+    let a = input(&a, Some(2), "uv")?;
+    let out = detach(py, || map_rows::<2, 3, _>(a.data(), |v| chroma::uv_to_ucs(v, big_v)));
+    output(py, out, a.lead(), Some(3))
+}
 #[pyfunction]
 fn lab_to_lch<'py>(py: Python<'py>, a: PyReadonlyArrayDyn<'py, f64>) -> Out<'py> {
     let a = input(&a, Some(3), "Lab")?;
@@ -411,6 +423,16 @@ fn tabulated_white_point(name: &str, observer: &str) -> PyResult<Option<(f64, f6
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(xyz_to_xy, m)?)?;
     m.add_function(wrap_pyfunction!(xyz_to_xyy, m)?)?;
+    for f in [
+        wrap_pyfunction!(xyz_to_ucs, m)?,
+        wrap_pyfunction!(ucs_to_xyz, m)?,
+        wrap_pyfunction!(ucs_to_uv, m)?,
+        wrap_pyfunction!(uv_to_ucs, m)?,
+        wrap_pyfunction!(xyz_to_uvv, m)?,
+        wrap_pyfunction!(uvv_to_xyz, m)?,
+    ] {
+        m.add_function(f)?;
+    }
     m.add_function(wrap_pyfunction!(xyy_to_xyz, m)?)?;
     m.add_function(wrap_pyfunction!(xy_to_xyz, m)?)?;
     m.add_function(wrap_pyfunction!(xy_to_uv, m)?)?;

@@ -79,6 +79,44 @@ pub fn uv_to_xy([u, v]: [f64; 2]) -> [f64; 2] {
     [ratio(3.0 * u, d), ratio(2.0 * v, d)]
 }
 
+/// XYZ → CIE 1960 UCS UVW (MacAdam 1937; CIE 015:2018 §8.1): U = ⅔X, V = Y, W = (−X + 3Y + Z)/2.
+#[inline]
+pub fn xyz_to_ucs([x, y, z]: [f64; 3]) -> [f64; 3] {
+    [2.0 / 3.0 * x, y, 0.5 * (-x + 3.0 * y + z)]
+}
+
+/// CIE 1960 UCS UVW → XYZ: X = 3U/2, Y = V, Z = 3U/2 − 3V + 2W.
+#[inline]
+pub fn ucs_to_xyz([u, v, w]: [f64; 3]) -> [f64; 3] {
+    [1.5 * u, v, 1.5 * u - 3.0 * v + 2.0 * w]
+}
+
+/// CIE 1960 UCS UVW → uv: u = U/(U + V + W), v = V/(U + V + W) (NaN for a zero sum).
+#[inline]
+pub fn ucs_to_uv([u, v, w]: [f64; 3]) -> [f64; 2] {
+    let d = u + v + w;
+    [ratio(u, d), ratio(v, d)]
+}
+
+/// uv → CIE 1960 UCS UVW at V = `big_v`: U = V·u/v, W = −V·(u + v − 1)/v (NaN for v = 0).
+#[inline]
+pub fn uv_to_ucs([u, v]: [f64; 2], big_v: f64) -> [f64; 3] {
+    [big_v * ratio(u, v), big_v, -big_v * ratio(u + v - 1.0, v)]
+}
+
+/// XYZ → CIE 1960 uvV: the chromaticity uv and the luminance V = Y.
+#[inline]
+pub fn xyz_to_uvv(xyz: [f64; 3]) -> [f64; 3] {
+    let [u, v] = ucs_to_uv(xyz_to_ucs(xyz));
+    [u, v, xyz[1]]
+}
+
+/// CIE 1960 uvV → XYZ, through UVW (`uv_to_ucs`, `ucs_to_xyz`).
+#[inline]
+pub fn uvv_to_xyz([u, v, big_v]: [f64; 3]) -> [f64; 3] {
+    ucs_to_xyz(uv_to_ucs([u, v], big_v))
+}
+
 /// XYZ → CIE 1960 uv: u = 4X/(X + 15Y + 3Z), v = 6Y/(X + 15Y + 3Z).
 #[inline]
 pub fn xyz_to_uv([x, y, z]: [f64; 3]) -> [f64; 2] {
