@@ -667,6 +667,12 @@ def bench_models(n: int = 100_000) -> None:
     pair("sRGB_to_XYZ 10⁵ (to D50, CAT02)", lambda: ch.sRGB_to_XYZ(rgb01, d50), lambda: colour.RGB_to_XYZ(rgb01, srgb, d50, "CAT02", apply_cctf_decoding=True))
     pair("XYZ_to_UCS 10⁵", lambda: ch.XYZ_to_UCS(XYZ), lambda: colour.XYZ_to_UCS(XYZ))
     pair("XYZ_to_CIE1960UCS 10⁵", lambda: ch.XYZ_to_CIE1960UCS(XYZ), lambda: colour.XYZ_to_CIE1960UCS(XYZ))
+    wl5 = np.arange(360.0, 781.0, 5.0)
+    ssi_values = 1.2 + np.sin(wl5 / 40.0 + rng.uniform(0, 6, (1000, 1))) + 0.3 * rng.uniform(0, 1, (1000, wl5.size))
+    ssi_test, ssi_ref = ch.Spectrum(wl5, ssi_values), ch.Spectrum(wl5, ssi_values[0])
+    ssi_test_c, ssi_ref_c = ssi_test.to_colour(), ssi_ref.to_colour()
+    pair("spectral_similarity_index 10³ spectra (5 nm)", lambda: ch.spectral_similarity_index(ssi_test, ssi_ref, round_result=False),
+         lambda: colour.spectral_similarity_index(ssi_test_c, ssi_ref_c, round_result=False), rtol=1e-12)
     cmfs2 = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
     lam = rng.uniform(360.0, 830.0, n)
     pair("wavelength_to_XYZ 10⁵", lambda: ch.wavelength_to_XYZ(lam), lambda: colour.wavelength_to_XYZ(lam, cmfs2), atol=1e-12)

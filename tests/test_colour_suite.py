@@ -170,6 +170,7 @@ ADAPTERS = {
     "chromatically_adapted_primaries": _adapted_primaries,
     "wavelength_to_XYZ": lambda wavelength, cmfs=None: c.wavelength_to_XYZ(wavelength, _observer(cmfs)),
     "XYZ_to_UCS": c.XYZ_to_UCS,
+    "spectral_similarity_index": c.spectral_similarity_index,
     "UCS_to_XYZ": c.UCS_to_XYZ,
     "UCS_to_uv": c.UCS_to_uv,
     "uv_to_UCS": c.uv_to_UCS,
@@ -496,6 +497,7 @@ CASES = [
     ("colour.models.tests.test_cie_ucs", "TestXy_to_UCS_uv", ["test_xy_to_UCS_uv", "test_n_dimensional_xy_to_UCS_uv", "test_nan_xy_to_UCS_uv"], ["xy_to_UCS_uv"]),
     ("colour.models.tests.test_cie_ucs", "TestXYZ_to_CIE1960UCS", ["test_XYZ_to_CIE1960UCS", "test_n_dimensional_XYZ_to_CIE1960UCS", "test_nan_XYZ_to_CIE1960UCS"], ["XYZ_to_CIE1960UCS"]),
     ("colour.models.tests.test_cie_ucs", "TestCIE1960UCS_to_XYZ", ["test_CIE1960UCS_to_XYZ", "test_n_dimensional_CIE1960UCS_to_XYZ", "test_nan_CIE1960UCS_to_XYZ"], ["CIE1960UCS_to_XYZ"]),
+    ("colour.quality.tests.test_ssi", "TestSpectralSimilarityIndex", ["test_spectral_similarity_index"], ["spectral_similarity_index"]),
     ("colour.temperature.tests.test_kang2002", "TestXy_to_CCT_Kang2002", ["test_xy_to_CCT_Kang2002", "test_n_dimensional_xy_to_CCT_Kang2002", "test_nan_xy_to_CCT_Kang2002"], ["xy_to_CCT_Kang2002"]),
     ("colour.temperature.tests.test_krystek1985", "TestUv_to_CCT_Krystek1985", ["test_uv_to_CCT_Krystek1985", "test_n_dimensional_uv_to_CCT_Krystek1985", "test_nan_uv_to_CCT_Krystek1985"], ["uv_to_CCT_Krystek1985"]),
 ]

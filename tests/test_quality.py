@@ -285,3 +285,24 @@ def test_reference_illuminant():
     np.testing.assert_allclose(d.values, c.daylight(6500, d.wavelengths).values, rtol=1e-12)
     with pytest.raises(ValueError, match="25000"):
         reference_illuminant(30000)
+
+
+def test_spectral_similarity_index_against_colour():
+    """colour-science's SSI (its implementation of the Academy's calculator) on random smooth
+    spectra of several grids, unrounded, a batch against one reference and pairs row by row."""
+    colour = pytest.importorskip("colour")
+    rng = np.random.default_rng(5)
+    for wl in (np.arange(360.0, 781.0, 5.0), np.arange(380.0, 731.0, 1.0), np.arange(400.0, 701.0, 10.0)):
+        base = np.array([np.sin(wl / 40.0 + p) for p in rng.uniform(0, 6, 64)])
+        values = 1.2 + base + 0.3 * rng.uniform(0, 1, (64, wl.size))
+        test = c.Spectrum(wl, values)
+        reference = c.Spectrum(wl, values[0])
+        ours = c.spectral_similarity_index(test, reference, round_result=False)
+        theirs = colour.spectral_similarity_index(test.to_colour(), reference.to_colour(), round_result=False)
+        np.testing.assert_allclose(ours, theirs, rtol=1e-12)
+        assert ours[0] == 100.0
+        pairs = c.spectral_similarity_index(test, c.Spectrum(wl, values[::-1]), round_result=False)
+        np.testing.assert_allclose(pairs, colour.spectral_similarity_index(test.to_colour(), c.Spectrum(wl, values[::-1]).to_colour(), round_result=False), rtol=1e-12)
+    assert c.spectral_similarity_index(c.illuminant("C"), c.illuminant("D65")) == 94.0  # colour's documented value
+    with pytest.raises(ValueError, match="same number of spectra"):
+        c.spectral_similarity_index(c.Spectrum(wl, values[:3]), c.Spectrum(wl, values[:2]))

@@ -159,7 +159,7 @@ from .rgb import (
     ootf_inverse,
 )
 from .raw import RawImage, develop_raw, read_raw
-from .quality import COLOUR_FIDELITY_INDEX_METHODS, colour_fidelity_index, colour_rendering_index
+from .quality import COLOUR_FIDELITY_INDEX_METHODS, colour_fidelity_index, colour_rendering_index, spectral_similarity_index
 from .spectral import Spectrum
 from .upsampling import (
     UPSAMPLING_METHODS,
@@ -207,6 +207,7 @@ __all__ = [
     "COLOUR_FIDELITY_INDEX_METHODS",
     "colour_fidelity_index",
     "colour_rendering_index",
+    "spectral_similarity_index",
     "get_num_threads",
     "set_num_threads",
     "get_max_decoded_bytes",

@@ -45,6 +45,7 @@ __all__ = [
     "colour_fidelity_index",
     "colour_rendering_index",
     "reference_illuminant",
+    "spectral_similarity_index",
 ]
 
 COLOUR_FIDELITY_INDEX_METHODS = ("CIE 2017", "ANSI/IES TM-30-18", "ANSI/IES TM-30-20")
@@ -285,3 +286,25 @@ def reference_illuminant(CCT: float, method: str = "CIE 2017", wavelengths: Any 
     if values is None:
         raise ValueError(f"no {method} reference at {CCT} K (the D series covers 4000–25000 K)")
     return Spectrum(wl, values)
+
+
+def spectral_similarity_index(sd_test: Spectrum, sd_reference: Spectrum, round_result: bool = True) -> Any:
+    """The Academy Spectral Similarity Index (SSI) of `sd_test` against `sd_reference`: 100 for
+    the same spectral shape, lower the further apart. Both are resampled linearly to 375–675 nm
+    at 1 nm (zero outside their data) and compared in thirty 10 nm bands (see
+    `chromata.quality.ssi` in the Rust crate for the steps). A batch against one reference, one
+    against a batch, or two batches of the same size (row by row) give an array; two single
+    spectra a float. Rounded to an integer unless `round_result=False` (for optimisation).
+    colour-science's spectral objects are accepted.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.spectral_similarity_index(chromata.illuminant("C"), chromata.illuminant("D65"))
+    94.0
+    """
+    test, reference = as_spectrum(sd_test, "sd_test"), as_spectrum(sd_reference, "sd_reference")
+    ssi = _core.spectral_similarity_index(
+        test.wavelengths.tolist(), test.values, reference.wavelengths.tolist(), reference.values, bool(round_result)
+    )
+    return float(ssi) if ssi.ndim == 0 else ssi

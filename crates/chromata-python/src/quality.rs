@@ -3,7 +3,7 @@
 //! dict of arrays out.
 
 use crate::arrays::{input, output, to_py_err};
-use crate::detach;
+use crate::{detach, Out};
 use chromata::colorimetry::SpectralShape;
 use chromata::quality::{cri, fidelity, QualityOptions};
 use chromata::spectral::interpolation::Interpolation;
@@ -91,6 +91,24 @@ fn colour_fidelity_index<'py>(
     Ok(d)
 }
 
+/// The Academy SSI of each test spectrum against the reference (one, or one per test).
+#[pyfunction]
+fn spectral_similarity_index<'py>(
+    py: Python<'py>,
+    test_wavelengths: Vec<f64>,
+    test_values: PyReadonlyArrayDyn<'py, f64>,
+    reference_wavelengths: Vec<f64>,
+    reference_values: PyReadonlyArrayDyn<'py, f64>,
+    round: bool,
+) -> Out<'py> {
+    let (test, test_lead) = spectrum(test_wavelengths, &test_values, "linear")?;
+    let (reference, reference_lead) = spectrum(reference_wavelengths, &reference_values, "linear")?;
+    let ssi = detach(py, || chromata::quality::ssi::spectral_similarity_index(&test, &reference, round))
+        .map_err(to_py_err)?;
+    let lead = if test.rows() >= reference.rows() { test_lead } else { reference_lead };
+    output(py, ssi, &lead, None)
+}
+
 #[pyfunction]
 fn quality_reference<'py>(
     py: Python<'py>,
@@ -117,5 +135,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(colour_rendering_index, m)?)?;
     m.add_function(wrap_pyfunction!(colour_fidelity_index, m)?)?;
     m.add_function(wrap_pyfunction!(quality_reference, m)?)?;
+    m.add_function(wrap_pyfunction!(spectral_similarity_index, m)?)?;
     Ok(())
 }

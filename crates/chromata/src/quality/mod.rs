@@ -9,6 +9,7 @@
 //!   samples in CAM02-UCS (CIE 1964 10°), and the ANSI/IES TM-30-18/-20 gamut index Rg and the
 //!   16 hue-bin values Rf,hj, Rcs,hj, Rhs,hj built on it.
 //! - `cam02` — the CIECAM02 / CAM02-UCS model those use.
+//! - `ssi` — the Academy Spectral Similarity Index of a spectrum against a reference spectrum.
 //!
 //! The reference illuminant (`reference_spectrum`) is Planckian radiation (CIE 015:2018's
 //! c2 = 1.4388 × 10⁻² m·K) or the CIE D series at the test light's CCT; CIE 224 blends the two
@@ -26,6 +27,7 @@
 pub mod cam02;
 pub mod cri;
 pub mod fidelity;
+pub mod ssi;
 mod sums;
 
 use crate::colorimetry::SpectralShape;
