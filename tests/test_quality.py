@@ -306,3 +306,11 @@ def test_spectral_similarity_index_against_colour():
     assert c.spectral_similarity_index(c.illuminant("C"), c.illuminant("D65")) == 94.0  # colour's documented value
     with pytest.raises(ValueError, match="same number of spectra"):
         c.spectral_similarity_index(c.Spectrum(wl, values[:3]), c.Spectrum(wl, values[:2]))
+
+
+def test_colour_sciences_per_method_fidelity_names():
+    fl2 = c.illuminant("FL2")
+    assert c.colour_fidelity_index_CIE2017(fl2) == c.colour_fidelity_index(fl2, "CIE 2017")
+    assert c.colour_fidelity_index_ANSIIESTM3018(fl2) == c.colour_fidelity_index(fl2, "ANSI/IES TM-30-18")
+    spec = c.colour_fidelity_index_ANSIIESTM3018(fl2, True)
+    assert round(float(spec.R_g)) == 86  # the IES TM-30-18 calculator's printed Rg of FL2

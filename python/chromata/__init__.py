@@ -159,7 +159,14 @@ from .rgb import (
     ootf_inverse,
 )
 from .raw import RawImage, develop_raw, read_raw
-from .quality import COLOUR_FIDELITY_INDEX_METHODS, colour_fidelity_index, colour_rendering_index, spectral_similarity_index
+from .quality import (
+    COLOUR_FIDELITY_INDEX_METHODS,
+    colour_fidelity_index,
+    colour_fidelity_index_ANSIIESTM3018,
+    colour_fidelity_index_CIE2017,
+    colour_rendering_index,
+    spectral_similarity_index,
+)
 from .spectral import Spectrum
 from .upsampling import (
     UPSAMPLING_METHODS,
@@ -208,6 +215,8 @@ __all__ = [
     "colour_fidelity_index",
     "colour_rendering_index",
     "spectral_similarity_index",
+    "colour_fidelity_index_CIE2017",
+    "colour_fidelity_index_ANSIIESTM3018",
     "get_num_threads",
     "set_num_threads",
     "get_max_decoded_bytes",

@@ -46,6 +46,8 @@ __all__ = [
     "colour_rendering_index",
     "reference_illuminant",
     "spectral_similarity_index",
+    "colour_fidelity_index_CIE2017",
+    "colour_fidelity_index_ANSIIESTM3018",
 ]
 
 COLOUR_FIDELITY_INDEX_METHODS = ("CIE 2017", "ANSI/IES TM-30-18", "ANSI/IES TM-30-20")
@@ -308,3 +310,29 @@ def spectral_similarity_index(sd_test: Spectrum, sd_reference: Spectrum, round_r
         test.wavelengths.tolist(), test.values, reference.wavelengths.tolist(), reference.values, bool(round_result)
     )
     return float(ssi) if ssi.ndim == 0 else ssi
+
+
+def colour_fidelity_index_CIE2017(sd_test: Spectrum, additional_data: bool = False) -> Any:
+    """colour-science's `colour_fidelity_index_CIE2017`: `colour_fidelity_index(sd_test,
+    "CIE 2017", additional_data)`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> round(float(chromata.colour_fidelity_index_CIE2017(chromata.illuminant("FL2"))), 1)
+    70.1
+    """
+    return colour_fidelity_index(sd_test, "CIE 2017", additional_data)
+
+
+def colour_fidelity_index_ANSIIESTM3018(sd_test: Spectrum, additional_data: bool = False) -> Any:
+    """colour-science's `colour_fidelity_index_ANSIIESTM3018`: `colour_fidelity_index(sd_test,
+    "ANSI/IES TM-30-18", additional_data)` (Rf, or the specification with Rg and the hue bins).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> round(float(chromata.colour_fidelity_index_ANSIIESTM3018(chromata.illuminant("FL2"))))
+    70
+    """
+    return colour_fidelity_index(sd_test, "ANSI/IES TM-30-18", additional_data)
