@@ -10,7 +10,7 @@
 //! SSI = 100 − 32·√Σ(smoothed²), rounded to an integer unless asked not to.
 
 use crate::error::Result;
-use crate::spectral::interpolation::{Extrapolation, Interpolation};
+use crate::spectral::interpolation::{Extrapolation, Interpolation, Resampler};
 use crate::spectral::spectrum::Spectrum;
 
 /// Bands, and the 1 nm grid's first wavelength and length.
@@ -57,22 +57,27 @@ pub fn spectral_similarity_index(test: &Spectrum, reference: &Spectrum, round: b
 }
 
 /// Each spectrum's thirty band sums, normalised to a total of 1 (a zero total gives zeros, as
-/// the reference calculator's safe division).
+/// the reference calculator's safe division): each row resampled to the 1 nm grid and summed
+/// into bands on its own, rows in parallel for large batches.
 fn bands(sd: &Spectrum) -> Result<Vec<[f64; BANDS]>> {
     let grid: Vec<f64> = (0..GRID_LEN).map(|i| GRID_START + i as f64).collect();
-    let fine = sd.interpolate(&grid, Some(Interpolation::Linear), Extrapolation::Zero)?;
-    Ok((0..fine.rows())
-        .map(|k| {
-            let row = fine.row(k);
-            let mut b = [0.0; BANDS];
+    let resampler = Resampler::new(sd.wavelengths(), &grid, Interpolation::Linear, Extrapolation::Zero)?;
+    let n = sd.wavelengths().len();
+    let flat = crate::parallel::map_chunks(sd.values(), n, BANDS, |rows, out| {
+        let mut fine = [0.0; GRID_LEN];
+        for (row, b) in rows.chunks_exact(n).zip(out.chunks_exact_mut(BANDS)) {
+            resampler.apply_row(row, &mut fine);
             for (i, band) in b.iter_mut().enumerate() {
-                let s = &row[10 * i..10 * i + 11];
+                let s = &fine[10 * i..10 * i + 11];
                 *band = 0.5 * s[0] + s[1..10].iter().sum::<f64>() + 0.5 * s[10];
             }
             let total: f64 = b.iter().sum();
-            b.map(|v| safe_ratio(v, total))
-        })
-        .collect())
+            for v in b.iter_mut() {
+                *v = safe_ratio(*v, total);
+            }
+        }
+    });
+    Ok(flat.chunks_exact(BANDS).map(|b| std::array::from_fn(|i| b[i])).collect())
 }
 
 /// a/b, 0 where b is 0 (the reference calculator's convention for an empty band).
