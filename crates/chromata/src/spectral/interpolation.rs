@@ -291,6 +291,13 @@ enum Position {
 }
 
 fn locate(src: &[f64], x: f64) -> Position {
+    locate_from(src, x, None)
+}
+
+/// `locate`, starting from the index a uniform grid's step puts `x` at (`uniform`: the first
+/// wavelength and the step) and stepping to the exact place: the same answer as the binary
+/// search, without its unpredictable branches (a sixth of a 10⁵-target plan).
+fn locate_from(src: &[f64], x: f64, uniform: Option<(f64, f64)>) -> Position {
     let n = src.len();
     if x < src[0] {
         return Position::Below;
@@ -299,7 +306,19 @@ fn locate(src: &[f64], x: f64) -> Position {
         return Position::Above;
     }
     // First index with src[i] > x.
-    let i = src.partition_point(|&w| w <= x);
+    let i = match uniform {
+        Some((start, step)) => {
+            let mut i = (((x - start) / step) as usize + 1).min(n);
+            while i < n && src[i] <= x {
+                i += 1;
+            }
+            while i > 0 && src[i - 1] > x {
+                i -= 1;
+            }
+            i
+        }
+        None => src.partition_point(|&w| w <= x),
+    };
     if i > 0 && src[i - 1] == x {
         return Position::Node(i - 1);
     }
@@ -314,13 +333,14 @@ fn sparse_plan(
     inside: fn(&[f64], usize, f64, &mut Vec<(usize, f64)>),
 ) -> Plan {
     let n = src.len();
+    let uniform = (n >= 2 && is_uniform(src)).then(|| (src[0], src[1] - src[0]));
     let mut stencils = Vec::with_capacity(target.len());
-    let mut index = Vec::new();
-    let mut weight = Vec::new();
+    let mut index = Vec::with_capacity(6 * target.len());
+    let mut weight = Vec::with_capacity(6 * target.len());
     let mut terms = Vec::new();
     for &x in target {
         terms.clear();
-        match locate(src, x) {
+        match locate_from(src, x, uniform) {
             Position::Node(i) => terms.push((i, 1.0)),
             Position::Inside(i, t) => inside(src, i, t, &mut terms),
             Position::Below if extrapolation == Extrapolation::Constant => terms.push((0, 1.0)),
@@ -328,12 +348,19 @@ fn sparse_plan(
             _ => {}
         }
         let start = index.len();
-        for &(i, w) in terms.iter() {
-            if let Some(k) = index[start..].iter().position(|&j| j == i) {
-                weight[start + k] += w;
-            } else {
-                index.push(i);
-                weight.push(w);
+        // Terms name distinct source points unless a boundary-extended point was expanded
+        // (then more than six): only those need merging.
+        if terms.len() <= 6 {
+            index.extend(terms.iter().map(|&(i, _)| i));
+            weight.extend(terms.iter().map(|&(_, w)| w));
+        } else {
+            for &(i, w) in terms.iter() {
+                if let Some(k) = index[start..].iter().position(|&j| j == i) {
+                    weight[start + k] += w;
+                } else {
+                    index.push(i);
+                    weight.push(w);
+                }
             }
         }
         stencils.push(Stencil { start, end: index.len() });
@@ -455,6 +482,30 @@ fn spline_apply(p: &SplinePlan, src: &[f64], extrapolation: Extrapolation, y: &[
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn locating_from_the_step_is_the_binary_search() {
+        let same = |a: Position, b: Position| match (a, b) {
+            (Position::Node(i), Position::Node(j)) => i == j,
+            (Position::Inside(i, t), Position::Inside(j, u)) => i == j && t.to_bits() == u.to_bits(),
+            (Position::Below, Position::Below) | (Position::Above, Position::Above) => true,
+            _ => false,
+        };
+        let uniform: Vec<f64> = (0..471).map(|i| 360.0 + i as f64).collect();
+        let fifth: Vec<f64> = (0..85).map(|i| 360.0 + 5.0 * i as f64).collect();
+        for src in [&uniform, &fifth] {
+            let hint = Some((src[0], src[1] - src[0]));
+            for k in 0..20_000 {
+                let x = 350.0 + 0.024_7 * k as f64;
+                assert!(same(locate_from(src, x, hint), locate(src, x)), "{x}");
+            }
+            for &x in src.iter() {
+                assert!(same(locate_from(src, x, hint), locate(src, x)), "{x}");
+            }
+        }
+        // A wrong hint only costs steps.
+        assert!(same(locate_from(&fifth, 512.5, Some((0.0, 1.0))), locate(&fifth, 512.5)));
+    }
 
     fn resample(src: &[f64], y: &[f64], target: &[f64], method: Interpolation) -> Vec<f64> {
         Resampler::new(src, target, method, Extrapolation::Constant).unwrap().apply(y)
