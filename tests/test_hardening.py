@@ -628,3 +628,24 @@ def test_outer_surface_and_k_refuse_impossible_requests():
     batch = c.Spectrum(w, np.stack([np.full(w.size, np.nan), np.full(w.size, 0.5)]))
     xyz = c.sd_to_XYZ_ASTME308(batch, k=683)
     assert np.isnan(xyz[0]).all() and np.isfinite(xyz[1]).all()
+
+
+def test_tables_past_memory_are_a_memory_error_not_an_abort():
+    """Outputs whose size is the product of two arguments (every wavelength at every
+    temperature, every parameter row on every wavelength) are reserved fallibly: a request for
+    terabytes raises MemoryError at once, as numpy does, instead of aborting the process."""
+    import numpy as np
+
+    many = np.full(10**6, 5000.0)
+    wide = np.arange(1.0, 10**6 + 1.0)
+    cases = [
+        lambda: c.planck_law(np.full(10**6, 5e-7), many),
+        lambda: c.rayleigh_jeans_law(np.full(10**6, 5e-7), many),
+        lambda: c.blackbody(many, wide),
+        lambda: c.sd_blackbody(many, (1, 10**6, 1)),
+        lambda: c.sd_gaussian(np.full(10**6, 555.0), 10.0, (1, 10**6, 1)),
+        lambda: c.sd_multi_leds(np.full((10**6, 2), 555.0), np.full((10**6, 2), 10.0), shape=(1, 10**6, 1)),
+    ]
+    for make in cases:
+        with pytest.raises(MemoryError, match="out of memory for"):
+            make()

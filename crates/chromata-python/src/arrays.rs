@@ -154,6 +154,7 @@ pub fn to_py_err(e: chromata::Error) -> PyErr {
             ErrorKind::IsADirectory => PyIsADirectoryError::new_err(msg),
             _ => PyOSError::new_err(msg),
         },
+        chromata::Error::OutOfMemory { .. } => pyo3::exceptions::PyMemoryError::new_err(msg),
         _ => PyValueError::new_err(msg),
     }
 }

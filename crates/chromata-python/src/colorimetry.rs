@@ -265,7 +265,7 @@ fn pulse_waves<'py>(py: Python<'py>, bins: usize, order: &str, filter_jagged: bo
 fn gaussians<'py>(py: Python<'py>, wavelengths: Vec<f64>, params: PyReadonlyArrayDyn<'py, f64>) -> Out<'py> {
     let p = input(&params, Some(2), "Gaussian parameters")?;
     let n = wavelengths.len();
-    let out = detach(py, || generation::gaussians(&wavelengths, p.data()));
+    let out = detach(py, || generation::gaussians(&wavelengths, p.data())).map_err(to_py_err)?;
     output(py, out, p.lead(), Some(n))
 }
 
@@ -280,7 +280,7 @@ fn multi_leds<'py>(py: Python<'py>, wavelengths: Vec<f64>, params: PyReadonlyArr
     let k = shape[shape.len() - 2];
     let rows: usize = shape[..shape.len() - 2].iter().product();
     let n = wavelengths.len();
-    let out = detach(py, || generation::multi_leds(&wavelengths, p.data(), rows, k));
+    let out = detach(py, || generation::multi_leds(&wavelengths, p.data(), rows, k)).map_err(to_py_err)?;
     output(py, out, &shape[..shape.len() - 2], Some(n))
 }
 

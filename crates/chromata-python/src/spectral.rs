@@ -145,7 +145,7 @@ fn blackbody<'py>(
     chromata::spectral::interpolation::validate_wavelengths(&wavelengths).map_err(to_py_err)?;
     let k = planck::PlanckConstants::new(c1, c2, n).map_err(to_py_err)?;
     let temps = input(&t, None, "T")?;
-    let out = detach(py, || planck::spectra(temps.data(), &wavelengths, &k));
+    let out = detach(py, || planck::spectra(temps.data(), &wavelengths, &k)).map_err(to_py_err)?;
     output(py, out, temps.shape(), Some(wavelengths.len()))
 }
 
@@ -162,7 +162,7 @@ fn planck_law<'py>(
 ) -> Out<'py> {
     let k = planck::PlanckConstants::new(c1, c2, n).map_err(to_py_err)?;
     let (w, temps) = (input(&wavelengths, None, "wavelength")?, input(&t, None, "temperature")?);
-    let out = detach(py, || planck::radiance_table(w.data(), temps.data(), &k));
+    let out = detach(py, || planck::radiance_table(w.data(), temps.data(), &k)).map_err(to_py_err)?;
     output(py, out, &[w.data().len()], Some(temps.data().len()))
 }
 
@@ -174,7 +174,7 @@ fn rayleigh_jeans_law<'py>(
     t: PyReadonlyArrayDyn<'py, f64>,
 ) -> Out<'py> {
     let (w, temps) = (input(&wavelengths, None, "wavelength")?, input(&t, None, "temperature")?);
-    let out = detach(py, || planck::rayleigh_jeans_table(w.data(), temps.data()));
+    let out = detach(py, || planck::rayleigh_jeans_table(w.data(), temps.data())).map_err(to_py_err)?;
     output(py, out, &[w.data().len()], Some(temps.data().len()))
 }
 

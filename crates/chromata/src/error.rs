@@ -43,6 +43,14 @@ pub enum Error {
         /// The reason as an `std::io::ErrorKind`.
         kind: std::io::ErrorKind,
     },
+    /// An output larger than the memory the system would give (its values counted), refused
+    /// before any work: Python raises `MemoryError`, as numpy does.
+    OutOfMemory {
+        /// What was to be made ("a table of 10⁷ spectra × 471 wavelengths").
+        what: String,
+        /// Its size in bytes.
+        bytes: u128,
+    },
 }
 
 impl std::fmt::Display for Error {
@@ -59,6 +67,9 @@ impl std::fmt::Display for Error {
             }
             Error::Parse { path, line, problem } => write!(f, "{path}: line {line}: {problem}"),
             Error::File { path, problem } | Error::Io { path, problem, .. } => write!(f, "{path}: {problem}"),
+            Error::OutOfMemory { what, bytes } => {
+                write!(f, "out of memory for {what} ({:.1} GB)", *bytes as f64 / 1e9)
+            }
         }
     }
 }

@@ -250,10 +250,58 @@ pub fn map_chunks<F>(input: &[f64], in_len: usize, out_len: usize, f: F) -> Vec<
 where
     F: Fn(&[f64], &mut [f64]) + Sync,
 {
-    use std::mem::MaybeUninit;
     let n = input.len() / in_len.max(1) * out_len;
-    // Every element is written below before the vector is read as f64.
-    let mut out = fresh_output(n);
+    fill_chunks(input, in_len, out_len, fresh_output(n), f)
+}
+
+/// `map_chunks` for an output that its caller's arguments can make far larger than its input
+/// (a table of every wavelength at every temperature): its size checked and its memory
+/// reserved fallibly, so that a table past what the system gives is an `OutOfMemory` error
+/// naming `what`, not an abort.
+pub fn try_map_chunks<F>(
+    input: &[f64],
+    in_len: usize,
+    out_len: usize,
+    what: impl Fn() -> String,
+    f: F,
+) -> crate::Result<Vec<f64>>
+where
+    F: Fn(&[f64], &mut [f64]) + Sync,
+{
+    let rows = input.len() / in_len.max(1);
+    let too_much = || crate::Error::OutOfMemory { what: what(), bytes: rows as u128 * out_len as u128 * 8 };
+    let n = rows.checked_mul(out_len).filter(|&n| n <= isize::MAX as usize / 8).ok_or_else(too_much)?;
+    let mut out = Vec::new();
+    out.try_reserve_exact(n).map_err(|_| too_much())?;
+    advise_huge_pages(out.as_mut_ptr() as *mut u8, n * std::mem::size_of::<f64>());
+    // SAFETY: MaybeUninit needs no initialisation; the capacity is n.
+    unsafe { out.set_len(n) };
+    Ok(fill_chunks(input, in_len, out_len, out, f))
+}
+
+/// `rows × columns` zeros, reserved fallibly as `try_map_chunks`'s output (for outputs the
+/// arguments can make far larger than the input).
+pub fn try_zeros(rows: usize, columns: usize, what: impl Fn() -> String) -> crate::Result<Vec<f64>> {
+    let too_much = || crate::Error::OutOfMemory { what: what(), bytes: rows as u128 * columns as u128 * 8 };
+    let n = rows.checked_mul(columns).filter(|&n| n <= isize::MAX as usize / 8).ok_or_else(too_much)?;
+    let mut out = Vec::new();
+    out.try_reserve_exact(n).map_err(|_| too_much())?;
+    out.resize(n, 0.0);
+    Ok(out)
+}
+
+/// The work of `map_chunks` into `out` (not yet written, `rows × out_len` long).
+fn fill_chunks<F>(
+    input: &[f64],
+    in_len: usize,
+    out_len: usize,
+    mut out: Vec<std::mem::MaybeUninit<f64>>,
+    f: F,
+) -> Vec<f64>
+where
+    F: Fn(&[f64], &mut [f64]) + Sync,
+{
+    use std::mem::MaybeUninit;
     // for_each_chunk hands out all of `out` (its runs are zipped with at least as many input
     // runs), and each run is zeroed before `f` sees it.
     for_each_chunk(input, in_len, &mut out, out_len, |src, dst| {

@@ -199,7 +199,8 @@ fn daylight_from_weights(
     // straight into its place: 10⁵ spectra are 85 MB, which a serial collect grew by copies.
     let m: Vec<f64> = weights.flat_map(|w| w.map_or([f64::NAN; 2], |(m1, m2)| [m1, m2])).collect();
     debug_assert_eq!(m.len(), 2 * count);
-    let values = crate::parallel::map_chunks(&m, 2, s0.len(), |rows, out| {
+    let what = || format!("{count} spectra × {} wavelengths", s0.len());
+    let values = crate::parallel::try_map_chunks(&m, 2, s0.len(), what, |rows, out| {
         for (w, o) in rows.chunks_exact(2).zip(out.chunks_exact_mut(s0.len())) {
             let (m1, m2) = (w[0], w[1]);
             for (i, v) in o.iter_mut().enumerate() {
@@ -207,7 +208,7 @@ fn daylight_from_weights(
                 *v = s0[i] + m1 * s1[i] + m2 * s2[i];
             }
         }
-    });
+    })?;
     Ok(Spectrum::new(basis.wavelengths().to_vec(), values, vec![count])?.with_interpolation(Interpolation::Linear))
 }
 

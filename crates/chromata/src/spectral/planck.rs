@@ -2,6 +2,8 @@
 //! CIE 015:2018 §B.1: c1 = 3.741 771 85 × 10⁻¹⁶ W·m², c2 = 1.4388 × 10⁻² m·K (the value the CIE
 //! uses with the ITS-90 temperature scale). Spectral radiance is c1/π · λ⁻⁵ / (exp(c2/λT) − 1).
 
+use crate::error::Result;
+
 /// First radiation constant, W·m² (CIE 015:2018).
 pub const C1: f64 = 3.741_771_85e-16;
 /// Second radiation constant, m·K (CIE 015:2018).
@@ -65,7 +67,7 @@ impl PlanckConstants {
 /// Spectral radiance in W·sr⁻¹·m⁻²·nm⁻¹ of a black body at each temperature (rows) and each
 /// wavelength in nm (columns): `temperatures.len() × wavelengths_nm.len()` values, in parallel
 /// for large tables. With `PlanckConstants::CIE` each value is `spectral_radiance`'s.
-pub fn spectra(temperatures: &[f64], wavelengths_nm: &[f64], k: &PlanckConstants) -> Vec<f64> {
+pub fn spectra(temperatures: &[f64], wavelengths_nm: &[f64], k: &PlanckConstants) -> Result<Vec<f64>> {
     by_rows(temperatures, wavelengths_nm.len(), |t, row| {
         for (o, &w) in row.iter_mut().zip(wavelengths_nm) {
             *o = per_nm(k, w, t);
@@ -80,7 +82,7 @@ pub fn spectra(temperatures: &[f64], wavelengths_nm: &[f64], k: &PlanckConstants
 /// from libm's `exp_m1` in a second pass over the rare temperatures past that (λT above
 /// c2/ln 2 ≈ 0.021 m·K: beyond 25 000 K at 830 nm); `PlanckConstants::radiance` within a few
 /// ulp (tested). The first pass has no branch to stop it running as vectors.
-pub fn radiance_table(wavelengths_m: &[f64], temperatures: &[f64], k: &PlanckConstants) -> Vec<f64> {
+pub fn radiance_table(wavelengths_m: &[f64], temperatures: &[f64], k: &PlanckConstants) -> Result<Vec<f64>> {
     by_rows(wavelengths_m, temperatures.len(), |w, row| {
         let nw = k.n * w;
         let exponent = |t: f64| k.c2 / (nw * t);
@@ -109,7 +111,7 @@ pub fn radiance_table(wavelengths_m: &[f64], temperatures: &[f64], k: &PlanckCon
 }
 
 /// The Rayleigh–Jeans law in `radiance_table`'s layout (wavelengths in metres as rows).
-pub fn rayleigh_jeans_table(wavelengths_m: &[f64], temperatures: &[f64]) -> Vec<f64> {
+pub fn rayleigh_jeans_table(wavelengths_m: &[f64], temperatures: &[f64]) -> Result<Vec<f64>> {
     by_rows(wavelengths_m, temperatures.len(), |w, row| scaled_row(rayleigh_jeans_factor(w), temperatures, row))
 }
 
@@ -124,9 +126,10 @@ crate::fastmath::avx2_twin! {
 }
 
 /// A table of `rows.len() × columns` values, `fill(row value, its output row)` for each row,
-/// rows in parallel for large tables.
-fn by_rows(rows: &[f64], columns: usize, fill: impl Fn(f64, &mut [f64]) + Sync) -> Vec<f64> {
-    crate::parallel::map_chunks(rows, 1, columns, |rs, out| {
+/// rows in parallel for large tables; a table past the memory the system gives is an error.
+fn by_rows(rows: &[f64], columns: usize, fill: impl Fn(f64, &mut [f64]) + Sync) -> Result<Vec<f64>> {
+    let what = || format!("a table of {} × {columns} radiances", rows.len());
+    crate::parallel::try_map_chunks(rows, 1, columns, what, |rs, out| {
         for (&r, row) in rs.iter().zip(out.chunks_exact_mut(columns.max(1))) {
             fill(r, row);
         }
@@ -211,7 +214,7 @@ mod tests {
     fn constants_in_a_medium_and_the_cie_values() {
         let k = PlanckConstants::CIE;
         // The same bits as the per-nm function with CIE's constants.
-        let s = spectra(&[2856.0, 6504.0], &[380.0, 555.0, 780.0], &k);
+        let s = spectra(&[2856.0, 6504.0], &[380.0, 555.0, 780.0], &k).unwrap();
         assert_eq!(s[1], spectral_radiance(555.0, 2856.0));
         assert_eq!(s[5], spectral_radiance(780.0, 6504.0));
         // In a medium of index n: L_n(λ) = n³·L_1(nλ) (the exponent's c2/(nλT) is vacuum's at
@@ -226,14 +229,14 @@ mod tests {
         // e^x − 1 (x from 10⁻⁴ to 10³).
         let ws: Vec<f64> = (0..400).map(|i| 1e-7 * 1.02f64.powi(i)).collect();
         let ts: Vec<f64> = (0..300).map(|j| 200.0 * 1.013f64.powi(j)).collect();
-        let table = radiance_table(&ws, &ts, &m);
+        let table = radiance_table(&ws, &ts, &m).unwrap();
         for (i, &w) in ws.iter().enumerate() {
             for (j, &t) in ts.iter().enumerate() {
                 let (a, b) = (table[i * ts.len() + j], m.radiance(w, t));
                 assert!(a == b || ((a - b) / b).abs() < 4.0 * f64::EPSILON, "{w} {t}: {a} {b}");
             }
         }
-        let table = radiance_table(&[500e-9, -1.0], &[5500.0, 0.0], &k);
+        let table = radiance_table(&[500e-9, -1.0], &[5500.0, 0.0], &k).unwrap();
         assert!(table[0] > 0.0 && table[1].is_nan() && table[2].is_nan() && table[3].is_nan());
         // Rayleigh–Jeans is Planck's limit at long wavelengths: for x = c2/λT → 0 their ratio is
         // 2πckc2/c1 = c2/(hc/k) (with c1 = 2πhc²) times 1 + x/2 + …; CIE's c2 = 1.4388·10⁻²
