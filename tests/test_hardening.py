@@ -649,3 +649,18 @@ def test_tables_past_memory_are_a_memory_error_not_an_abort():
     for make in cases:
         with pytest.raises(MemoryError, match="out of memory for"):
             make()
+
+
+def test_more_than_ten_million_wavelengths_are_refused_before_any_work():
+    import numpy as np
+
+    too_many = np.linspace(360.0, 830.0, 10**7 + 1)
+    for make in (
+        lambda: c.illuminant("A", too_many),
+        lambda: c.blackbody(5000.0, too_many),
+        lambda: c.Spectrum(too_many, np.zeros(too_many.size)),
+        lambda: c.observer("CIE 1931 2").interpolate(too_many),
+        lambda: c.daylight(6500.0, too_many),
+    ):
+        with pytest.raises(ValueError, match="at most 10\\^7"):
+            make()

@@ -28,6 +28,23 @@ _FLOAT32 = np.dtype(np.float32)
 _NOT_NUMBERS = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "bytes", "O": "Python objects", "V": "records", "M": "dates", "m": "time spans"}
 
 
+#: The most wavelengths a spectrum or a `wavelengths=` argument may have: the core's limit on
+#: a (start, end, step) grid, 10⁷ (0.1 pm steps over 1000 nm).
+MAX_WAVELENGTHS = 10**7
+
+
+def as_wavelengths(values: Any, what: str = "wavelengths") -> NDArray[np.float64]:
+    """`values` as a C-contiguous 1-D float64 array of at most `MAX_WAVELENGTHS`, checked
+    before anything is sized by it (a list of 10⁹ wavelengths exhausted memory on its way to
+    the core)."""
+    wl = np.ascontiguousarray(as_float64(values, what))
+    if wl.ndim != 1:
+        raise ValueError(f"{what} must be 1-D, got shape {wl.shape}")
+    if wl.size > MAX_WAVELENGTHS:
+        raise ValueError(f"{what}: {wl.size} wavelengths; at most 10^7 are allowed")
+    return wl
+
+
 def as_float64(a: Any, what: str = "input") -> NDArray[np.float64]:
     """`a` as a float64 array without copying when it already is one (any memory layout: the
     native side copies non-C-contiguous arrays into C order). Integers and floats of any size

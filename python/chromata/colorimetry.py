@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._util import ChromataWarning, as_float64, resolve_name, warn_if_percent_scale
+from ._util import MAX_WAVELENGTHS, ChromataWarning, as_float64, as_wavelengths, resolve_name, warn_if_percent_scale
 from .spectral import Spectrum, as_spectrum
 
 __all__ = [
@@ -181,7 +181,7 @@ def illuminant(name: str, wavelengths: ArrayLike | None = None) -> Spectrum:
     """
     if wavelengths is None and isinstance(name, str):
         return _tabulated_illuminant(name)  # immutable, so shared
-    wl_arg = None if wavelengths is None else np.ascontiguousarray(as_float64(wavelengths, "wavelengths")).tolist()
+    wl_arg = None if wavelengths is None else as_wavelengths(wavelengths).tolist()
     _, wl, values, method = _core.illuminant(name, wl_arg)
     return Spectrum(wl, values, method)
 
@@ -214,7 +214,7 @@ def daylight(cct: ArrayLike, wavelengths: ArrayLike | None = None) -> Spectrum:
         warnings.warn(
             "CIE daylight is defined for 4000–25000 K; spectra outside that range are NaN", ChromataWarning, stacklevel=2
         )
-    wl_arg = None if wavelengths is None else np.ascontiguousarray(as_float64(wavelengths, "wavelengths")).tolist()
+    wl_arg = None if wavelengths is None else as_wavelengths(wavelengths).tolist()
     wl, values = _core.daylight(c, wl_arg)
     return Spectrum(wl, values, "linear")
 
@@ -235,7 +235,7 @@ def sd_CIE_illuminant_D_series(xy: ArrayLike, M1_M2_rounding: bool = True, wavel
     104.046
     """
     c = as_float64(xy, "xy")
-    wl_arg = None if wavelengths is None else np.ascontiguousarray(as_float64(wavelengths, "wavelengths")).tolist()
+    wl_arg = None if wavelengths is None else as_wavelengths(wavelengths).tolist()
     wl, values = _core.daylight_from_xy(np.ascontiguousarray(c), bool(M1_M2_rounding), wl_arg)
     return Spectrum(wl, values, "linear")
 
@@ -256,10 +256,7 @@ def blackbody(T: ArrayLike, wavelengths: ArrayLike | None = None) -> Spectrum:
     >>> chromata.sd_white_point(chromata.blackbody(2856)).round(4).tolist()  # A (0.4476, 0.4074) uses the older c2 = 1.435e-2
     [0.4475, 0.4074]
     """
-    wl = np.arange(360.0, 831.0, 1.0) if wavelengths is None else as_float64(wavelengths, "wavelengths")
-    wl = np.ascontiguousarray(wl)
-    if wl.ndim != 1:
-        raise ValueError(f"wavelengths must be 1-D, got shape {wl.shape}")
+    wl = np.arange(360.0, 831.0, 1.0) if wavelengths is None else as_wavelengths(wavelengths)
     values = _core.blackbody(as_float64(T, "T"), wl.tolist())
     return Spectrum(wl, values)
 
@@ -619,7 +616,11 @@ def wavelength_to_XYZ(wavelength: ArrayLike, cmfs: str | Spectrum | Any = "CIE 1
     if inside.any():
         # Each distinct wavelength resampled once (the resampler takes increasing wavelengths).
         distinct, where = np.unique(flat[inside], return_inverse=True)
-        out[inside] = obs.interpolate(distinct).values.T[where]
+        xyz = np.empty((distinct.size, 3))
+        for start in range(0, distinct.size, MAX_WAVELENGTHS):  # (the resampler's limit)
+            part = distinct[start : start + MAX_WAVELENGTHS]
+            xyz[start : start + part.size] = obs.interpolate(part).values.T
+        out[inside] = xyz[where]
     return out.reshape(w.shape + (3,))
 
 

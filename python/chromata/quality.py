@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import _core
-from ._util import ChromataWarning, resolve_name
+from ._util import ChromataWarning, as_wavelengths, resolve_name
 from .spectral import Spectrum, as_spectrum
 
 __all__ = [
@@ -283,7 +283,7 @@ def reference_illuminant(CCT: float, method: str = "CIE 2017", wavelengths: Any 
     rule = rules.get(str(method).lower().replace(" ", "").replace("-", ""))
     if rule is None:
         raise ValueError(f"unknown reference method {method!r} (known: CIE 1995, CIE 2017)")
-    wl = np.arange(380.0, 781.0) if wavelengths is None else np.asarray(wavelengths, dtype=float)
+    wl = np.arange(380.0, 781.0) if wavelengths is None else as_wavelengths(wavelengths)
     values = _core.quality_reference(float(CCT), wl.tolist(), rule)
     if values is None:
         raise ValueError(f"no {method} reference at {CCT} K (the D series covers 4000–25000 K)")

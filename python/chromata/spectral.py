@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._util import as_float64
+from ._util import as_float64, as_wavelengths
 
 __all__ = ["Spectrum"]
 
@@ -104,9 +104,7 @@ class Spectrum:
     ) -> None:
         # `_owned`: `values` is a C-ordered float64 array this package has just made, used in
         # place (made read-only) instead of copied.
-        wl = np.array(as_float64(wavelengths, "wavelengths"), dtype=np.float64, order="C", copy=True)
-        if wl.ndim != 1:
-            raise ValueError(f"wavelengths must be 1-D, got shape {wl.shape}")
+        wl = np.array(as_wavelengths(wavelengths), dtype=np.float64, order="C", copy=True)
         _core.validate_wavelengths(wl)
         v = np.array(as_float64(values, "values"), dtype=np.float64, order="C", copy=not _owned)
         if v.ndim == 0 or v.shape[-1] != wl.shape[0]:
@@ -201,9 +199,7 @@ class Spectrum:
         data, `extrapolation="constant"` repeats the end values (CIE 015:2018 §7.2.2) and
         `"zero"` gives zero. The result keeps this spectrum's interpolation method.
         """
-        wl = np.ascontiguousarray(as_float64(wavelengths, "wavelengths"))
-        if wl.ndim != 1:
-            raise ValueError(f"wavelengths must be 1-D, got shape {wl.shape}")
+        wl = as_wavelengths(wavelengths)
         values = _core.resample(
             self._wavelengths.tolist(), self._values, wl.tolist(), method or self._interpolation, extrapolation
         )

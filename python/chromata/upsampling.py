@@ -47,7 +47,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._util import ChromataWarning, as_float64, resolve_name
+from ._util import ChromataWarning, as_float64, as_wavelengths, resolve_name
 from .rgb import ColorSpace, color_space
 from .spectral import Spectrum, as_spectrum
 
@@ -84,7 +84,7 @@ def sigmoid_polynomial(coefficients: ArrayLike, wavelengths: ArrayLike) -> NDArr
     >>> sigmoid_polynomial([0.0, 0.0, 0.0], [400.0, 700.0]).tolist()  # S(0) = 1/2 everywhere
     [0.5, 0.5]
     """
-    wl = as_float64(wavelengths, "wavelengths").ravel()
+    wl = as_wavelengths(as_float64(wavelengths, "wavelengths").ravel())
     return np.asarray(_core.sigmoid_polynomial(as_float64(coefficients, "coefficients"), wl.tolist()))
 
 
@@ -325,7 +325,7 @@ def RGB_to_sd(
     rgb = as_float64(RGB, "RGB")
     if rgb.shape[-1:] != (3,):
         raise ValueError(f"RGB must have shape (..., 3), got {rgb.shape}")
-    wl = DEFAULT_WAVELENGTHS if wavelengths is None else as_float64(wavelengths, "wavelengths")
+    wl = DEFAULT_WAVELENGTHS if wavelengths is None else as_wavelengths(wavelengths)
     if wl.ndim != 1:
         raise ValueError(f"wavelengths must be 1-D, got shape {wl.shape}")
     _core.validate_wavelengths(np.ascontiguousarray(wl))
@@ -445,7 +445,7 @@ def mallett_basis(color_space: str | ColorSpace = "sRGB", wavelengths: ArrayLike
     False
     """
     cs = _space(color_space)
-    wl = DEFAULT_WAVELENGTHS if wavelengths is None else as_float64(wavelengths, "wavelengths")
+    wl = DEFAULT_WAVELENGTHS if wavelengths is None else as_wavelengths(wavelengths)
     return np.asarray(_core.mallett_basis(_space_arg(cs), wl.tolist()))
 
 
