@@ -207,7 +207,8 @@ pub(crate) use lanes_fn;
 
 /// Values per block of `map_lanes_staged`: its intermediates (4 KiB) stay in the first-level
 /// cache, and the block's steps of eight fit the 64 bits that mark those to recompute.
-const STAGE_BLOCK: usize = 512;
+pub(crate) const STAGE_BLOCK: usize = 512;
+// (two vectors of four a step: 64 steps a block, one bit each in `redo`)
 const _: () = assert!(STAGE_BLOCK / 8 <= u64::BITS as usize);
 
 /// `out[i] = scalar(x[i])`, where `first` then `second` compute the same four lanes at a time,
@@ -265,8 +266,7 @@ pub fn map_lanes_staged_in_place(
     }
 }
 
-/// The vector loop of the staged maps: `dst[i] = scalar(src[i])` for i < n. The second pass
-/// reads each step's values before it writes them, so `dst` may be `src`.
+/// The vector loop of the staged maps on four lanes (`staged_loop` compiled for AVX2 and FMA).
 ///
 /// # Safety
 /// The CPU has AVX2 and FMA; `src` is readable and `dst` writable for n values; the two are
@@ -281,14 +281,79 @@ unsafe fn staged_avx2(
     second: impl Fn(Lanes, Lanes) -> (Lanes, Mask),
     scalar: impl Fn(f64) -> f64,
 ) {
+    // SAFETY: the caller's promises.
+    unsafe { staged_loop(src, dst, n, first, second, scalar) }
+}
+
+/// A vector of lanes the staged maps run on (`Lanes` here, `wide::Lanes` on eight lanes).
+#[cfg(target_arch = "x86_64")]
+pub(crate) trait StagedLanes: Copy {
+    /// Its condition type.
+    type Mask: Copy;
+    /// Values a vector.
+    const LANES: usize;
+    /// `LANES` values from `p` (unaligned).
+    ///
+    /// # Safety
+    /// `p` is readable for `LANES` values, and the CPU has the vector's instructions.
+    unsafe fn load(p: *const f64) -> Self;
+    /// The lanes into `p` (unaligned).
+    ///
+    /// # Safety
+    /// `p` is writable for `LANES` values, and the CPU has the vector's instructions.
+    unsafe fn store(self, p: *mut f64);
+    /// Whether both conditions hold in every lane.
+    fn both(a: Self::Mask, b: Self::Mask) -> bool;
+}
+
+#[cfg(target_arch = "x86_64")]
+impl StagedLanes for Lanes {
+    type Mask = Mask;
+    const LANES: usize = 4;
+    #[inline(always)]
+    unsafe fn load(p: *const f64) -> Self {
+        // SAFETY: the caller's promise.
+        Lanes(unsafe { _mm256_loadu_pd(p) })
+    }
+    #[inline(always)]
+    unsafe fn store(self, p: *mut f64) {
+        // SAFETY: the caller's promise.
+        unsafe { _mm256_storeu_pd(p, self.0) }
+    }
+    #[inline(always)]
+    fn both(a: Mask, b: Mask) -> bool {
+        a.and(b).all()
+    }
+}
+
+/// The vector loop of the staged maps: `dst[i] = scalar(src[i])` for i < n, two vectors a
+/// step. The second pass reads each step's values before it writes them, so `dst` may be `src`.
+/// Inlined into a function compiled for the vector's instructions (`staged_avx2`,
+/// `wide::staged`).
+///
+/// # Safety
+/// The CPU has `V`'s instructions; `src` is readable and `dst` writable for n values; the two
+/// are either the same pointer or do not overlap.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(crate) unsafe fn staged_loop<V: StagedLanes>(
+    src: *const f64,
+    dst: *mut f64,
+    n: usize,
+    first: impl Fn(V) -> (V, V::Mask),
+    second: impl Fn(V, V) -> (V, V::Mask),
+    scalar: impl Fn(f64) -> f64,
+) {
+    let lanes = V::LANES;
+    let step = 2 * lanes;
     // Not zeroed (a 4 KiB memset a call, 9 % of a 512-value power): the second pass reads only
-    // the 8·steps values the first pass has just written.
+    // the values the first pass has just written.
     let mut between = std::mem::MaybeUninit::<[f64; STAGE_BLOCK]>::uninit();
     let t = between.as_mut_ptr() as *mut f64;
     let mut start = 0;
     while start < n {
         let len = STAGE_BLOCK.min(n - start);
-        let steps = len / 8;
+        let steps = len / step;
         // SAFETY (both passes): every index is below start + len ≤ n, or below len ≤ the
         // buffer's length; unaligned loads and stores.
         unsafe {
@@ -296,32 +361,34 @@ unsafe fn staged_avx2(
             // Bit k: step k has a lane `first` does not handle.
             let mut redo: u64 = 0;
             for k in 0..steps {
-                let i = 8 * k;
-                let ((t0, ok0), (t1, ok1)) =
-                    (first(Lanes(_mm256_loadu_pd(src.add(i)))), first(Lanes(_mm256_loadu_pd(src.add(i + 4)))));
-                _mm256_storeu_pd(t.add(i), t0.0);
-                _mm256_storeu_pd(t.add(i + 4), t1.0);
-                if !ok0.and(ok1).all() {
+                let i = step * k;
+                let ((t0, ok0), (t1, ok1)) = (first(V::load(src.add(i))), first(V::load(src.add(i + lanes))));
+                t0.store(t.add(i));
+                t1.store(t.add(i + lanes));
+                if !V::both(ok0, ok1) {
                     redo |= 1 << k;
                 }
             }
             for k in 0..steps {
-                let i = 8 * k;
-                let (x0, x1) = (Lanes(_mm256_loadu_pd(src.add(i))), Lanes(_mm256_loadu_pd(src.add(i + 4))));
-                let (t0, t1) = (Lanes(_mm256_loadu_pd(t.add(i))), Lanes(_mm256_loadu_pd(t.add(i + 4))));
+                let i = step * k;
+                let (x0, x1) = (V::load(src.add(i)), V::load(src.add(i + lanes)));
+                let (t0, t1) = (V::load(t.add(i)), V::load(t.add(i + lanes)));
                 let ((r0, ok0), (r1, ok1)) = (second(x0, t0), second(x1, t1));
-                if redo & (1 << k) == 0 && ok0.and(ok1).all() {
-                    _mm256_storeu_pd(dst.add(i), r0.0);
-                    _mm256_storeu_pd(dst.add(i + 4), r1.0);
+                if redo & (1 << k) == 0 && V::both(ok0, ok1) {
+                    r0.store(dst.add(i));
+                    r1.store(dst.add(i + lanes));
                 } else {
-                    // The step's values, read before any is written.
-                    let values: [f64; 8] = std::array::from_fn(|j| *src.add(i + j));
-                    for (j, v) in values.into_iter().enumerate() {
+                    // The step's values, read before any is written (at most 16).
+                    let mut values = [0.0f64; 16];
+                    for (j, v) in values[..step].iter_mut().enumerate() {
+                        *v = *src.add(i + j);
+                    }
+                    for (j, &v) in values[..step].iter().enumerate() {
                         *dst.add(i + j) = scalar(v);
                     }
                 }
             }
-            for i in 8 * steps..len {
+            for i in step * steps..len {
                 *dst.add(i) = scalar(*src.add(i));
             }
         }

@@ -328,10 +328,6 @@ impl Mask {
     }
 }
 
-/// Values per block of the staged maps (as `lanes::STAGE_BLOCK`): 32 steps of sixteen.
-const STAGE_BLOCK: usize = 512;
-const _: () = assert!(STAGE_BLOCK / 16 <= u64::BITS as usize);
-
 /// `lanes::map_lanes_staged` on eight lanes (called from the AVX-512 body of a `lanes_fn!`,
 /// which checked `available`).
 pub fn map_lanes_staged(
@@ -359,7 +355,7 @@ pub fn map_lanes_staged_in_place(
     unsafe { staged(p, p, values.len(), first, second, scalar) }
 }
 
-/// `lanes::staged_avx2` on eight lanes, sixteen values a step.
+/// `lanes::staged_loop` on eight lanes, sixteen values a step.
 ///
 /// # Safety
 /// The CPU has AVX-512F, AVX2 and FMA; `src` is readable and `dst` writable for n values; the
@@ -373,49 +369,31 @@ unsafe fn staged(
     second: impl Fn(Lanes, Lanes) -> (Lanes, Mask),
     scalar: impl Fn(f64) -> f64,
 ) {
-    let mut between = std::mem::MaybeUninit::<[f64; STAGE_BLOCK]>::uninit();
-    let t = between.as_mut_ptr() as *mut f64;
-    let mut start = 0;
-    while start < n {
-        let len = STAGE_BLOCK.min(n - start);
-        let steps = len / 16;
-        // SAFETY (both passes): every index is below start + len ≤ n, or below len ≤ the
-        // buffer's length; unaligned loads and stores.
-        unsafe {
-            let (src, dst) = (src.add(start), dst.add(start));
-            let mut redo: u64 = 0;
-            for k in 0..steps {
-                let i = 16 * k;
-                let ((t0, ok0), (t1, ok1)) =
-                    (first(Lanes(_mm512_loadu_pd(src.add(i)))), first(Lanes(_mm512_loadu_pd(src.add(i + 8)))));
-                _mm512_storeu_pd(t.add(i), t0.0);
-                _mm512_storeu_pd(t.add(i + 8), t1.0);
-                if !ok0.and(ok1).all() {
-                    redo |= 1 << k;
-                }
-            }
-            for k in 0..steps {
-                let i = 16 * k;
-                let (x0, x1) = (Lanes(_mm512_loadu_pd(src.add(i))), Lanes(_mm512_loadu_pd(src.add(i + 8))));
-                let (t0, t1) = (Lanes(_mm512_loadu_pd(t.add(i))), Lanes(_mm512_loadu_pd(t.add(i + 8))));
-                let ((r0, ok0), (r1, ok1)) = (second(x0, t0), second(x1, t1));
-                if redo & (1 << k) == 0 && ok0.and(ok1).all() {
-                    _mm512_storeu_pd(dst.add(i), r0.0);
-                    _mm512_storeu_pd(dst.add(i + 8), r1.0);
-                } else {
-                    let values: [f64; 16] = std::array::from_fn(|j| *src.add(i + j));
-                    for (j, v) in values.into_iter().enumerate() {
-                        *dst.add(i + j) = scalar(v);
-                    }
-                }
-            }
-            for i in 16 * steps..len {
-                *dst.add(i) = scalar(*src.add(i));
-            }
-        }
-        start += len;
+    // SAFETY: the caller's promises.
+    unsafe { super::lanes::staged_loop(src, dst, n, first, second, scalar) }
+}
+
+impl super::lanes::StagedLanes for Lanes {
+    type Mask = Mask;
+    const LANES: usize = 8;
+    #[inline(always)]
+    unsafe fn load(p: *const f64) -> Self {
+        // SAFETY: the caller's promise.
+        Lanes(unsafe { _mm512_loadu_pd(p) })
+    }
+    #[inline(always)]
+    unsafe fn store(self, p: *mut f64) {
+        // SAFETY: the caller's promise.
+        unsafe { _mm512_storeu_pd(p, self.0) }
+    }
+    #[inline(always)]
+    fn both(a: Mask, b: Mask) -> bool {
+        a.and(b).all()
     }
 }
+
+// (two vectors of eight a step: 32 steps a block, one bit each in `redo`)
+const _: () = assert!(super::lanes::STAGE_BLOCK / 16 <= u64::BITS as usize);
 
 #[cfg(test)]
 mod tests {
