@@ -404,14 +404,12 @@ def test_XYZ_to_sRGB_colours_published_values():
 
 
 @pytest.mark.parametrize("pair", [("sRGB", "Display P3"), ("ITU-R BT.2020", "sRGB"), ("ACES2065-1", "ProPhoto RGB"), ("Adobe RGB (1998)", "ITU-R BT.709")])
-@pytest.mark.parametrize("cat", ["CAT02", "Bradford", "Von Kries", None])
+# (not "Von Kries": colour's HPE is normalised to D65, chromata's to E, the guide's table)
+@pytest.mark.parametrize("cat", ["CAT02", "Bradford", None])
 def test_matrix_RGB_to_RGB_against_colour(pair, cat):
     colour = pytest.importorskip("colour")
     a, b = (_colour_derived(colour, name) for name in pair)
-    ours = c.matrix_RGB_to_RGB(pair[0], pair[1], cat)
-    if cat == "Von Kries":  # colour's HPE is normalised to D65, chromata's to E (guide's table)
-        return
-    np.testing.assert_allclose(ours, colour.matrix_RGB_to_RGB(a, b, cat), atol=1e-13)
+    np.testing.assert_allclose(c.matrix_RGB_to_RGB(pair[0], pair[1], cat), colour.matrix_RGB_to_RGB(a, b, cat), atol=1e-13)
 
 
 def test_normalised_primary_matrix_is_the_same_function():

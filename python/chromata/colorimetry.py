@@ -651,9 +651,12 @@ class _Named(Mapping[str, Any]):
         return len(self._names)
 
     def __contains__(self, key: object) -> bool:
+        # The name resolved, nothing made.
+        if not isinstance(key, str):
+            return False
         try:
-            self[key]  # type: ignore[index]
-        except KeyError:
+            self._canonical(key)
+        except ValueError:
             return False
         return True
 
@@ -661,30 +664,22 @@ class _Named(Mapping[str, Any]):
         return f"<{self._what}: {', '.join(self._names)}>"
 
 
-def _illuminant_name(name: str) -> str:
-    return str(_core.illuminant(name, [560.0])[0])
-
-
-def _observer_name(name: str) -> str:
-    return str(_core.observer(name)[0])
-
-
-SDS_ILLUMINANTS: Mapping[str, Spectrum] = _Named(ILLUMINANTS, _tabulated_illuminant, _illuminant_name, "CIE illuminant spectra")
+SDS_ILLUMINANTS: Mapping[str, Spectrum] = _Named(ILLUMINANTS, _tabulated_illuminant, _core.canonical_illuminant, "CIE illuminant spectra")
 """colour-science's `SDS_ILLUMINANTS`: each CIE illuminant's spectrum (`illuminant(name)`) by name.
 chromata has no D60, ID50/ID65 or ISO 7589 entries (D60: `daylight(6000 * 1.4388 / 1.4380)`)."""
 
-MSDS_CMFS: Mapping[str, Spectrum] = _Named(OBSERVERS, lambda name: observer(name), _observer_name, "CIE standard observers")
+MSDS_CMFS: Mapping[str, Spectrum] = _Named(OBSERVERS, observer, _core.canonical_observer, "CIE standard observers")
 """colour-science's `MSDS_CMFS` for the CIE standard observers: x̄ȳz̄ `(3, n)` by name (chromata's,
 colour's "CIE 1931 2 Degree Standard Observer", or its aliases "cie_2_1931", "cie_10_1964").
 The cone fundamentals and RGB CMFs colour also files there are not included."""
 
 
 def _white_points(observer_name: str) -> Mapping[str, NDArray[np.float64]]:
-    return _Named(ILLUMINANTS, lambda name: white_point(name, observer_name), _illuminant_name, f"white points, {observer_name}")
+    return _Named(ILLUMINANTS, lambda name: white_point(name, observer_name), _core.canonical_illuminant, f"white points, {observer_name}")
 
 
 CCS_ILLUMINANTS: Mapping[str, Mapping[str, NDArray[np.float64]]] = _Named(
-    OBSERVERS, _white_points, _observer_name, "illuminant chromaticities by observer"
+    OBSERVERS, _white_points, _core.canonical_observer, "illuminant chromaticities by observer"
 )
 """colour-science's `CCS_ILLUMINANTS`: `white_point(name, observer)` as
 `CCS_ILLUMINANTS[observer][name]`. The values are the CIE's tabulated ones (CIE 015:2004 Table

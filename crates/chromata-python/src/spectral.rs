@@ -73,6 +73,18 @@ fn observer<'py>(py: Python<'py>, name: &str) -> PyResult<(&'static str, Vec<f64
     Ok((o.name(), t.wavelengths.clone(), output(py, t.values.clone(), &[3], Some(t.wavelengths.len()))?))
 }
 
+/// The canonical name of an observer (any spelling the core accepts), or ValueError.
+#[pyfunction]
+fn canonical_observer(name: &str) -> PyResult<&'static str> {
+    Observer::from_name(name).map(Observer::name).map_err(to_py_err)
+}
+
+/// The canonical name of an illuminant (any spelling the core accepts), or ValueError.
+#[pyfunction]
+fn canonical_illuminant(name: &str) -> PyResult<&'static str> {
+    ill::canonical_name(name).map_err(to_py_err)
+}
+
 #[pyfunction]
 fn illuminant_names() -> Vec<&'static str> {
     ill::names()
@@ -215,6 +227,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(resample, m)?)?;
     m.add_function(wrap_pyfunction!(observer_names, m)?)?;
     m.add_function(wrap_pyfunction!(observer, m)?)?;
+    m.add_function(wrap_pyfunction!(canonical_observer, m)?)?;
+    m.add_function(wrap_pyfunction!(canonical_illuminant, m)?)?;
     m.add_function(wrap_pyfunction!(illuminant_names, m)?)?;
     m.add_function(wrap_pyfunction!(illuminant, m)?)?;
     m.add_function(wrap_pyfunction!(daylight, m)?)?;

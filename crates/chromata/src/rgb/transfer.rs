@@ -200,6 +200,7 @@ impl Transfer {
     pub fn encode(&self, x: f64) -> f64 {
         match *self {
             Transfer::Linear => x,
+            // The curves written as stages (`staged`).
             Transfer::Srgb
             | Transfer::Bt709
             | Transfer::Bt2020
@@ -207,19 +208,20 @@ impl Transfer {
             | Transfer::Gamma(_)
             | Transfer::Pq
             | Transfer::Hlg
-            | Transfer::Romm => self.staged(true, Scalar(x)).unwrap_or(f64::NAN),
-            Transfer::AcesCct | Transfer::DavinciIntermediate | Transfer::ArriLogC4 => {
-                self.staged(true, Scalar(x)).unwrap_or(f64::NAN)
-            }
+            | Transfer::Romm
+            | Transfer::AcesCct
+            | Transfer::DavinciIntermediate
+            | Transfer::ArriLogC4
+            | Transfer::Smpte240m
+            | Transfer::AribStdB67
+            | Transfer::BlackmagicFilmGen5
+            | Transfer::St428 => self.staged(true, Scalar(x)).unwrap_or(f64::NAN),
             Transfer::SLog3 => super::curves::CameraLog::SLog3.encode(x, Default::default()),
             Transfer::AcesCc => super::curves::acescc_encode(x),
             Transfer::ArriLogC3 => super::curves::logc3_encode(x),
             Transfer::SLog => super::curves::CameraLog::SLog.encode(x, Default::default()),
             Transfer::SLog2 => super::curves::CameraLog::SLog2.encode(x, Default::default()),
             Transfer::VLog => super::curves::CameraLog::VLog.encode(x, Default::default()),
-            Transfer::Smpte240m | Transfer::AribStdB67 | Transfer::BlackmagicFilmGen5 | Transfer::St428 => {
-                self.staged(true, Scalar(x)).unwrap_or(f64::NAN)
-            }
         }
     }
 
@@ -227,9 +229,10 @@ impl Transfer {
     pub fn decode(&self, y: f64) -> f64 {
         match *self {
             Transfer::Linear => y,
-            // BT.709's (and BT.2020's) OETF branches miss each other (4.5·0.018 = 0.081, but the
-            // power branch gives 0.081243 at 0.018); the inverse switches where the power branch
-            // starts, so that decode(encode(x)) = x everywhere (as colour-science does).
+            // The curves written as stages (`staged`). BT.709's (and BT.2020's) OETF branches
+            // miss each other (4.5·0.018 = 0.081, but the power branch gives 0.081243 at 0.018);
+            // the inverse switches where the power branch starts, so that decode(encode(x)) = x
+            // everywhere (as colour-science does).
             Transfer::Srgb
             | Transfer::Bt709
             | Transfer::Bt2020
@@ -237,19 +240,20 @@ impl Transfer {
             | Transfer::Gamma(_)
             | Transfer::Pq
             | Transfer::Hlg
-            | Transfer::Romm => self.staged(false, Scalar(y)).unwrap_or(f64::NAN),
-            Transfer::AcesCct
+            | Transfer::Romm
+            | Transfer::AcesCct
             | Transfer::DavinciIntermediate
             | Transfer::ArriLogC4
             | Transfer::SLog3
-            | Transfer::VLog => self.staged(false, Scalar(y)).unwrap_or(f64::NAN),
+            | Transfer::VLog
+            | Transfer::Smpte240m
+            | Transfer::AribStdB67
+            | Transfer::BlackmagicFilmGen5
+            | Transfer::St428 => self.staged(false, Scalar(y)).unwrap_or(f64::NAN),
             Transfer::AcesCc => super::curves::acescc_decode(y),
             Transfer::ArriLogC3 => super::curves::logc3_decode(y),
             Transfer::SLog => super::curves::CameraLog::SLog.decode(y, Default::default()),
             Transfer::SLog2 => super::curves::CameraLog::SLog2.decode(y, Default::default()),
-            Transfer::Smpte240m | Transfer::AribStdB67 | Transfer::BlackmagicFilmGen5 | Transfer::St428 => {
-                self.staged(false, Scalar(y)).unwrap_or(f64::NAN)
-            }
         }
     }
 }

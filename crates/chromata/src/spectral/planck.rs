@@ -68,9 +68,11 @@ impl PlanckConstants {
 /// wavelength in nm (columns): `temperatures.len() × wavelengths_nm.len()` values, in parallel
 /// for large tables. With `PlanckConstants::CIE` each value is `spectral_radiance`'s.
 pub fn spectra(temperatures: &[f64], wavelengths_nm: &[f64], k: &PlanckConstants) -> Result<Vec<f64>> {
+    // With CIE's constants exactly `spectral_radiance` (decided once, not per value).
+    let cie = *k == PlanckConstants::CIE;
     by_rows(temperatures, wavelengths_nm.len(), |t, row| {
         for (o, &w) in row.iter_mut().zip(wavelengths_nm) {
-            *o = per_nm(k, w, t);
+            *o = if cie { spectral_radiance(w, t) } else { k.radiance(w * 1e-9, t) * 1e-9 };
         }
     })
 }
@@ -134,16 +136,6 @@ fn by_rows(rows: &[f64], columns: usize, fill: impl Fn(f64, &mut [f64]) + Sync) 
             fill(r, row);
         }
     })
-}
-
-/// The radiance per nm at `wavelength_nm`: with CIE's constants exactly `spectral_radiance`.
-#[inline]
-fn per_nm(k: &PlanckConstants, wavelength_nm: f64, t: f64) -> f64 {
-    if *k == PlanckConstants::CIE {
-        spectral_radiance(wavelength_nm, t)
-    } else {
-        k.radiance(wavelength_nm * 1e-9, t) * 1e-9
-    }
 }
 
 /// Boltzmann's constant, J/K (exact in the SI since 2019; CODATA 2018).
