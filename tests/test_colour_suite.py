@@ -175,6 +175,7 @@ ADAPTERS = {
         "D65" if illuminant is None else c.Spectrum.from_colour(illuminant),
         (360, 780, 5) if cmfs is None else (cmfs.shape.start, cmfs.shape.end, cmfs.shape.interval),
     ).to_colour(),
+    "lagrange_coefficients_ASTME2022": c.lagrange_coefficients_ASTME2022,
     "tristimulus_weighting_factors_ASTME2022": lambda cmfs, illuminant, shape, k=None: c.tristimulus_weighting_factors_ASTME2022(
         _observer(cmfs), c.Spectrum.from_colour(illuminant), (shape.start, shape.end, shape.interval), k
     ),
@@ -429,6 +430,7 @@ CASES = [
     ("colour.models.rgb.transfer_functions.tests.test_itur_bt_2100", "TestOotf_BT2100_HLG_1", ["test_ootf_BT2100_HLG_1", "test_n_dimensional_ootf_BT2100_HLG_1"], ["ootf_BT2100_HLG_1"]),
     ("colour.models.rgb.transfer_functions.tests.test_itur_bt_2100", "TestOotf_inverse_BT2100_HLG_1", ["test_ootf_inverse_BT2100_HLG_1", "test_n_dimensional_ootf_inverse_BT2100_HLG_1", "test_nan_ootf_inverse_BT2100_HLG_1"], ["ootf_inverse_BT2100_HLG_1"]),
     ("colour.recovery.tests.test_meng2015", "TestXYZ_to_sd_Meng2015", ["test_XYZ_to_sd_Meng2015"], ["XYZ_to_sd_Meng2015"]),
+    ("colour.colorimetry.tests.test_tristimulus_values", "TestLagrangeCoefficientsASTME2022", ["test_lagrange_coefficients_ASTME2022"], ["lagrange_coefficients_ASTME2022"]),
     ("colour.colorimetry.tests.test_tristimulus_values", "TestTristimulusWeightingFactorsASTME2022", ["test_tristimulus_weighting_factors_ASTME2022"], ["tristimulus_weighting_factors_ASTME2022"]),
     ("colour.volume.tests.test_spectrum", "TestIsWithinVisibleSpectrum", ["test_is_within_visible_spectrum", "test_n_dimensional_is_within_visible_spectrum", "test_nan_is_within_visible_spectrum"], ["is_within_visible_spectrum"]),
     ("colour.volume.tests.test_macadam_limits", "TestIsWithinMacadamLimits", ["test_is_within_macadam_limits", "test_n_dimensional_is_within_macadam_limits", "test_nan_is_within_macadam_limits"], ["is_within_macadam_limits"]),

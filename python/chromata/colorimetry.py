@@ -132,6 +132,7 @@ __all__ = [
     "sd_to_XYZ_ASTME308",
     "msds_to_XYZ_ASTME308",
     "tristimulus_weighting_factors_ASTME2022",
+    "lagrange_coefficients_ASTME2022",
     "is_within_visible_spectrum",
     "XYZ_outer_surface",
     "solid_RoschMacAdam",
@@ -589,6 +590,26 @@ def tristimulus_weighting_factors_ASTME2022(
     if step != int(step) or step < 2:
         raise ValueError(f"the interval must be a whole number of nm ≥ 2, got {step}")
     return _core.weighting_factors_astm_e2022(observer, _illuminant_parts(illuminant), start, end, int(step), _constant(k))
+
+
+def lagrange_coefficients_ASTME2022(interval: int = 10, interval_type: str = "Inner") -> NDArray[np.float64]:
+    """ASTM E2022-16's Lagrange interpolating coefficients for the `interval − 1` wavelengths
+    inside an interval (its Table 5 at 10 nm), one row per wavelength: `"Inner"` intervals (4
+    nodes, the two measured values either side and one beyond each) or `"Boundary"` ones (3
+    nodes, the first and last intervals of a range).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.lagrange_coefficients_ASTME2022(10, "Inner")[0].tolist()  # ASTM E2022-16 Table 5, r = 0.1
+    [-0.0285, 0.9405, 0.1045, -0.0165]
+    """
+    kind = str(interval_type).lower()
+    if kind not in ("inner", "boundary"):
+        raise ValueError(f"interval_type must be 'Inner' or 'Boundary', got {interval_type!r}")
+    if isinstance(interval, bool) or int(interval) != interval or interval < 2:
+        raise ValueError(f"the interval must be a whole number of nm ≥ 2, got {interval!r}")
+    return _core.lagrange_coefficients_astm_e2022(int(interval), kind == "inner")
 
 
 def sd_white_point(

@@ -460,6 +460,14 @@ fn weighting_factors_astm_e2022<'py>(
     output(py, w.into_iter().flatten().collect(), &[rows], Some(3))
 }
 
+/// ASTM E2022's Lagrange coefficients `(interval − 1, 4 or 3)`: "inner" or "boundary".
+#[pyfunction]
+fn lagrange_coefficients_astm_e2022<'py>(py: Python<'py>, interval: usize, inner: bool) -> Out<'py> {
+    let rows = chromata::colorimetry::astm::lagrange_table(interval, inner);
+    let (n, width) = (rows.len(), if inner { 4 } else { 3 });
+    output(py, rows.into_iter().flatten().collect(), &[n], Some(width))
+}
+
 /// The CIE-tabulated (x, y) of a named illuminant, or None where the CIE tabulates none.
 #[pyfunction]
 fn tabulated_white_point(name: &str, observer: &str) -> PyResult<Option<(f64, f64)>> {
@@ -518,6 +526,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(outer_surface, m)?)?;
     m.add_function(wrap_pyfunction!(pulse_waves, m)?)?;
     m.add_function(wrap_pyfunction!(weighting_factors_astm_e2022, m)?)?;
+    m.add_function(wrap_pyfunction!(lagrange_coefficients_astm_e2022, m)?)?;
     m.add_function(wrap_pyfunction!(tabulated_white_point, m)?)?;
     Ok(())
 }

@@ -45,9 +45,10 @@ pub fn lagrange_coefficients(r: f64, n: usize) -> Vec<f64> {
     (0..n).map(|j| (0..n).filter(|&i| i != j).map(|i| (r - i as f64) / (j as f64 - i as f64)).product()).collect()
 }
 
-/// ASTM E2022's coefficients for the interval's inner wavelengths: "boundary" (3 nodes,
-/// r = 1/i … 1 − 1/i) or "inner" (4 nodes, r + 1).
-fn lagrange_table(interval: usize, inner: bool) -> Vec<Vec<f64>> {
+/// ASTM E2022-16's third-order Lagrange interpolating coefficients (its Table 5 at 10 nm) for
+/// the `interval − 1` wavelengths inside an interval: "boundary" (3 nodes, the first and last
+/// intervals: r = 1/i … 1 − 1/i) or "inner" (4 nodes, at r + 1), one row per wavelength.
+pub fn lagrange_table(interval: usize, inner: bool) -> Vec<Vec<f64>> {
     (1..interval)
         .map(|k| {
             let r = k as f64 / interval as f64;
