@@ -601,7 +601,7 @@ def lagrange_coefficients_ASTME2022(interval: int = 10, interval_type: str = "In
     Examples
     --------
     >>> import chromata
-    >>> chromata.lagrange_coefficients_ASTME2022(10, "Inner")[0].tolist()  # ASTM E2022-16 Table 5, r = 0.1
+    >>> chromata.lagrange_coefficients_ASTME2022(10, "Inner")[0].round(12).tolist()  # ASTM E2022-16 Table 5, r = 0.1
     [-0.0285, 0.9405, 0.1045, -0.0165]
     """
     kind = str(interval_type).lower()

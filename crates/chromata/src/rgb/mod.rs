@@ -23,6 +23,8 @@
 
 pub mod curves;
 pub mod gamut;
+#[cfg(target_arch = "x86_64")]
+mod int_avx512;
 pub mod pipeline;
 pub mod transfer;
 

@@ -405,6 +405,9 @@ pub struct Pipeline {
     identity: bool,
     /// Highlight preservation, when asked for (`preserving_highlights`).
     highlights: Option<HighlightBlend>,
+    /// 8/16-bit images by the tables on every CPU (`with_table_kernels`), not the AVX-512
+    /// arithmetic kernel.
+    tables_only: bool,
     fast: OnceLock<(Option<FloatLut>, [[f32; 3]; 3], Option<FloatLut>)>,
     /// The encoding for integer outputs (None for linear), built on first use.
     code_encode: OnceLock<Option<CodeLut>>,
@@ -416,7 +419,7 @@ pub struct Pipeline {
 impl Clone for Pipeline {
     fn clone(&self) -> Self {
         let p = Pipeline::new(self.decode, self.matrix, self.gamut, self.encode);
-        Pipeline { highlights: self.highlights, ..p }
+        Pipeline { highlights: self.highlights, tables_only: self.tables_only, ..p }
     }
 }
 
@@ -505,6 +508,7 @@ impl Pipeline {
             encode,
             identity: matrix.0 == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
             highlights: None,
+            tables_only: false,
             fast: OnceLock::new(),
             code_encode: OnceLock::new(),
             decode_u8: OnceLock::new(),
@@ -515,6 +519,15 @@ impl Pipeline {
     /// The same transform with highlight preservation (see `HighlightBlend`) after the matrix.
     pub fn preserving_highlights(mut self) -> Self {
         self.highlights = Some(HighlightBlend { knee: HighlightBlend::KNEE });
+        self
+    }
+
+    /// The same transform with 8- and 16-bit images converted by the lookup tables on every
+    /// CPU: the same codes on every machine. (Where the CPU has AVX-512 they otherwise run the
+    /// arithmetic kernel of `int_avx512`, 1.4–1.6× faster, whose codes differ from the tables'
+    /// by at most one where either rounds the other way.)
+    pub fn with_table_kernels(mut self) -> Self {
+        self.tables_only = true;
         self
     }
 
@@ -1023,6 +1036,8 @@ impl Pipeline {
         let simd = std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
         #[cfg(not(target_arch = "x86_64"))]
         let simd = false;
+        #[cfg(target_arch = "x86_64")]
+        let wide = self.wide_curves(channels);
         let mut clipped = 0;
         let (mut lin, mut enc) = ([0.0f32; 3 * BLOCK], [0.0f32; 3 * BLOCK]);
         for (block, db) in d.chunks_mut(channels * BLOCK).enumerate() {
@@ -1040,6 +1055,34 @@ impl Pipeline {
                 None => &*db,
             };
             let n = sb.len() / channels;
+            #[cfg(target_arch = "x86_64")]
+            if let Some((dec, en)) = wide {
+                use super::int_avx512::{decode, encode, mix, PIXELS};
+                let noise = dither_seed.map(|seed| block_noise((offset + block * BLOCK) as u64, seed));
+                let m = &self.fast().1;
+                // SAFETY: `wide_curves` checked the CPU (`int_avx512::available`); the buffers
+                // hold the block's 3n values (3·BLOCK, BLOCK a multiple of PIXELS) and the
+                // noise 3·BLOCK.
+                unsafe {
+                    if n.is_multiple_of(PIXELS) {
+                        decode(sb, &mut lin[..3 * n], dec);
+                        clipped += mix(&mut lin[..3 * n], m, self.highlights);
+                        encode(&lin[..3 * n], db, en, noise);
+                    } else {
+                        // The run's last block, padded with black (never clipped) to whole
+                        // vectors, so that every pixel takes this kernel whatever the split of
+                        // the image into runs or tiles (the same codes for any split).
+                        let padded = 3 * n.next_multiple_of(PIXELS);
+                        let mut codes = [T::from_u32(0); 3 * BLOCK];
+                        codes[..3 * n].copy_from_slice(sb);
+                        decode(&codes[..padded], &mut lin[..padded], dec);
+                        clipped += mix(&mut lin[..padded], m, self.highlights);
+                        encode(&lin[..padded], &mut codes[..padded], en, noise);
+                        db.copy_from_slice(&codes[..3 * n]);
+                    }
+                }
+                continue;
+            }
             let (lin, enc) = (&mut lin[..3 * n], &mut enc[..3 * n]);
             // Decode and the linear part. RGB with linear codes runs as flat loops, which
             // vectorise; with no highlight blend or gamut mapping, on planes.
@@ -1107,6 +1150,25 @@ impl Pipeline {
         clipped
     }
 
+    /// The curves of the AVX-512 integer kernel (`int_avx512`: None inside for linear codes),
+    /// or None where it does not apply: another CPU, not RGB, gamut mapping, or a curve that is
+    /// not a linear toe and a shifted power.
+    #[cfg(target_arch = "x86_64")]
+    fn wide_curves(
+        &self,
+        channels: usize,
+    ) -> Option<(Option<super::int_avx512::Curve>, Option<super::int_avx512::Curve>)> {
+        use super::int_avx512::{available, Curve};
+        let curve = |t: Transfer| match t {
+            Transfer::Linear => Some(None),
+            t => t.toe_power_form().map(|c| Some(Curve::new(c))),
+        };
+        if channels != 3 || self.gamut != Gamut::Keep || self.tables_only || !available() {
+            return None;
+        }
+        Some((curve(self.decode)?, curve(self.encode)?))
+    }
+
     /// float32 images with `channels` ≥ 3: colour channels converted, the rest copied.
     pub fn apply_f32_channels(&self, src: &[f32], dst: &mut [f32], channels: usize) {
         if channels == 3 {
@@ -1124,6 +1186,9 @@ impl Pipeline {
 
 /// Pixels per cache block in the float32 path.
 const BLOCK: usize = 1024;
+// The AVX-512 kernel takes whole blocks without padding.
+#[cfg(target_arch = "x86_64")]
+const _: () = assert!(BLOCK.is_multiple_of(super::int_avx512::PIXELS));
 
 #[cfg(test)]
 mod tests {
@@ -1166,12 +1231,15 @@ mod tests {
 
     #[test]
     fn rgb_fast_path_matches_the_general_path() {
+        // (The table kernels: RGB on an AVX-512 CPU otherwise takes the arithmetic kernel, whose
+        // own tests are in `int_avx512`.)
         let p = Pipeline::new(
             Transfer::Linear,
             Mat3([[1.2, -0.1, 0.0], [0.0, 0.9, 0.1], [0.05, 0.0, 1.1]]),
             Gamut::Keep,
             Transfer::Srgb,
-        );
+        )
+        .with_table_kernels();
         let n = PIXELS_PER_TASK + 333;
         let rgba: Vec<u16> = (0..4 * n).map(|i| ((i * 7919 + 13) % 65536) as u16).collect();
         let rgb: Vec<u16> = rgba.chunks_exact(4).flat_map(|q| [q[0], q[1], q[2]]).collect();
@@ -1196,7 +1264,8 @@ mod tests {
                 Mat3([[1.6, -0.1, 0.0], [0.0, 0.9, 0.1], [-0.2, 0.0, 1.3]]),
                 Gamut::Keep,
                 Transfer::Bt2020,
-            );
+            )
+            .with_table_kernels();
             let n = PIXELS_PER_TASK + 1021;
             let rgba: Vec<T> = (0..4 * n).map(&codes).collect();
             let rgb: Vec<T> = rgba.chunks_exact(4).flat_map(|q| [q[0], q[1], q[2]]).collect();

@@ -473,6 +473,51 @@ impl Transfer {
     }
 }
 
+/// A curve of the form "a linear toe, then a shifted power" — encode: s·x below `toe`,
+/// a·x^p − (a − 1) above; decode: y/s below `toe_decoded`, ((y + a − 1)/a)^(1/p) above — with
+/// its constants: the form the integer kernels evaluate with a vectorised power
+/// (`Transfer::toe_power_form`). For the pure powers a = 1 and there is no toe.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ToePower {
+    /// The power branch's scale a (its offset is a − 1).
+    pub a: f64,
+    /// The encoding's exponent p.
+    pub p: f64,
+    /// The linear value below which the encoding is the toe (0: none).
+    pub toe: f64,
+    /// The toe's slope s.
+    pub slope: f64,
+    /// The encoded value below which the decoding is the toe (its own switch, since BT.709's
+    /// branches miss each other; see `toe_power`).
+    pub toe_decoded: f64,
+}
+
+impl Transfer {
+    /// The curve's constants when it is a linear toe and a shifted power (sRGB, BT.709,
+    /// BT.2020, BT.1886, the pure powers, ROMM), None for the others.
+    pub fn toe_power_form(&self) -> Option<ToePower> {
+        let pure = |g: f64| ToePower { a: 1.0, p: 1.0 / g, toe: 0.0, slope: 1.0, toe_decoded: 0.0 };
+        let bt = |beta: f64, alpha: f64| ToePower {
+            a: alpha,
+            p: 0.45,
+            toe: beta,
+            slope: 4.5,
+            toe_decoded: alpha * beta.powf(0.45) - (alpha - 1.0),
+        };
+        Some(match *self {
+            Transfer::Srgb => ToePower { a: 1.055, p: 1.0 / 2.4, toe: 0.0031308, slope: 12.92, toe_decoded: 0.04045 },
+            Transfer::Bt709 => bt(0.018, 1.099),
+            Transfer::Bt2020 => bt(BT2020_BETA, BT2020_ALPHA),
+            Transfer::Bt1886 => pure(2.4),
+            Transfer::Gamma(g) => pure(g),
+            Transfer::Romm => {
+                ToePower { a: 1.0, p: 1.0 / 1.8, toe: 1.0 / 512.0, slope: 16.0, toe_decoded: 16.0 / 512.0 }
+            }
+            _ => return None,
+        })
+    }
+}
+
 /// BT.709 / BT.2020's OETF (4.5·x below β, α·x^0.45 − (α − 1) above) or its inverse, which
 /// switches where the power branch starts.
 fn toe_power<R: Run>(run: R, encode: bool, beta: f64, alpha: f64) -> R::Out {
@@ -824,6 +869,19 @@ mod tests {
         // (48/52.37)^(1/2.6).
         assert!((Transfer::St428.decode(1.0) - 52.37 / 48.0).abs() < 1e-15);
         assert!((Transfer::St428.encode(1.0) - (48.0f64 / 52.37).powf(1.0 / 2.6)).abs() < 1e-15);
+        // The toe-power constants give the curves themselves (either side of each switch).
+        for t in
+            [Transfer::Srgb, Transfer::Bt709, Transfer::Bt2020, Transfer::Bt1886, Transfer::Gamma(2.2), Transfer::Romm]
+        {
+            let c = t.toe_power_form().unwrap();
+            for x in [0.0005, 0.001953125, 0.003, 0.0032, 0.017, 0.019, 0.2, 0.5, 1.0] {
+                let e = if x < c.toe { c.slope * x } else { c.a * x.powf(c.p) - (c.a - 1.0) };
+                assert!((e - t.encode(x)).abs() < 1e-15, "{t:?} encode {x}");
+                let d = if x < c.toe_decoded { x / c.slope } else { ((x + c.a - 1.0) / c.a).powf(1.0 / c.p) };
+                assert!((d - t.decode(x)).abs() < 1e-15, "{t:?} decode {x}");
+            }
+        }
+        assert!(Transfer::Pq.toe_power_form().is_none());
         // (Python tests compare every curve with colour-science's implementation to 1e-12.)
     }
 
