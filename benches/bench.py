@@ -681,6 +681,11 @@ def bench_models(n: int = 100_000) -> None:
     cmfs2 = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
     lam = rng.uniform(360.0, 830.0, n)
     pair("wavelength_to_XYZ 10⁵", lambda: ch.wavelength_to_XYZ(lam), lambda: colour.wavelength_to_XYZ(lam, cmfs2), atol=1e-12)
+    lam_c = rng.uniform(400, 720, n)
+    pair("LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs 10⁵", lambda: ch.LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs(lam_c),
+         lambda: colour.colorimetry.LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs(lam_c), atol=1e-12)
+    pair("RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs 10⁵", lambda: ch.RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs(lam_c),
+         lambda: colour.colorimetry.RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs(lam_c), atol=1e-12)
     T = rng.uniform(2000, 14000, n)
     pair("CCT_to_mired 10⁵", lambda: ch.CCT_to_mired(T), lambda: colour.temperature.CCT_to_mired(T))
     peaks, widths = rng.uniform(420, 680, (1000, 3)), rng.uniform(10, 40, (1000, 3))

@@ -175,6 +175,11 @@ ADAPTERS = {
         "D65" if illuminant is None else c.Spectrum.from_colour(illuminant),
         (360, 780, 5) if cmfs is None else (cmfs.shape.start, cmfs.shape.end, cmfs.shape.interval),
     ).to_colour(),
+    "RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs": c.RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs,
+    "RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs": c.RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs,
+    "RGB_10_degree_cmfs_to_LMS_10_degree_cmfs": c.RGB_10_degree_cmfs_to_LMS_10_degree_cmfs,
+    "LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs": c.LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs,
+    "LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs": c.LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs,
     "lagrange_coefficients_ASTME2022": c.lagrange_coefficients_ASTME2022,
     "tristimulus_weighting_factors_ASTME2022": lambda cmfs, illuminant, shape, k=None: c.tristimulus_weighting_factors_ASTME2022(
         _observer(cmfs), c.Spectrum.from_colour(illuminant), (shape.start, shape.end, shape.interval), k
@@ -430,6 +435,11 @@ CASES = [
     ("colour.models.rgb.transfer_functions.tests.test_itur_bt_2100", "TestOotf_BT2100_HLG_1", ["test_ootf_BT2100_HLG_1", "test_n_dimensional_ootf_BT2100_HLG_1"], ["ootf_BT2100_HLG_1"]),
     ("colour.models.rgb.transfer_functions.tests.test_itur_bt_2100", "TestOotf_inverse_BT2100_HLG_1", ["test_ootf_inverse_BT2100_HLG_1", "test_n_dimensional_ootf_inverse_BT2100_HLG_1", "test_nan_ootf_inverse_BT2100_HLG_1"], ["ootf_inverse_BT2100_HLG_1"]),
     ("colour.recovery.tests.test_meng2015", "TestXYZ_to_sd_Meng2015", ["test_XYZ_to_sd_Meng2015"], ["XYZ_to_sd_Meng2015"]),
+    ("colour.colorimetry.tests.test_transformations", "TestRGB_2_degree_cmfs_to_XYZ_2_degree_cmfs", ["test_RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs", "test_n_dimensional_RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs", "test_nan_RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs"], ["RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs"]),
+    ("colour.colorimetry.tests.test_transformations", "TestRGB_10_degree_cmfs_to_XYZ_10_degree_cmfs", ["test_RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs", "test_n_dimensional_RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs", "test_nan_RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs"], ["RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs"]),
+    ("colour.colorimetry.tests.test_transformations", "TestRGB_10_degree_cmfs_to_LMS_10_degree_cmfs", ["test_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs", "test_n_dimensional_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs", "test_nan_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs"], ["RGB_10_degree_cmfs_to_LMS_10_degree_cmfs"]),
+    ("colour.colorimetry.tests.test_transformations", "TestLMS_2_degree_cmfs_to_XYZ_2_degree_cmfs", ["test_LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs", "test_n_dimensional_LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs", "test_nan_LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs"], ["LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs"]),
+    ("colour.colorimetry.tests.test_transformations", "TestLMS_10_degree_cmfs_to_XYZ_10_degree_cmfs", ["test_LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs", "test_n_dimensional_LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs", "test_nan_LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs"], ["LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs"]),
     ("colour.colorimetry.tests.test_tristimulus_values", "TestLagrangeCoefficientsASTME2022", ["test_lagrange_coefficients_ASTME2022"], ["lagrange_coefficients_ASTME2022"]),
     ("colour.colorimetry.tests.test_tristimulus_values", "TestTristimulusWeightingFactorsASTME2022", ["test_tristimulus_weighting_factors_ASTME2022"], ["tristimulus_weighting_factors_ASTME2022"]),
     ("colour.volume.tests.test_spectrum", "TestIsWithinVisibleSpectrum", ["test_is_within_visible_spectrum", "test_n_dimensional_is_within_visible_spectrum", "test_nan_is_within_visible_spectrum"], ["is_within_visible_spectrum"]),
@@ -716,3 +726,28 @@ def test_von_kries_names_against_colour():
     W[3] = 0.0
     out = c.chromatic_adaptation_VonKries(X, W, WR)
     assert np.isnan(out[3]).all() and np.isfinite(np.delete(out, 3, axis=0)).all()
+
+
+def test_cmf_transformations_equal_colour_and_their_tables_are_colours():
+    """The cone fundamentals and RGB colour-matching functions are colour-science's tables
+    (the same values at every sample), and the five transformations equal colour's on its 5 nm
+    grids to 1e-12 and, for all but the 1931 one, at 10⁴ random wavelengths (colour interpolates
+    V(λ) from its 5 nm samples there; chromata from the CIE's 1 nm table: within 6e-4)."""
+    import colour
+
+    for name in list(c.MSDS_CMFS_LMS) + list(c.MSDS_CMFS_RGB):
+        ours = c.matching_functions(name)
+        theirs = colour.colorimetry.MSDS_CMFS[name]
+        np.testing.assert_array_equal(ours.wavelengths, theirs.wavelengths)
+        np.testing.assert_allclose(ours.values.T, theirs.values, rtol=0, atol=0)
+    assert "stockman sharpe 10 degree cone fundamentals" in c.MSDS_CMFS_LMS
+    rng = np.random.default_rng(4)
+    for f in ["RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs", "RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs", "RGB_10_degree_cmfs_to_LMS_10_degree_cmfs",
+              "LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs", "LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs"]:
+        grid = np.arange(400.0, 725.0, 5.0)
+        np.testing.assert_allclose(getattr(c, f)(grid), getattr(colour.colorimetry, f)(grid), rtol=0, atol=1e-12)
+        wl = rng.uniform(400, 720, 10_000)
+        tol = 6e-4 if f.startswith("RGB_2") else 1e-12
+        np.testing.assert_allclose(getattr(c, f)(wl), getattr(colour.colorimetry, f)(wl), rtol=0, atol=tol, err_msg=f)
+    out = c.LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs([300.0, np.nan, 555.0])
+    assert np.isnan(out[:2]).all() and np.isfinite(out[2]).all()

@@ -30,6 +30,14 @@ __all__ = [
     "SDS_ILLUMINANTS",
     "wavelength_to_XYZ",
     "MSDS_CMFS",
+    "MSDS_CMFS_LMS",
+    "MSDS_CMFS_RGB",
+    "matching_functions",
+    "RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs",
+    "RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs",
+    "RGB_10_degree_cmfs_to_LMS_10_degree_cmfs",
+    "LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs",
+    "LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs",
     "CCS_ILLUMINANTS",
     "planck_law",
     "blackbody_spectral_radiance",
@@ -751,6 +759,105 @@ MSDS_CMFS: Mapping[str, Spectrum] = _Named(OBSERVERS, observer, _core.canonical_
 """colour-science's `MSDS_CMFS` for the CIE standard observers: x̄ȳz̄ `(3, n)` by name (chromata's,
 colour's "CIE 1931 2 Degree Standard Observer", or its aliases "cie_2_1931", "cie_10_1964").
 The cone fundamentals and RGB CMFs colour also files there are not included."""
+
+
+def matching_functions(name: str) -> Spectrum:
+    """A set of cone fundamentals or of RGB colour-matching functions, values `(3, n)` (l̄m̄s̄ or
+    r̄ḡb̄), Sprague-interpolated as colour-science's: Stockman & Sharpe's 2° and 10° cone
+    fundamentals (390–830 nm, 1 nm; CIE 170-1's), Smith & Pokorny 1975 (380–780 nm, 5 nm),
+    Wright & Guild's 1931 2°, Stiles & Burch's 1955 2° and 1959 10° RGB colour-matching functions
+    (5 nm) — CVRL's tables, by colour-science's names (`MSDS_CMFS_LMS`, `MSDS_CMFS_RGB`).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> lms = chromata.matching_functions("Stockman & Sharpe 2 Degree Cone Fundamentals")
+    >>> lms.shape, float(lms.values.max().round(3))  # CVRL's fundamentals peak at 1
+    ((3,), 1.0)
+    """
+    _, _, wl, values = _core.matching_functions(name)
+    return Spectrum(wl, values, "sprague")
+
+
+MSDS_CMFS_LMS: Mapping[str, Spectrum] = _Named(
+    tuple(_core.matching_function_names("LMS")), matching_functions, _core.canonical_matching_functions, "cone fundamentals"
+)
+"""colour-science's `MSDS_CMFS_LMS`: the cone fundamentals (`matching_functions`) by name."""
+
+MSDS_CMFS_RGB: Mapping[str, Spectrum] = _Named(
+    tuple(_core.matching_function_names("RGB")), matching_functions, _core.canonical_matching_functions, "RGB colour-matching functions"
+)
+"""colour-science's `MSDS_CMFS_RGB`: the RGB colour-matching functions (`matching_functions`) by name."""
+
+
+def _cmf_transformation(wavelength: ArrayLike, which: str) -> NDArray[np.float64]:
+    w = as_float64(wavelength, "wavelength")
+    return np.asarray(_core.cmf_transformation(np.ascontiguousarray(w.reshape(-1)), which)).reshape(w.shape + (3,))
+
+
+def RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs(wavelength: ArrayLike) -> NDArray[np.float64]:
+    """The CIE 1931 2° x̄ȳz̄ `(..., 3)` at `wavelength` from Wright & Guild's 1931 r̄ḡb̄ and the
+    CIE 1924 V(λ), by CIE 1931's transformation (380–780 nm; NaN outside).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs(700).round(4).tolist()  # CIE 1931: 0.011359, 0.004102, 0
+    [0.0114, 0.0041, 0.0]
+    """
+    return _cmf_transformation(wavelength, "RGB 2 to XYZ 2")
+
+
+def RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs(wavelength: ArrayLike) -> NDArray[np.float64]:
+    """The CIE 1964 10° x̄ȳz̄ `(..., 3)` at `wavelength` from Stiles & Burch's 1959 10° r̄ḡb̄ by CIE
+    015's matrix (390–830 nm; NaN outside).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs(700)[:2].round(4).tolist()  # CIE 1964: 0.009577, 0.003718
+    [0.0096, 0.0038]
+    """
+    return _cmf_transformation(wavelength, "RGB 10 to XYZ 10")
+
+
+def RGB_10_degree_cmfs_to_LMS_10_degree_cmfs(wavelength: ArrayLike) -> NDArray[np.float64]:
+    """Stockman & Sharpe's 10° l̄m̄s̄ `(..., 3)` at `wavelength` from Stiles & Burch's 1959 10°
+    r̄ḡb̄ (Stockman & Sharpe 2000's matrix; s̄ = 0 above 505 nm; 390–830 nm, NaN outside).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.RGB_10_degree_cmfs_to_LMS_10_degree_cmfs(700).round(4).tolist()
+    [0.0053, 0.0003, 0.0]
+    """
+    return _cmf_transformation(wavelength, "RGB 10 to LMS 10")
+
+
+def LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs(wavelength: ArrayLike) -> NDArray[np.float64]:
+    """The CIE 2015 2° x̄ȳz̄ `(..., 3)` at `wavelength` from Stockman & Sharpe's 2° cone
+    fundamentals by CIE 170-2:2015's matrix (390–830 nm; NaN outside).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs(700).round(4).tolist()  # the CIE 2015 2° observer's values
+    [0.011, 0.0042, 0.0]
+    """
+    return _cmf_transformation(wavelength, "LMS 2 to XYZ 2")
+
+
+def LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs(wavelength: ArrayLike) -> NDArray[np.float64]:
+    """The CIE 2015 10° x̄ȳz̄ `(..., 3)` at `wavelength` from Stockman & Sharpe's 10° cone
+    fundamentals by CIE 170-2:2015's matrix (390–830 nm; NaN outside).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs(700).round(4).tolist()  # the CIE 2015 10° observer's values
+    [0.0098, 0.0038, 0.0]
+    """
+    return _cmf_transformation(wavelength, "LMS 10 to XYZ 10")
 
 
 def _white_points(observer_name: str) -> Mapping[str, NDArray[np.float64]]:

@@ -236,6 +236,27 @@ fn mesopic_weighting<'py>(
     output(py, v, &shape, None)
 }
 
+/// A CIE observer from the functions it was made of (`colorimetry::cmf_transformations`):
+/// `which` is "RGB 2 to XYZ 2", "RGB 10 to XYZ 10", "RGB 10 to LMS 10", "LMS 2 to XYZ 2" or
+/// "LMS 10 to XYZ 10"; wavelengths `(...)` → `(..., 3)`.
+#[pyfunction]
+fn cmf_transformation<'py>(py: Python<'py>, wavelengths: PyReadonlyArrayDyn<'py, f64>, which: &str) -> Out<'py> {
+    use chromata::colorimetry::cmf_transformations as t;
+    let f = match which {
+        "RGB 2 to XYZ 2" => t::rgb_2_degree_to_xyz_2_degree,
+        "RGB 10 to XYZ 10" => t::rgb_10_degree_to_xyz_10_degree,
+        "RGB 10 to LMS 10" => t::rgb_10_degree_to_lms_10_degree,
+        "LMS 2 to XYZ 2" => t::lms_2_degree_to_xyz_2_degree,
+        "LMS 10 to XYZ 10" => t::lms_10_degree_to_xyz_10_degree,
+        _ => return Err(pyo3::exceptions::PyValueError::new_err(format!("unknown transformation {which:?}"))),
+    };
+    let w = input(&wavelengths, None, "wavelength")?;
+    let shape = w.shape().to_vec();
+    let data = w.data().to_vec();
+    let v = detach(py, || f(&data)).map_err(to_py_err)?;
+    output(py, v.into_iter().flatten().collect(), &shape, Some(3))
+}
+
 /// Whether XYZ `(..., 3)` lies within "visible" (the object colour solid of `observer` under
 /// `illuminant`, default E), "pointer" or "macadam <A|C|D65>"; `(...)` booleans.
 #[pyfunction]
@@ -527,6 +548,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pulse_waves, m)?)?;
     m.add_function(wrap_pyfunction!(weighting_factors_astm_e2022, m)?)?;
     m.add_function(wrap_pyfunction!(lagrange_coefficients_astm_e2022, m)?)?;
+    m.add_function(wrap_pyfunction!(cmf_transformation, m)?)?;
     m.add_function(wrap_pyfunction!(tabulated_white_point, m)?)?;
     Ok(())
 }

@@ -166,6 +166,34 @@ fn light_source<'py>(
     Ok((canonical, s.wavelengths().to_vec(), output(py, s.values().to_vec(), &[], Some(n))?, s.interpolation().name()))
 }
 
+/// A set of cone fundamentals or RGB colour-matching functions
+/// (`chromata::spectral::matching_functions`): (canonical name, "LMS" or "RGB", wavelengths,
+/// values (3, n)).
+#[pyfunction]
+fn matching_functions<'py>(
+    py: Python<'py>,
+    name: &str,
+) -> PyResult<(&'static str, &'static str, Vec<f64>, Bound<'py, PyArrayDyn<f64>>)> {
+    use chromata::spectral::matching_functions as mf;
+    let canonical = mf::canonical_name(name).map_err(to_py_err)?;
+    let (t, kind) = mf::table(canonical).map_err(to_py_err)?;
+    let n = t.wavelengths.len();
+    let kind = if kind == mf::Kind::Lms { "LMS" } else { "RGB" };
+    Ok((canonical, kind, t.wavelengths.clone(), output(py, t.values.clone(), &[3], Some(n))?))
+}
+
+/// The names of the cone fundamentals ("LMS") or of the RGB colour-matching functions ("RGB").
+#[pyfunction]
+fn matching_function_names(kind: &str) -> Vec<&'static str> {
+    use chromata::spectral::matching_functions as mf;
+    mf::names(if kind == "LMS" { mf::Kind::Lms } else { mf::Kind::Rgb })
+}
+
+#[pyfunction]
+fn canonical_matching_functions(name: &str) -> PyResult<&'static str> {
+    chromata::spectral::matching_functions::canonical_name(name).map_err(to_py_err)
+}
+
 #[pyfunction]
 fn light_source_names() -> Vec<&'static str> {
     chromata::spectral::light_sources::names()
@@ -311,6 +339,9 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(light_source, m)?)?;
     m.add_function(wrap_pyfunction!(resample_points, m)?)?;
     m.add_function(wrap_pyfunction!(light_source_names, m)?)?;
+    m.add_function(wrap_pyfunction!(matching_functions, m)?)?;
+    m.add_function(wrap_pyfunction!(matching_function_names, m)?)?;
+    m.add_function(wrap_pyfunction!(canonical_matching_functions, m)?)?;
     m.add_function(wrap_pyfunction!(canonical_light_source, m)?)?;
     m.add_function(wrap_pyfunction!(bandpass_correction_stearns, m)?)?;
     m.add_function(wrap_pyfunction!(spectral_uniformity, m)?)?;

@@ -5,7 +5,9 @@
 //! differences (`lab`: ΔE*ab 1976, CIE 1994, CIEDE2000 per CIE 142-2001), lightness from
 //! luminance and back by CIE 1976 and five other models (`lightness`), CIELUV (`luv`), CIE 1964
 //! U*V*W* (`uvw`), dominant wavelength and purity (`dominant`), and the photometry of lights
-//! (`photometry`: flux, efficiency, efficacy, mesopic functions of CIE 191:2010).
+//! (`photometry`: flux, efficiency, efficacy, mesopic functions of CIE 191:2010), and the CIE
+//! observers from the experiments' RGB functions and the cone fundamentals
+//! (`cmf_transformations`).
 //! Standards: CIE 015:2018.
 //!
 //! Tristimulus values from spectra by summation (CIE 015:2018 §7): X = k Σ φ(λ) x̄(λ) Δλ.
@@ -29,6 +31,7 @@
 
 pub mod astm;
 pub mod chromaticity;
+pub mod cmf_transformations;
 pub mod dominant;
 pub mod lab;
 pub mod lightness;

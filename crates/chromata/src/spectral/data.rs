@@ -52,6 +52,14 @@ table!(colour_evaluation_samples, "cie_224_colour_evaluation_samples_1nm.csv");
 table!(cqs_samples_9_0, "quality", "nist_cqs_9.0_vs_5nm.csv");
 table!(cqs_samples_7_4, "quality", "nist_cqs_7.4_vs_5nm.csv");
 
+// Cone fundamentals and the RGB colour-matching functions of the colour-matching experiments
+// (see `matching_functions`): CVRL's tables, via colour-science 0.4.7.
+table!(stockman_sharpe_2, "cvrl", "stockman_sharpe_2deg_cone_fundamentals_1nm.csv");
+table!(stockman_sharpe_10, "cvrl", "stockman_sharpe_10deg_cone_fundamentals_1nm.csv");
+table!(smith_pokorny_1975, "cvrl", "smith_pokorny_1975_normal_trichromats_5nm.csv");
+table!(wright_guild_1931, "cvrl", "wright_guild_1931_2deg_rgb_cmfs_5nm.csv");
+table!(stiles_burch_1955, "cvrl", "stiles_burch_1955_2deg_rgb_cmfs_5nm.csv");
+table!(stiles_burch_1959, "cvrl", "stiles_burch_1959_10deg_rgb_cmfs_5nm.csv");
 // Measured lamps (see `light_sources`): the NIST CQS 7.4 spreadsheet's, RIT's (Pointer's data),
 // the Kinoton 75P projector lamp; via colour-science 0.4.7 (BSD-3).
 table!(nist_cqs_lamps, "light_sources", "nist_cqs_7.4_lamps_5nm.csv");

@@ -4,7 +4,8 @@
 //! (`interpolation`: Sprague per CIE 167:2005, cubic spline, linear), spectral CSV files
 //! (`csv`), the CIE standard observers (`observer`: CIE 1931 2°, 1964 10°, CIE 170-2:2015),
 //! the CIE illuminants (`illuminant`: A, B, C, the D series at any CCT, E, FL, HP, LED; CIE
-//! 015:2018), measured lamps (`light_sources`: NIST CQS, RIT), model spectra (`generation`: Gaussians, Ohno 2005 LEDs), Planck's law (`planck`),
+//! 015:2018), measured lamps (`light_sources`: NIST CQS, RIT), cone fundamentals and the RGB
+//! colour-matching functions of the 1931–1959 experiments (`matching_functions`), model spectra (`generation`: Gaussians, Ohno 2005 LEDs), Planck's law (`planck`),
 //! operations on measured spectra (`processing`: Stearns & Stearns' bandpass correction,
 //! spectral uniformity)
 //! and the tables compiled into the crate (`data`, from the
@@ -22,6 +23,7 @@ pub mod generation;
 pub mod illuminant;
 pub mod interpolation;
 pub mod light_sources;
+pub mod matching_functions;
 pub mod observer;
 pub mod planck;
 pub mod processing;
