@@ -577,3 +577,19 @@ def test_measured_lamps_are_colours_data():
     assert c.light_source("HPS", [380.0, 555.0, 900.0]).values[2] == c.light_source("HPS").values[-1]  # end value beyond
     with pytest.raises(ValueError, match='did you mean "Neodimium Incandescent"'):
         c.light_source("Neodymium Incandescent")
+
+
+def test_colour_science_integration_names_are_the_same_calls():
+    """sd_to_XYZ_integration / msds_to_XYZ / msds_to_XYZ_integration (colour-science's names)
+    give sd_to_XYZ's values, by either method; options of the other method are refused."""
+    rng = np.random.default_rng(8)
+    msds = c.Spectrum(np.arange(380.0, 781.0, 5.0), rng.uniform(0, 1, (4, 81)))
+    ref = c.sd_to_XYZ(msds, "CIE 1964 10", "A")
+    np.testing.assert_array_equal(c.sd_to_XYZ_integration(msds, "CIE 1964 10", "A"), ref)
+    np.testing.assert_array_equal(c.msds_to_XYZ(msds, "CIE 1964 10", "A"), ref)
+    np.testing.assert_array_equal(c.msds_to_XYZ_integration(msds, "CIE 1964 10", "A", shape=(380, 780, 5)),
+                                  c.sd_to_XYZ(msds, "CIE 1964 10", "A", (380, 780, 5)))
+    np.testing.assert_array_equal(c.msds_to_XYZ(msds, "CIE 1931 2", "D65", method="ASTM E308", use_practice_range=False),
+                                  c.sd_to_XYZ_ASTME308(msds, "CIE 1931 2", "D65", use_practice_range=False))
+    with pytest.raises(TypeError, match="shape"):
+        c.msds_to_XYZ(msds, use_practice_range=False)

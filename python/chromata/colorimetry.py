@@ -138,6 +138,9 @@ __all__ = [
     "msds_zeros",
     "msds_ones",
     "sd_to_XYZ_ASTME308",
+    "sd_to_XYZ_integration",
+    "msds_to_XYZ",
+    "msds_to_XYZ_integration",
     "msds_to_XYZ_ASTME308",
     "tristimulus_weighting_factors_ASTME2022",
     "lagrange_coefficients_ASTME2022",
@@ -551,6 +554,61 @@ def sd_to_XYZ_ASTME308(
         sd.wavelengths.tolist(), sd.values, sd.interpolation, observer, _illuminant_parts(illuminant),
         bool(use_practice_range), bool(mi_5nm_omission_method), bool(mi_20nm_interpolation_method), _constant(k),
     )
+
+
+def sd_to_XYZ_integration(
+    sd: Spectrum,
+    observer: str = "CIE 1931 2",
+    illuminant: Spectrum | str | None = None,
+    k: float | None = None,
+    shape: Sequence[float] | None = None,
+) -> NDArray[np.float64]:
+    """colour-science's name for `sd_to_XYZ(..., method="CIE 015")`: summation on `shape`
+    (default 1 nm, 360–830 nm) by CIE 015:2018 §7. Values on chromata's scale (the perfect
+    reflector, or an equal-energy light, at Y = 1; colour's at 100 under an illuminant).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> patch = chromata.Spectrum([380, 780], [0.5, 0.5], interpolation='linear')
+    >>> float(chromata.sd_to_XYZ_integration(patch, illuminant='D65')[1].round(6))
+    0.5
+    """
+    return sd_to_XYZ(sd, observer, illuminant, shape, method="CIE 015", k=k)
+
+
+def msds_to_XYZ(
+    msds: Spectrum,
+    observer: str = "CIE 1931 2",
+    illuminant: Spectrum | str | None = None,
+    k: float | None = None,
+    method: str = "CIE 015",
+    **kwargs: Any,
+) -> NDArray[np.float64]:
+    """colour-science's `msds_to_XYZ`: XYZ `msds.shape + (3,)` of many spectra at once, by
+    `method` "CIE 015" (`sd_to_XYZ_integration`, which takes `shape=`) or "ASTM E308"
+    (`msds_to_XYZ_ASTME308`, which takes its options) — `sd_to_XYZ` already takes any number of
+    spectra; this is the same call under colour's name.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> lamps = chromata.Spectrum([380, 780], [[1.0, 1.0], [0.5, 0.5]], interpolation='linear')
+    >>> chromata.msds_to_XYZ(lamps, illuminant='D65')[:, 1].round(6).tolist()
+    [1.0, 0.5]
+    """
+    key = resolve_name(method, ("CIE 015", "ASTM E308"), "integration method")
+    if key == "ASTM E308":
+        return msds_to_XYZ_ASTME308(msds, observer, illuminant, k=k, **kwargs)
+    unknown = set(kwargs) - {"shape"}
+    if unknown:
+        raise TypeError(f'method="CIE 015" takes shape= only, not {", ".join(sorted(unknown))}')
+    return sd_to_XYZ_integration(msds, observer, illuminant, k, kwargs.get("shape"))
+
+
+msds_to_XYZ_integration = sd_to_XYZ_integration
+"""colour-science's `msds_to_XYZ_integration`: `sd_to_XYZ_integration`, which takes any number
+of spectra."""
 
 
 def msds_to_XYZ_ASTME308(
