@@ -181,6 +181,8 @@ ADAPTERS = {
     "LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs": c.LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs,
     "LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs": c.LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs,
     "lagrange_coefficients_ASTME2022": c.lagrange_coefficients_ASTME2022,
+    "RGB_to_sd_Smits1999": c.RGB_to_sd_Smits1999,
+    "XYZ_to_RGB_Smits1999": c.XYZ_to_RGB_Smits1999,
     "tristimulus_weighting_factors_ASTME2022": lambda cmfs, illuminant, shape, k=None: c.tristimulus_weighting_factors_ASTME2022(
         _observer(cmfs), c.Spectrum.from_colour(illuminant), (shape.start, shape.end, shape.interval), k
     ),
@@ -440,6 +442,7 @@ CASES = [
     ("colour.colorimetry.tests.test_transformations", "TestRGB_10_degree_cmfs_to_LMS_10_degree_cmfs", ["test_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs", "test_n_dimensional_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs", "test_nan_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs"], ["RGB_10_degree_cmfs_to_LMS_10_degree_cmfs"]),
     ("colour.colorimetry.tests.test_transformations", "TestLMS_2_degree_cmfs_to_XYZ_2_degree_cmfs", ["test_LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs", "test_n_dimensional_LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs", "test_nan_LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs"], ["LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs"]),
     ("colour.colorimetry.tests.test_transformations", "TestLMS_10_degree_cmfs_to_XYZ_10_degree_cmfs", ["test_LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs", "test_n_dimensional_LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs", "test_nan_LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs"], ["LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs"]),
+    ("colour.recovery.tests.test_smits1999", "TestRGB_to_sd_Smits1999", ["test_RGB_to_sd_Smits1999"], ["RGB_to_sd_Smits1999", "XYZ_to_RGB_Smits1999"]),
     ("colour.colorimetry.tests.test_tristimulus_values", "TestLagrangeCoefficientsASTME2022", ["test_lagrange_coefficients_ASTME2022"], ["lagrange_coefficients_ASTME2022"]),
     ("colour.colorimetry.tests.test_tristimulus_values", "TestTristimulusWeightingFactorsASTME2022", ["test_tristimulus_weighting_factors_ASTME2022"], ["tristimulus_weighting_factors_ASTME2022"]),
     ("colour.volume.tests.test_spectrum", "TestIsWithinVisibleSpectrum", ["test_is_within_visible_spectrum", "test_n_dimensional_is_within_visible_spectrum", "test_nan_is_within_visible_spectrum"], ["is_within_visible_spectrum"]),
@@ -751,3 +754,25 @@ def test_cmf_transformations_equal_colour_and_their_tables_are_colours():
         np.testing.assert_allclose(getattr(c, f)(wl), getattr(colour.colorimetry, f)(wl), rtol=0, atol=tol, err_msg=f)
     out = c.LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs([300.0, np.nan, 555.0])
     assert np.isnan(out[:2]).all() and np.isfinite(out[2]).all()
+
+
+def test_smits_and_jakob_spectra_equal_colour():
+    """RGB_to_sd_Smits1999, XYZ_to_RGB_Smits1999 and sd_Jakob2019 equal colour-science's on random
+    inputs (2000 colours, out of range included; 200 coefficient triples), and are vectorised."""
+    import colour
+    from colour.recovery.smits1999 import XYZ_to_RGB_Smits1999
+
+    rng = np.random.default_rng(11)
+    X = rng.uniform(-0.1, 1.2, (2000, 3))
+    ours = c.RGB_to_sd_Smits1999(X)
+    assert ours.values.shape == (2000, 10)
+    theirs = np.array([colour.recovery.RGB_to_sd_Smits1999(x).values for x in X])
+    np.testing.assert_allclose(ours.values, theirs, rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(ours.wavelengths, colour.recovery.RGB_to_sd_Smits1999(X[0]).wavelengths)
+    np.testing.assert_allclose(c.XYZ_to_RGB_Smits1999(X), XYZ_to_RGB_Smits1999(X), rtol=0, atol=1e-14)
+    coefficients = rng.normal(0, 1, (200, 3)) * [1e-4, 0.1, 10]
+    sd = c.sd_Jakob2019(coefficients)
+    theirs = np.array([colour.recovery.sd_Jakob2019(x).values for x in coefficients])
+    np.testing.assert_allclose(sd.values, theirs, rtol=0, atol=1e-14)
+    np.testing.assert_array_equal(sd.wavelengths, colour.recovery.sd_Jakob2019(coefficients[0]).wavelengths)
+    assert np.isnan(c.RGB_to_sd_Smits1999([np.nan, 0.2, 0.3]).values).all()

@@ -59,6 +59,9 @@ __all__ = [
     "sigmoid_polynomial",
     "is_reflectance_reachable",
     "XYZ_to_sd_Otsu2018",
+    "RGB_to_sd_Smits1999",
+    "XYZ_to_RGB_Smits1999",
+    "sd_Jakob2019",
     "XYZ_to_sd_Meng2015",
     "XYZ_to_sd",
     "XYZ_TO_SD_METHODS",
@@ -459,6 +462,61 @@ def _illuminant_needed(illuminant: Spectrum | str) -> tuple[list[float], list[fl
     if parts is None:
         raise ValueError("an illuminant is needed: a name such as 'D65' or a Spectrum")
     return parts
+
+
+def RGB_to_sd_Smits1999(RGB: ArrayLike) -> Spectrum:
+    """Smits (1999) as colour-science's `RGB_to_sd_Smits1999` gives it: the seven published
+    spectra combined by the ordering of linear RGB `(..., 3)` (in Smits' space: sRGB's
+    primaries, equal-energy white; `XYZ_to_RGB_Smits1999`), on their ten wavelengths
+    (380–720 nm), values `(..., 10)`, linearly interpolated. Taken as they are (no
+    reachability check; `RGB_to_sd(..., method="Smits 1999")` fits chromata's forward model
+    instead). NaN in a colour gives a NaN spectrum.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> RGB = chromata.XYZ_to_RGB_Smits1999([0.20654008, 0.12197225, 0.05136952])
+    >>> chromata.RGB_to_sd_Smits1999(RGB).values[[0, 9]].round(7).tolist()  # colour-science's docstring: 0.0787830, 0.3835649
+    [0.078783, 0.3835649]
+    """
+    wl, values = _core.smits1999(as_float64(RGB, "RGB"))
+    return Spectrum(wl, values, "linear")
+
+
+def XYZ_to_RGB_Smits1999(XYZ: ArrayLike) -> NDArray[np.float64]:
+    """XYZ `(..., 3)` → linear RGB in Smits' space (sRGB's primaries and the equal-energy white
+    E, no adaptation), colour-science's `XYZ_to_RGB_Smits1999`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_RGB_Smits1999([0.21781186, 0.12541048, 0.04697113]).round(6).tolist()  # colour's: 0.4063959, 0.0275289, 0.0398219
+    [0.406396, 0.027529, 0.039822]
+    """
+    from .rgb import normalised_primary_matrix
+
+    M = np.linalg.inv(normalised_primary_matrix(color_space("sRGB").primaries, [1 / 3, 1 / 3]))
+    return np.asarray(as_float64(XYZ, "XYZ") @ M.T)
+
+
+def sd_Jakob2019(coefficients: ArrayLike, shape: Sequence[float] = (360, 780, 5)) -> Spectrum:
+    """Jakob & Hanika (2019)'s spectrum of sigmoid-polynomial coefficients `(..., 3)` (c₀, c₁,
+    c₂ in nm: σ(c₀λ² + c₁λ + c₂), `sigmoid_polynomial`) on `shape` = (start, end, step) nm,
+    colour-science's `sd_Jakob2019`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> sd = chromata.sd_Jakob2019([0.0, 0.0, 0.0], (400, 700, 100))
+    >>> sd.wavelengths.tolist(), sd.values.tolist()  # σ(0) = ½ everywhere
+    ([400.0, 500.0, 600.0, 700.0], [0.5, 0.5, 0.5, 0.5])
+    """
+    start, end, step = (float(v) for v in shape)
+    if not (step > 0 and end >= start):
+        raise ValueError(f"shape must be (start, end, step) with step > 0 and end ≥ start, got {tuple(shape)}")
+    wl = start + step * np.arange(int(np.floor((end - start) / step + 1e-9)) + 1)
+    c = as_float64(coefficients, "coefficients")
+    return Spectrum(wl, sigmoid_polynomial(c, wl).reshape(c.shape[:-1] + (wl.size,)), "sprague")
 
 
 def XYZ_to_sd_Otsu2018(

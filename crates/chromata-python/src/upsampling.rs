@@ -115,6 +115,21 @@ fn forward_model(
 type Spectra<'py> = (Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<bool>>);
 
 /// Spectra for linear RGB `(..., 3)`: (values (..., n), ΔE2000 achieved (...), out of range (...)).
+/// Smits 1999 on its own ten wavelengths (`upsampling::classic::smits_native`): RGB `(..., 3)`
+/// → (wavelengths, values `(..., 10)`).
+#[pyfunction]
+fn smits1999<'py>(
+    py: Python<'py>,
+    rgb: PyReadonlyArrayDyn<'py, f64>,
+) -> PyResult<(Vec<f64>, Bound<'py, PyArrayDyn<f64>>)> {
+    let v = input(&rgb, Some(3), "RGB")?;
+    let lead = v.lead().to_vec();
+    let data = v.data().to_vec();
+    let (wl, values) = detach(py, || chromata::upsampling::classic::smits_native(&data)).map_err(to_py_err)?;
+    let n = wl.len();
+    Ok((wl, output(py, values, &lead, Some(n))?))
+}
+
 #[pyfunction]
 #[pyo3(signature = (space, rgb, wavelengths, method, kind, exact, emission, table=None, basis=None, measure_error=true))]
 #[allow(clippy::too_many_arguments)]
@@ -292,6 +307,7 @@ fn otsu2018_wavelengths() -> Vec<f64> {
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyJakobTable>()?;
     m.add_function(wrap_pyfunction!(sigmoid_polynomial, m)?)?;
+    m.add_function(wrap_pyfunction!(smits1999, m)?)?;
     m.add_function(wrap_pyfunction!(rgb_to_sd, m)?)?;
     m.add_function(wrap_pyfunction!(sd_to_rgb, m)?)?;
     m.add_function(wrap_pyfunction!(reflectance_reachable, m)?)?;

@@ -427,7 +427,7 @@ mod tests {
         fn run<T: IntSample + Into<u32> + Default + Copy>(
             p: &Pipeline,
             label: &str,
-            mut codes: Vec<T>,
+            codes: Vec<T>,
             bounds: [f64; 2],
         ) {
             let top = T::MAX;

@@ -56,13 +56,40 @@ pub fn delta_basis(model: &ForwardModel, at: [f64; 3]) -> [Vec<f64>; 3] {
 /// Smits' seven spectra resampled onto `wavelengths` (linear, constant ends):
 /// [white, cyan, magenta, yellow, red, green, blue].
 pub fn smits_basis(wavelengths: &[f64]) -> Result<Vec<Vec<f64>>> {
-    let t = parse(
-        include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/data/upsampling/smits1999_basis.csv")),
-        "smits1999_basis.csv",
-    )?;
+    let t = smits_table()?;
     let s = Spectrum::new(t.wavelengths.clone(), t.values.clone(), vec![7])?.with_interpolation(Interpolation::Linear);
     let r = s.interpolate(wavelengths, None, Extrapolation::Constant)?;
     Ok((0..7).map(|i| r.row(i).to_vec()).collect())
+}
+
+/// Smits' published table (ten wavelengths, 380–720 nm).
+fn smits_table() -> Result<crate::spectral::csv::SpectralTable> {
+    parse(
+        include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/data/upsampling/smits1999_basis.csv")),
+        "smits1999_basis.csv",
+    )
+}
+
+/// Smits 1999 on its own ten wavelengths, as published and as colour-science's
+/// `RGB_to_sd_Smits1999` gives it: the wavelengths, and for each RGB triple of `rgb` (linear,
+/// three per colour, taken as they are) its spectrum, ten values per colour; NaN in a colour
+/// gives NaN for that colour's spectrum.
+pub fn smits_native(rgb: &[f64]) -> Result<(Vec<f64>, Vec<f64>)> {
+    if !rgb.len().is_multiple_of(3) {
+        return Err(invalid!("RGB comes in triples, got {} values", rgb.len()));
+    }
+    let t = smits_table()?;
+    let basis = smits_basis(&t.wavelengths)?;
+    let n = t.wavelengths.len();
+    let mut out = Vec::with_capacity(rgb.len() / 3 * n);
+    for c in rgb.chunks_exact(3) {
+        if c.iter().all(|v| v.is_finite()) {
+            out.extend(smits(&basis, [c[0], c[1], c[2]]));
+        } else {
+            out.extend(std::iter::repeat_n(f64::NAN, n));
+        }
+    }
+    Ok((t.wavelengths, out))
 }
 
 /// Smits 1999 for one colour (Smits' algorithm, on linear RGB).
