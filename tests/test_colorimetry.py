@@ -593,3 +593,22 @@ def test_colour_science_integration_names_are_the_same_calls():
                                   c.sd_to_XYZ_ASTME308(msds, "CIE 1931 2", "D65", use_practice_range=False))
     with pytest.raises(TypeError, match="shape"):
         c.msds_to_XYZ(msds, use_practice_range=False)
+
+
+def test_every_luminous_efficiency_function_is_colours_and_gives_its_efficacy():
+    """SDS_LEFS (colour-science's names and aliases) are colour's tables to 1e-12 on the same
+    wavelengths; the luminous efficacy of a measured lamp with each equals colour's to 1e-12
+    relative; "photopic" / "scotopic" still name V(λ) and V′(λ)."""
+    import colour
+
+    lamp = c.light_source("F32T8/TL841 (Triphosphor)")
+    for name, theirs in colour.colorimetry.SDS_LEFS.items():
+        ours = c.SDS_LEFS[name]
+        np.testing.assert_array_equal(ours.wavelengths, theirs.wavelengths)
+        np.testing.assert_allclose(ours.values, theirs.values, rtol=0, atol=1e-12, err_msg=name)
+        np.testing.assert_allclose(c.luminous_efficacy(lamp, ours), colour.luminous_efficacy(lamp.to_colour(), theirs), rtol=1e-12)
+    assert len(c.SDS_LEFS_PHOTOPIC) == 6 and list(c.SDS_LEFS_SCOTOPIC) == ["CIE 1951 Scotopic Standard Observer"]
+    np.testing.assert_array_equal(c.luminous_efficiency_function("photopic").values, c.SDS_LEFS["cie_2_1924"].values)
+    np.testing.assert_array_equal(c.luminous_efficiency_function("scotopic").values, c.SDS_LEFS["CIE 1951 Scotopic Standard Observer"].values)
+    with pytest.raises(ValueError, match="Judd"):
+        c.luminous_efficiency_function("Judd Modified CIE 1951 Photopic Standard Observr")

@@ -94,6 +94,9 @@ __all__ = [
     "colorimetric_purity",
     "K_M",
     "luminous_flux",
+    "SDS_LEFS",
+    "SDS_LEFS_PHOTOPIC",
+    "SDS_LEFS_SCOTOPIC",
     "luminous_efficiency",
     "luminous_efficacy",
     "luminous_efficiency_function",
@@ -1518,6 +1521,19 @@ def _photometry(sd: Spectrum, quantity: str, lef: Spectrum | None, K_m: float) -
     return _core.photometry(sd.wavelengths.tolist(), sd.values, sd.interpolation, quantity, _lef(lef), float(K_m))
 
 
+_LEF_NAMES: tuple[str, ...] = tuple(_core.lef_names())
+SDS_LEFS_PHOTOPIC: Mapping[str, Spectrum] = _Named(
+    _LEF_NAMES[:-1], lambda name: luminous_efficiency_function(name), _core.canonical_lef, "photopic luminous efficiency functions"
+)
+"""colour-science's `SDS_LEFS_PHOTOPIC` (`luminous_efficiency_function`)."""
+SDS_LEFS_SCOTOPIC: Mapping[str, Spectrum] = _Named(
+    _LEF_NAMES[-1:], lambda name: luminous_efficiency_function(name), _core.canonical_lef, "scotopic luminous efficiency functions"
+)
+"""colour-science's `SDS_LEFS_SCOTOPIC`: the CIE 1951 scotopic V′(λ)."""
+SDS_LEFS: Mapping[str, Spectrum] = _Named(_LEF_NAMES, lambda name: luminous_efficiency_function(name), _core.canonical_lef, "luminous efficiency functions")
+"""colour-science's `SDS_LEFS`: photopic and scotopic."""
+
+
 def luminous_flux(sd: Spectrum, lef: Spectrum | None = None, K_m: float = K_M) -> NDArray[np.float64]:
     """Luminous flux K_m ∫ Φe(λ) V(λ) dλ of spectra, shape `sd.shape` (lm for W/nm).
 
@@ -1560,8 +1576,11 @@ def luminous_efficacy(sd: Spectrum, lef: Spectrum | None = None) -> NDArray[np.f
 
 
 def luminous_efficiency_function(name: str = "photopic") -> Spectrum:
-    """A CIE luminous efficiency function: "photopic" (CIE 1924 V(λ), 360–830 nm) or "scotopic"
-    (CIE 1951 V′(λ), 380–780 nm), 1 nm.
+    """A luminous efficiency function, on its own table, for `luminous_flux` /
+    `luminous_efficiency` / `luminous_efficacy`'s `lef=`: "photopic" (CIE 1924 V(λ), the CIE
+    1931 ȳ, 360–830 nm) or "scotopic" (CIE 1951 V′(λ), 380–780 nm), or any of colour-science's
+    `SDS_LEFS` by name — Judd's 1951 and Judd & Vos's 1978 modified V(λ), the CIE 1964 10° ȳ₁₀,
+    CIE 170-1:2006's 2° and 10° functions ("CIE 2008 2 Degree Physiologically Relevant LEF").
 
     Examples
     --------
@@ -1569,9 +1588,12 @@ def luminous_efficiency_function(name: str = "photopic") -> Spectrum:
     >>> v = chromata.luminous_efficiency_function('scotopic')
     >>> int(v.wavelengths[v.values.argmax()])  # the 1 nm table's maximum, 1.0
     506
+    >>> vm = chromata.luminous_efficiency_function("Judd-Vos Modified CIE 1978 Photopic Standard Observer")
+    >>> vm.wavelengths[[0, -1]].tolist()
+    [380.0, 780.0]
     """
-    key = resolve_name(name, ("photopic", "scotopic"), "luminous efficiency function")
-    w, v = _core.luminous_efficiency_function(key)
+    key = {"photopic": _LEF_NAMES[0], "scotopic": _LEF_NAMES[-1]}.get(str(name).strip().lower(), name)
+    _, w, v = _core.named_lef(key)
     return Spectrum(w, np.asarray(v), _owned=True)
 
 

@@ -236,6 +236,29 @@ fn mesopic_weighting<'py>(
     output(py, v, &shape, None)
 }
 
+/// A luminous efficiency function by name (`colorimetry::photometry::LEF_NAMES`): (canonical
+/// name, wavelengths, values (n,)).
+#[pyfunction]
+fn named_lef<'py>(
+    py: Python<'py>,
+    name: &str,
+) -> PyResult<(&'static str, Vec<f64>, Bound<'py, numpy::PyArrayDyn<f64>>)> {
+    let canonical = photo::canonical_lef_name(name).map_err(to_py_err)?;
+    let s = photo::luminous_efficiency_function(canonical).map_err(to_py_err)?;
+    let n = s.wavelengths().len();
+    Ok((canonical, s.wavelengths().to_vec(), output(py, s.values().to_vec(), &[], Some(n))?))
+}
+
+#[pyfunction]
+fn lef_names() -> Vec<&'static str> {
+    photo::LEF_NAMES.to_vec()
+}
+
+#[pyfunction]
+fn canonical_lef(name: &str) -> PyResult<&'static str> {
+    photo::canonical_lef_name(name).map_err(to_py_err)
+}
+
 /// A CIE observer from the functions it was made of (`colorimetry::cmf_transformations`):
 /// `which` is "RGB 2 to XYZ 2", "RGB 10 to XYZ 10", "RGB 10 to LMS 10", "LMS 2 to XYZ 2" or
 /// "LMS 10 to XYZ 10"; wavelengths `(...)` → `(..., 3)`.
@@ -549,6 +572,9 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(weighting_factors_astm_e2022, m)?)?;
     m.add_function(wrap_pyfunction!(lagrange_coefficients_astm_e2022, m)?)?;
     m.add_function(wrap_pyfunction!(cmf_transformation, m)?)?;
+    m.add_function(wrap_pyfunction!(named_lef, m)?)?;
+    m.add_function(wrap_pyfunction!(lef_names, m)?)?;
+    m.add_function(wrap_pyfunction!(canonical_lef, m)?)?;
     m.add_function(wrap_pyfunction!(tabulated_white_point, m)?)?;
     Ok(())
 }

@@ -29,6 +29,47 @@ pub fn scotopic_lef() -> Spectrum {
     Spectrum::single(t.wavelengths.clone(), t.values.clone()).expect("embedded table is valid")
 }
 
+/// The luminous efficiency functions by colour-science's names (`SDS_LEFS`), photopic first:
+/// CIE 1924 (the CIE 1931 ȳ), Judd 1951, Judd & Vos 1978, CIE 1964 10° (its ȳ₁₀), CIE 2008 2°
+/// and 10° (CIE 170-1:2006's, CVRL's 6-digit tables), then the CIE 1951 scotopic V′(λ).
+pub const LEF_NAMES: [&str; 7] = [
+    "CIE 1924 Photopic Standard Observer",
+    "Judd Modified CIE 1951 Photopic Standard Observer",
+    "Judd-Vos Modified CIE 1978 Photopic Standard Observer",
+    "CIE 1964 Photopic 10 Degree Standard Observer",
+    "CIE 2008 2 Degree Physiologically Relevant LEF",
+    "CIE 2008 10 Degree Physiologically Relevant LEF",
+    "CIE 1951 Scotopic Standard Observer",
+];
+
+/// The canonical name of a luminous efficiency function (case- and punctuation-insensitive;
+/// colour-science's aliases "cie_2_1924", "cie_10_1964", "cie_1951"; suggestions when unknown).
+pub fn canonical_lef_name(name: &str) -> Result<&'static str> {
+    let mut entries: Vec<(&str, &str)> = LEF_NAMES.iter().map(|n| (*n, *n)).collect();
+    entries.extend([("cie_2_1924", LEF_NAMES[0]), ("cie_10_1964", LEF_NAMES[3]), ("cie_1951", LEF_NAMES[6])]);
+    crate::names::lookup("luminous efficiency function", name, &entries, &LEF_NAMES)
+}
+
+/// A luminous efficiency function by name (`LEF_NAMES`), on its own table.
+pub fn luminous_efficiency_function(name: &str) -> Result<Spectrum> {
+    let name = canonical_lef_name(name)?;
+    let table = |t: &crate::spectral::csv::SpectralTable| Spectrum::single(t.wavelengths.clone(), t.values.clone());
+    let y_bar = |o: Observer| {
+        let t = o.table();
+        let n = t.wavelengths.len();
+        Spectrum::single(t.wavelengths.clone(), t.values[n..2 * n].to_vec())
+    };
+    match LEF_NAMES.iter().position(|n| *n == name).expect("a canonical name is listed") {
+        0 => Ok(photopic_lef()),
+        1 => table(data::judd_1951_lef()),
+        2 => table(data::judd_vos_1978_lef()),
+        3 => y_bar(Observer::Cie1964_10),
+        4 => table(data::cie2008_2_lef()),
+        5 => table(data::cie2008_10_lef()),
+        _ => Ok(scotopic_lef()),
+    }
+}
+
 fn trapezoid(wavelengths: &[f64], f: impl Fn(usize) -> f64) -> f64 {
     (1..wavelengths.len()).map(|i| 0.5 * (f(i) + f(i - 1)) * (wavelengths[i] - wavelengths[i - 1])).sum()
 }

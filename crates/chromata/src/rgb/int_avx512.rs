@@ -424,12 +424,7 @@ mod tests {
             }
             run(p, label, codes, [0.6, 1.1]);
         }
-        fn run<T: IntSample + Into<u32> + Default + Copy>(
-            p: &Pipeline,
-            label: &str,
-            codes: Vec<T>,
-            bounds: [f64; 2],
-        ) {
+        fn run<T: IntSample + Into<u32> + Default + Copy>(p: &Pipeline, label: &str, codes: Vec<T>, bounds: [f64; 2]) {
             let top = T::MAX;
             let exact: Vec<[f64; 3]> = codes
                 .chunks_exact(3)

@@ -60,6 +60,13 @@ table!(smith_pokorny_1975, "cvrl", "smith_pokorny_1975_normal_trichromats_5nm.cs
 table!(wright_guild_1931, "cvrl", "wright_guild_1931_2deg_rgb_cmfs_5nm.csv");
 table!(stiles_burch_1955, "cvrl", "stiles_burch_1955_2deg_rgb_cmfs_5nm.csv");
 table!(stiles_burch_1959, "cvrl", "stiles_burch_1959_10deg_rgb_cmfs_5nm.csv");
+// Photopic luminous efficiency functions besides V(λ) (see `colorimetry::photometry`): Judd's
+// 1951 and Judd & Vos's 1978 modifications, and CIE 170-1:2006's physiologically relevant 2° and
+// 10° functions ("CIE 2008"); CVRL's tables via colour-science 0.4.7.
+table!(judd_1951_lef, "cvrl", "judd_1951_photopic_lef_10nm.csv");
+table!(judd_vos_1978_lef, "cvrl", "judd_vos_1978_photopic_lef_1nm.csv");
+table!(cie2008_2_lef, "cvrl", "cie2008_2deg_lef_1nm.csv");
+table!(cie2008_10_lef, "cvrl", "cie2008_10deg_lef_1nm.csv");
 // Measured lamps (see `light_sources`): the NIST CQS 7.4 spreadsheet's, RIT's (Pointer's data),
 // the Kinoton 75P projector lamp; via colour-science 0.4.7 (BSD-3).
 table!(nist_cqs_lamps, "light_sources", "nist_cqs_7.4_lamps_5nm.csv");
