@@ -158,3 +158,13 @@ def test_cie1994_one_pair_of_fields_equals_fields_per_colour():
     np.testing.assert_allclose(
         c.chromatic_adaptation_CIE1994([0.28, 0.2126, 0.0527], xy_o1, xy_o2, 0.20, 1000, 1000),
         [0.2403379521, 0.2115621214, 0.1764301199], atol=1e-9)
+
+
+def test_vk20_conditions_and_the_cat16_inverse_under_colours_names():
+    import colour.adaptation as ca
+
+    assert set(c.CONDITIONS_DEGREE_OF_ADAPTATION_VK20) == set(ca.CONDITIONS_DEGREE_OF_ADAPTATION_VK20)
+    for name, d in ca.CONDITIONS_DEGREE_OF_ADAPTATION_VK20.items():
+        assert c.CONDITIONS_DEGREE_OF_ADAPTATION_VK20[name] == (d.D_n, d.D_r, d.D_p)
+    np.testing.assert_allclose(c.CAT_CAT16_INVERSE @ c.CAT_CAT16, np.eye(3), atol=1e-15)
+    np.testing.assert_allclose(c.CAT_CAT16_INVERSE, ca.CAT_CAT16_INVERSE, rtol=0, atol=1e-15)

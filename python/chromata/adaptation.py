@@ -47,6 +47,8 @@ __all__ = [
     "evaluate_cat",
     "COLOUR_ADAPTATION_METHODS",
     "VK20_CONDITIONS",
+    "CONDITIONS_DEGREE_OF_ADAPTATION_VK20",
+    "CAT_CAT16_INVERSE",
     "chromatic_adaptation_CIE1994",
     "chromatic_adaptation_Fairchild1990",
     "chromatic_adaptation_vK20",
@@ -140,6 +142,10 @@ COLOUR_ADAPTATION_METHODS: tuple[str, ...] = (
 
 VK20_CONDITIONS: dict[str, tuple[float, float, float]] = {name: (d[0], d[1], d[2]) for name, d in _core.vk20_conditions()}
 """Fairchild 2020's degree-of-adaptation coefficients (D_n, D_r, D_p) by condition."""
+
+CONDITIONS_DEGREE_OF_ADAPTATION_VK20: dict[str, tuple[float, float, float]] = VK20_CONDITIONS
+"""colour-science's name for `VK20_CONDITIONS` (its entries are (D_n, D_r, D_p) named tuples;
+these are plain tuples in the same order)."""
 
 VK20_BASELINE = (0.97941176, 1.0, 1.73235294)
 """vK20's baseline white XYZ_r (Fairchild 2020)."""
@@ -466,6 +472,8 @@ CAT_CAT02 = _cat_matrix("CAT02")
 CAT_CAT02_BRILL2008 = _cat_matrix("CAT02 Brill 2008")
 """CAT02 with Brill & Süsstrunk's 2008 third row."""
 CAT_CAT16 = _cat_matrix("CAT16")
+CAT_CAT16_INVERSE = np.linalg.inv(CAT_CAT16)
+"""colour-science's `CAT_CAT16_INVERSE`: the inverse of the CAT16 matrix."""
 """CAT16 (Li et al. 2017)."""
 CAT_BIANCO2010 = _cat_matrix("Bianco 2010")
 """Bianco & Schettini (2010)."""
