@@ -181,6 +181,15 @@ ADAPTERS = {
     "LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs": c.LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs,
     "LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs": c.LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs,
     "lagrange_coefficients_ASTME2022": c.lagrange_coefficients_ASTME2022,
+    "whiteness_Berger1959": c.whiteness_Berger1959,
+    "whiteness_Taube1960": c.whiteness_Taube1960,
+    "whiteness_Stensby1968": c.whiteness_Stensby1968,
+    "whiteness_ASTME313": c.whiteness_ASTME313,
+    "whiteness_Ganz1979": c.whiteness_Ganz1979,
+    "yellowness_ASTMD1925": c.yellowness_ASTMD1925,
+    "yellowness_ASTME313_alternative": c.yellowness_ASTME313_alternative,
+    "yellowness_ASTME313": c.yellowness_ASTME313,
+    "whiteness_CIE2004": lambda xy, Y, xy_n, observer="CIE 1931 2 Degree Standard Observer": c.whiteness_CIE2004(xy, Y, xy_n, observer),
     "RGB_to_sd_Smits1999": c.RGB_to_sd_Smits1999,
     "XYZ_to_RGB_Smits1999": c.XYZ_to_RGB_Smits1999,
     "tristimulus_weighting_factors_ASTME2022": lambda cmfs, illuminant, shape, k=None: c.tristimulus_weighting_factors_ASTME2022(
@@ -442,6 +451,15 @@ CASES = [
     ("colour.colorimetry.tests.test_transformations", "TestRGB_10_degree_cmfs_to_LMS_10_degree_cmfs", ["test_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs", "test_n_dimensional_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs", "test_nan_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs"], ["RGB_10_degree_cmfs_to_LMS_10_degree_cmfs"]),
     ("colour.colorimetry.tests.test_transformations", "TestLMS_2_degree_cmfs_to_XYZ_2_degree_cmfs", ["test_LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs", "test_n_dimensional_LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs", "test_nan_LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs"], ["LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs"]),
     ("colour.colorimetry.tests.test_transformations", "TestLMS_10_degree_cmfs_to_XYZ_10_degree_cmfs", ["test_LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs", "test_n_dimensional_LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs", "test_nan_LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs"], ["LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs"]),
+    ("colour.colorimetry.tests.test_whiteness", "TestWhitenessBerger1959", ['test_whiteness_Berger1959', 'test_n_dimensional_whiteness_Berger1959', 'test_nan_whiteness_Berger1959'], ["whiteness_Berger1959"]),
+    ("colour.colorimetry.tests.test_whiteness", "TestWhitenessTaube1960", ['test_whiteness_Taube1960', 'test_n_dimensional_whiteness_Taube1960', 'test_nan_whiteness_Berger1959'], ["whiteness_Taube1960"]),
+    ("colour.colorimetry.tests.test_whiteness", "TestWhitenessStensby1968", ['test_whiteness_Stensby1968', 'test_n_dimensional_whiteness_Stensby1968', 'test_nan_whiteness_Stensby1968'], ["whiteness_Stensby1968"]),
+    ("colour.colorimetry.tests.test_whiteness", "TestWhitenessASTM313", ['test_whiteness_ASTME313', 'test_n_dimensional_whiteness_ASTME313', 'test_nan_whiteness_ASTME313'], ["whiteness_ASTME313"]),
+    ("colour.colorimetry.tests.test_whiteness", "TestWhitenessGanz1979", ['test_whiteness_Ganz1979', 'test_n_dimensional_whiteness_Ganz1979', 'test_nan_whiteness_Ganz1979'], ["whiteness_Ganz1979"]),
+    ("colour.colorimetry.tests.test_whiteness", "TestWhitenessCIE2004", ['test_whiteness_CIE2004', 'test_n_dimensional_whiteness_CIE2004', 'test_nan_whiteness_CIE2004'], ["whiteness_CIE2004"]),
+    ("colour.colorimetry.tests.test_yellowness", "TestYellownessASTMD1925", ['test_yellowness_ASTMD1925', 'test_n_dimensional_yellowness_ASTMD1925', 'test_nan_yellowness_ASTMD1925'], ["yellowness_ASTMD1925"]),
+    ("colour.colorimetry.tests.test_yellowness", "TestYellownessASTM313Alternative", ['test_yellowness_ASTME313_alternative', 'test_n_dimensional_yellowness_ASTME313_alternative', 'test_nan_yellowness_ASTME313_alternative'], ["yellowness_ASTME313_alternative"]),
+    ("colour.colorimetry.tests.test_yellowness", "TestYellownessASTM313", ['test_yellowness_ASTME313', 'test_n_dimensional_yellowness_ASTME313', 'test_nan_yellowness_ASTME313'], ["yellowness_ASTME313"]),
     ("colour.recovery.tests.test_smits1999", "TestRGB_to_sd_Smits1999", ["test_RGB_to_sd_Smits1999"], ["RGB_to_sd_Smits1999", "XYZ_to_RGB_Smits1999"]),
     ("colour.colorimetry.tests.test_tristimulus_values", "TestLagrangeCoefficientsASTME2022", ["test_lagrange_coefficients_ASTME2022"], ["lagrange_coefficients_ASTME2022"]),
     ("colour.colorimetry.tests.test_tristimulus_values", "TestTristimulusWeightingFactorsASTME2022", ["test_tristimulus_weighting_factors_ASTME2022"], ["tristimulus_weighting_factors_ASTME2022"]),
@@ -776,3 +794,35 @@ def test_smits_and_jakob_spectra_equal_colour():
     np.testing.assert_allclose(sd.values, theirs, rtol=0, atol=1e-14)
     np.testing.assert_array_equal(sd.wavelengths, colour.recovery.sd_Jakob2019(coefficients[0]).wavelengths)
     assert np.isnan(c.RGB_to_sd_Smits1999([np.nan, 0.2, 0.3]).values).all()
+
+
+def test_whiteness_and_yellowness_equal_colour_and_the_dispatcher_follows_cie_015():
+    """Every whiteness and yellowness index equals colour-science's on 10³ random colours; the
+    dispatcher too, except Ganz 1979 and CIE 2004, where colour-science 0.4.7's `whiteness`
+    passes the white's Y for the sample's: chromata follows CIE 015:2004 §9.1 (W = Y + 800(x_n −
+    x) + 1700(y_n − y), Y the sample's luminance factor), which is colour's own per-method
+    function given the sample's Y."""
+    import colour
+    import colour.colorimetry as cc
+
+    rng = np.random.default_rng(12)
+    XYZ = rng.uniform(60, 110, (1000, 3))
+    W = np.array([94.80966767, 100.0, 107.30513595])
+    for m in c.WHITENESS_METHODS:
+        ours = c.whiteness(XYZ, W, m)
+        if m in ("Ganz 1979", "CIE 2004"):
+            f = cc.whiteness_Ganz1979 if m == "Ganz 1979" else (lambda xy, Y: cc.whiteness_CIE2004(xy, Y, colour.XYZ_to_xy(W)))
+            np.testing.assert_allclose(ours, f(colour.XYZ_to_xy(XYZ), XYZ[:, 1]), rtol=0, atol=1e-10, err_msg=m)
+            assert np.abs(ours - colour.whiteness(XYZ, W, m)).max() > 1  # colour's Y_0
+        else:
+            np.testing.assert_allclose(ours, colour.whiteness(XYZ, W, m), rtol=0, atol=1e-10, err_msg=m)
+    for m in c.YELLOWNESS_METHODS:
+        np.testing.assert_allclose(c.yellowness(XYZ, m), colour.yellowness(XYZ, m), rtol=0, atol=1e-10, err_msg=m)
+    C10 = c.YELLOWNESS_COEFFICIENTS_ASTME313["CIE 1964 10"]["C"]
+    np.testing.assert_allclose(C10, cc.YELLOWNESS_COEFFICIENTS_ASTME313["CIE 1964 10 Degree Standard Observer"]["C"], rtol=0, atol=0)
+    np.testing.assert_allclose(c.yellowness(XYZ, C_XZ=C10), colour.yellowness(XYZ, C_XZ=np.array(C10)), rtol=0, atol=1e-10)
+    with pytest.raises(ValueError, match="CIE 2004"):
+        c.whiteness(XYZ, W, "CIE 2040")
+    with pytest.raises(ValueError, match="observer"):
+        c.whiteness_CIE2004([0.31, 0.33], 90, [0.3139, 0.3311], "CIE 2015 2")
+    assert np.isnan(c.yellowness_ASTMD1925([np.nan, 1.0, 1.0]))

@@ -30,6 +30,20 @@ __all__ = [
     "SDS_ILLUMINANTS",
     "wavelength_to_XYZ",
     "MSDS_CMFS",
+    "whiteness_Berger1959",
+    "whiteness_Taube1960",
+    "whiteness_Stensby1968",
+    "whiteness_ASTME313",
+    "whiteness_Ganz1979",
+    "whiteness_CIE2004",
+    "WHITENESS_METHODS",
+    "whiteness",
+    "yellowness_ASTMD1925",
+    "yellowness_ASTME313_alternative",
+    "YELLOWNESS_COEFFICIENTS_ASTME313",
+    "yellowness_ASTME313",
+    "YELLOWNESS_METHODS",
+    "yellowness",
     "MSDS_CMFS_LMS",
     "MSDS_CMFS_RGB",
     "matching_functions",
@@ -2297,3 +2311,220 @@ def is_within_pointer_gamut(XYZ: ArrayLike, tolerance: float | None = None) -> N
     """
     tol = _EPS100 if tolerance is None else float(tolerance)
     return _core.within(as_float64(XYZ, "XYZ"), "pointer", "CIE 1931 2", None, tol)
+
+
+# Whiteness and yellowness of surface colours (core colorimetry::whiteness), on colour-science's
+# reference scale: XYZ, Y and L*a*b* in 0–100.
+
+
+def _rows(*arrays: tuple[ArrayLike, int, str]) -> tuple[tuple[int, ...], list[NDArray[np.float64]]]:
+    """Broadcast arrays whose last axes have the given sizes (0: none) over their leading axes;
+    the leading shape and each as contiguous rows."""
+    parts = [as_float64(a, name) for a, _, name in arrays]
+    for p, (_, k, name) in zip(parts, arrays):
+        if k and p.shape[-1:] != (k,):
+            raise ValueError(f"{name} must have shape (..., {k}), got {p.shape}")
+    leads = [p.shape[:-1] if k else p.shape for p, (_, k, _) in zip(parts, arrays)]
+    lead = np.broadcast_shapes(*leads)
+    out = []
+    for p, (_, k, _) in zip(parts, arrays):
+        full = np.broadcast_to(p, lead + ((k,) if k else ()))
+        out.append(np.ascontiguousarray(full.reshape((-1, k) if k else (-1,))))
+    return lead, out
+
+
+def _index(method: str, XYZ: ArrayLike, XYZ_0: ArrayLike | None = None, C_XZ: ArrayLike | None = None) -> NDArray[np.float64]:
+    args: list[tuple[ArrayLike, int, str]] = [(XYZ, 3, "XYZ")]
+    if XYZ_0 is not None:
+        args.append((XYZ_0, 3, "XYZ_0"))
+    if C_XZ is not None:
+        args.append((C_XZ, 2, "C_XZ"))
+    lead, parts = _rows(*args)
+    white = parts[1] if XYZ_0 is not None else None
+    c_xz = parts[-1] if C_XZ is not None else None
+    return np.asarray(_core.surface_index(method, parts[0], white, c_xz)).reshape(lead)
+
+
+def whiteness_Berger1959(XYZ: ArrayLike, XYZ_0: ArrayLike) -> NDArray[np.float64]:
+    """Berger (1959) whiteness WI = 0.333·Y + 125·Z/Z₀ − 125·X/X₀ of XYZ against the white XYZ₀
+    (both 0–100), colour-science's `whiteness_Berger1959`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.whiteness_Berger1959([95.0, 100.0, 105.0], [94.80966767, 100.0, 107.30513595]).round(6))  # colour's: 30.3638017…
+    30.363802
+    """
+    return _index("Berger 1959", XYZ, XYZ_0)
+
+
+def whiteness_Taube1960(XYZ: ArrayLike, XYZ_0: ArrayLike) -> NDArray[np.float64]:
+    """Taube (1960) whiteness WI = 400·Z/Z₀ − 3·Y (XYZ 0–100), colour-science's
+    `whiteness_Taube1960`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.whiteness_Taube1960([95.0, 100.0, 105.0], [94.80966767, 100.0, 107.30513595]).round(7))  # colour's docstring: 91.4071738…
+    91.4071738
+    """
+    return _index("Taube 1960", XYZ, XYZ_0)
+
+
+def whiteness_Stensby1968(Lab: ArrayLike) -> NDArray[np.float64]:
+    """Stensby (1968) whiteness WI = L* − 3·b* + 3·a* of CIELAB (0–100), colour-science's
+    `whiteness_Stensby1968`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.whiteness_Stensby1968([100.0, -2.46875131, -16.72486654]).round(6))  # colour's: 142.7683456…
+    142.768346
+    """
+    return _index("Stensby 1968", Lab)
+
+
+def whiteness_ASTME313(XYZ: ArrayLike) -> NDArray[np.float64]:
+    """ASTM E313 whiteness WI = 3.388·Z − 3·Y (XYZ 0–100), colour-science's
+    `whiteness_ASTME313`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.whiteness_ASTME313([95.0, 100.0, 105.0]).round(1))  # colour's docstring: 55.74
+    55.7
+    """
+    return _index("ASTM E313", XYZ)
+
+
+def whiteness_Ganz1979(xy: ArrayLike, Y: ArrayLike) -> NDArray[np.float64]:
+    """Ganz (1979) whiteness W and tint T `(..., 2)` of chromaticity xy and luminance factor Y
+    (0–100), colour-science's `whiteness_Ganz1979`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.whiteness_Ganz1979([0.3167, 0.3334], 100).round(7).tolist()  # colour's docstring: 85.6003766…, 0.6789003…
+    [85.6003766, 0.6789003]
+    """
+    lead, (c, y) = _rows((xy, 2, "xy"), (Y, 0, "Y"))
+    return np.asarray(_core.whiteness_tint("Ganz 1979", c, y)).reshape(lead + (2,))
+
+
+def whiteness_CIE2004(xy: ArrayLike, Y: ArrayLike, xy_n: ArrayLike, observer: str = "CIE 1931 2 Degree Standard Observer") -> NDArray[np.float64]:
+    """CIE 015:2004 whiteness W and tint T `(..., 2)` of chromaticity xy and luminance factor Y
+    (0–100) against the white's xy_n, for the 2° or 10° observer (T's x coefficient 1000 or
+    900), colour-science's `whiteness_CIE2004`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.whiteness_CIE2004([0.3167, 0.3334], 100, [0.3139, 0.3311]).round(7).tolist()  # colour's docstring: 93.85, -1.305
+    [93.85, -1.305]
+    """
+    o = _core.canonical_observer(observer)
+    if o not in ("CIE 1931 2", "CIE 1964 10"):
+        raise ValueError(f"CIE 2004 whiteness is defined for the CIE 1931 2° and 1964 10° observers, not {observer!r}")
+    lead, (c, y, n) = _rows((xy, 2, "xy"), (Y, 0, "Y"), (xy_n, 2, "xy_n"))
+    return np.asarray(_core.whiteness_tint("CIE 2004", c, y, n, o == "CIE 1964 10")).reshape(lead + (2,))
+
+
+WHITENESS_METHODS: tuple[str, ...] = ("Berger 1959", "Taube 1960", "Stensby 1968", "ASTM E313", "Ganz 1979", "CIE 2004")
+"""The methods `whiteness` takes (colour-science's `WHITENESS_METHODS` keys)."""
+
+
+def whiteness(XYZ: ArrayLike, XYZ_0: ArrayLike, method: str = "CIE 2004", **kwargs: Any) -> NDArray[np.float64]:
+    """Whiteness of XYZ (0–100) against the white XYZ₀ by `method` (`WHITENESS_METHODS`),
+    colour-science's `whiteness`: Stensby's from CIELAB against XYZ₀'s chromaticity, Ganz's and
+    CIE 2004's from the sample's xy and **its own** Y (CIE 015:2004 §9.1; colour-science 0.4.7
+    passes the white's Y there, docs/accuracy.md), CIE 2004's `observer=` as a keyword.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.whiteness([95.0, 100.0, 105.0], [94.80966767, 100.0, 107.30513595]).round(3).tolist()  # colour's: 93.756, -1.33 (Y = Y₀ here)
+    [93.756, -1.33]
+    """
+    key = resolve_name(method, WHITENESS_METHODS + ("cie2004",), "whiteness method")
+    key = "CIE 2004" if key == "cie2004" else key
+    XYZ, XYZ_0 = as_float64(XYZ, "XYZ"), as_float64(XYZ_0, "XYZ_0")
+    if key == "Berger 1959":
+        return whiteness_Berger1959(XYZ, XYZ_0)
+    if key == "Taube 1960":
+        return whiteness_Taube1960(XYZ, XYZ_0)
+    if key == "ASTM E313":
+        return whiteness_ASTME313(XYZ)
+    if key == "Stensby 1968":
+        return whiteness_Stensby1968(XYZ_to_Lab(XYZ / 100, XYZ_to_xy(XYZ_0 / 100)))
+    if key == "Ganz 1979":
+        return whiteness_Ganz1979(XYZ_to_xy(XYZ), XYZ[..., 1])
+    return whiteness_CIE2004(XYZ_to_xy(XYZ), XYZ[..., 1], XYZ_to_xy(XYZ_0), **kwargs)
+
+
+def yellowness_ASTMD1925(XYZ: ArrayLike) -> NDArray[np.float64]:
+    """ASTM D1925 yellowness YI = 100·(1.28·X − 1.06·Z)/Y (XYZ 0–100; Y = 0 gives ±∞ or NaN),
+    colour-science's `yellowness_ASTMD1925`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.yellowness_ASTMD1925([95.0, 100.0, 105.0]).round(1))  # colour's docstring: 10.2999999…
+    10.3
+    """
+    return _index("ASTM D1925", XYZ)
+
+
+def yellowness_ASTME313_alternative(XYZ: ArrayLike) -> NDArray[np.float64]:
+    """ASTM E313's alternative yellowness YI = 100·(1 − 0.847·Z/Y) (XYZ 0–100),
+    colour-science's `yellowness_ASTME313_alternative`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.yellowness_ASTME313_alternative([95.0, 100.0, 105.0]).round(4))  # colour's docstring: 11.065
+    11.065
+    """
+    return _index("ASTM E313 Alternative", XYZ)
+
+
+YELLOWNESS_COEFFICIENTS_ASTME313: dict[str, dict[str, tuple[float, float]]] = {
+    observer: {illuminant: _core.astm_e313_coefficients(observer, illuminant) for illuminant in ("C", "D65")}
+    for observer in ("CIE 1931 2", "CIE 1964 10")
+}
+"""ASTM E313-15's yellowness coefficients (C_X, C_Z) by observer and illuminant
+(colour-science's `YELLOWNESS_COEFFICIENTS_ASTME313`, keyed by chromata's observer names)."""
+
+
+def yellowness_ASTME313(XYZ: ArrayLike, C_XZ: ArrayLike = YELLOWNESS_COEFFICIENTS_ASTME313["CIE 1931 2"]["D65"]) -> NDArray[np.float64]:
+    """ASTM E313 yellowness YI = 100·(C_X·X − C_Z·Z)/Y (XYZ 0–100) with its coefficients
+    (default: 2° observer, D65), colour-science's `yellowness_ASTME313`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.yellowness_ASTME313([95.0, 100.0, 105.0]).round(6))  # colour's: 4.34
+    4.34
+    """
+    return _index("ASTM E313 yellowness", XYZ, None, C_XZ)
+
+
+YELLOWNESS_METHODS: tuple[str, ...] = ("ASTM D1925", "ASTM E313 Alternative", "ASTM E313")
+"""The methods `yellowness` takes (colour-science's `YELLOWNESS_METHODS` keys)."""
+
+
+def yellowness(XYZ: ArrayLike, method: str = "ASTM E313", **kwargs: Any) -> NDArray[np.float64]:
+    """Yellowness of XYZ (0–100) by `method` (`YELLOWNESS_METHODS`; `C_XZ=` for ASTM E313),
+    colour-science's `yellowness`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> float(chromata.yellowness([95.0, 100.0, 105.0], "ASTM D1925").round(1))
+    10.3
+    """
+    key = resolve_name(method, YELLOWNESS_METHODS, "yellowness method")
+    if key == "ASTM D1925":
+        return yellowness_ASTMD1925(XYZ)
+    if key == "ASTM E313 Alternative":
+        return yellowness_ASTME313_alternative(XYZ)
+    return yellowness_ASTME313(XYZ, **kwargs)

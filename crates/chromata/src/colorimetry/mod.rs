@@ -7,7 +7,7 @@
 //! U*V*W* (`uvw`), dominant wavelength and purity (`dominant`), and the photometry of lights
 //! (`photometry`: flux, efficiency, efficacy, mesopic functions of CIE 191:2010), and the CIE
 //! observers from the experiments' RGB functions and the cone fundamentals
-//! (`cmf_transformations`).
+//! (`cmf_transformations`), whiteness and yellowness indices (`whiteness`).
 //! Standards: CIE 015:2018.
 //!
 //! Tristimulus values from spectra by summation (CIE 015:2018 §7): X = k Σ φ(λ) x̄(λ) Δλ.
@@ -39,6 +39,7 @@ pub mod luv;
 pub mod photometry;
 pub mod solid;
 pub mod uvw;
+pub mod whiteness;
 
 use crate::error::Result;
 use crate::invalid;
