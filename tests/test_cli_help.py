@@ -55,6 +55,8 @@ def test_the_examples_that_need_no_file_run(line, tmp_path, monkeypatch):
         (["cct", "0.3", "0.3", "--metod", "exact"], "unrecognized arguments: --metod exact; did you mean \"--method\"? (see 'chromata cct --help')"),
         (["cct", "0.3", "0.3", "--metod=exact"], "unrecognized arguments: --metod=exact; did you mean \"--method\"?"),
         (["white-balance", "a.tif", "-o", "b.tif", "--frm", "3200K"], "did you mean \"--from\"? (see 'chromata white-balance --help')"),
+        # Named by what it takes: --from SOURCE.
+        (["white-balance", "a.tif", "-o", "b.tif", "--source", "3200K"], "did you mean \"--from\"? (see 'chromata white-balance --help')"),
         # Nothing close (cct has no --force): no guess.
         (["cct", "0.3", "0.3", "--forse"], "unrecognized arguments: --forse (see 'chromata cct --help')"),
         # Half a name: the method and observer names it starts or ends.

@@ -13,8 +13,8 @@ import pytest
 import chromata as c
 
 
-def run(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "chromata", *args], capture_output=True, text=True, cwd=cwd)
+def run(*args, cwd=None, env=None):
+    return subprocess.run([sys.executable, "-m", "chromata", *args], capture_output=True, text=True, cwd=cwd, env=env)
 
 
 def test_exr_is_white_balanced_as_linear_light_by_default(tmp_path):
@@ -105,6 +105,13 @@ def test_white_balance_keeps_profile_exif_xmp_and_dpi(tmp_path, name, fmt):
     assert record["detected_space"] == "Adobe RGB (1998)" and record["space"] == "Adobe RGB (1998)"
     for key in ("source_xy", "target_xy", "CCT", "Duv", "target_CCT", "cat", "degree", "matrix", "highlights", "clipped_pixels"):
         assert key in record, key
+    # Which integer kernel made the codes (they can differ by one): Adobe RGB's pure power takes
+    # the arithmetic one where the CPU has AVX-512, and CHROMATA_AVX512=0 the tables.
+    assert record["integer_kernel"] in ("AVX-512 arithmetic", "tables")
+    env = dict(os.environ, CHROMATA_AVX512="0")
+    r = run("white-balance", name, "-o", "tables" + os.path.splitext(name)[1], "--from", "3200K", "--json", "t.json", cwd=tmp_path, env=env)
+    assert r.returncode == 0, r.stderr
+    assert json.load(open(tmp_path / "t.json"))["files"][0]["integer_kernel"] == "tables"
     assert json.load(open(tmp_path / "r.json"))["chromata_version"] == c.__version__
 
 

@@ -71,7 +71,21 @@ class _Parser(argparse.ArgumentParser):
             # Reported by the (sub)command that was chosen, with the closest of its options.
             command = self._chosen(parsed)
             options = [o for a in command._actions for o in a.option_strings if o.startswith("--")]
-            hints = [suggestion(x.split("=", 1)[0], options) for x in extras if x.startswith("-")]
+            # An option named by what it takes (`--source` for `--from SOURCE`) points to it.
+            by_meaning = {
+                f"--{str(word).lower().replace('_', '-')}": next(o for o in a.option_strings if o.startswith("--"))
+                for a in command._actions
+                if any(o.startswith("--") for o in a.option_strings)
+                for word in (a.dest, a.metavar)
+                if isinstance(word, str)
+            }
+
+            def hint(x: str) -> str:
+                name = x.split("=", 1)[0]
+                meant = by_meaning.get(name.lower())
+                return f'; did you mean "{meant}"?' if meant and meant != name else suggestion(name, options)
+
+            hints = [hint(x) for x in extras if x.startswith("-")]
             command.error(f"unrecognized arguments: {' '.join(extras)}" + next((h for h in hints if h), ""))
         return parsed
 

@@ -431,6 +431,7 @@ def _white_balance(
         "matrix": m.tolist(),
         "highlights": mode,
         "dither": bool(dither) if integer else None,
+        "integer_kernel": pipe.integer_kernel(a.shape[-1]) if integer else None,
         "clipped_pixels": clipped,
         "pixels": int(a.shape[0] * a.shape[1]),
     }

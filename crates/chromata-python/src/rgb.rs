@@ -341,6 +341,13 @@ impl PyPipeline {
         self.inner.matrix.0
     }
 
+    /// The kernel that converts 8/16-bit images of `channels` channels here: "AVX-512
+    /// arithmetic" or "tables".
+    #[pyo3(signature = (channels=3))]
+    fn integer_kernel(&self, channels: usize) -> &'static str {
+        self.inner.integer_kernel(channels)
+    }
+
     /// An image `(H, W, C)`, C ≥ 3 (extra channels such as alpha are copied): uint8 / uint16 in
     /// one fused integer pass (dithered when `dither_seed` is given), float32 as float32. With
     /// `count=True`, returns `(image, clipped)`: how many pixels of an integer image had a channel

@@ -1150,6 +1150,18 @@ impl Pipeline {
         clipped
     }
 
+    /// Which kernel converts 8/16-bit images with `channels` channels on this CPU:
+    /// "AVX-512 arithmetic" (`int_avx512`) or "tables" (the lookup tables, on every CPU the same
+    /// codes). Reports record it: the two can differ by a code.
+    pub fn integer_kernel(&self, channels: usize) -> &'static str {
+        #[cfg(target_arch = "x86_64")]
+        if self.wide_curves(channels).is_some() {
+            return "AVX-512 arithmetic";
+        }
+        let _ = channels;
+        "tables"
+    }
+
     /// The curves of the AVX-512 integer kernel (`int_avx512`: None inside for linear codes),
     /// or None where it does not apply: another CPU, not RGB, gamut mapping, or a curve that is
     /// not a linear toe and a shifted power.
