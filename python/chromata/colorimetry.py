@@ -2317,32 +2317,17 @@ def is_within_pointer_gamut(XYZ: ArrayLike, tolerance: float | None = None) -> N
 # reference scale: XYZ, Y and L*a*b* in 0–100.
 
 
-def _rows(*arrays: tuple[ArrayLike, int, str]) -> tuple[tuple[int, ...], list[NDArray[np.float64]]]:
-    """Broadcast arrays whose last axes have the given sizes (0: none) over their leading axes;
-    the leading shape and each as contiguous rows."""
+def _index(method: str, *arrays: tuple[ArrayLike, int, str]) -> NDArray[np.float64]:
+    """`_core.surface_index` of arrays whose last axes have the given sizes (0: a scalar per
+    colour), broadcast over their leading axes and put side by side, one row per colour."""
     parts = [as_float64(a, name) for a, _, name in arrays]
     for p, (_, k, name) in zip(parts, arrays):
         if k and p.shape[-1:] != (k,):
             raise ValueError(f"{name} must have shape (..., {k}), got {p.shape}")
-    leads = [p.shape[:-1] if k else p.shape for p, (_, k, _) in zip(parts, arrays)]
-    lead = np.broadcast_shapes(*leads)
-    out = []
-    for p, (_, k, _) in zip(parts, arrays):
-        full = np.broadcast_to(p, lead + ((k,) if k else ()))
-        out.append(np.ascontiguousarray(full.reshape((-1, k) if k else (-1,))))
-    return lead, out
-
-
-def _index(method: str, XYZ: ArrayLike, XYZ_0: ArrayLike | None = None, C_XZ: ArrayLike | None = None) -> NDArray[np.float64]:
-    args: list[tuple[ArrayLike, int, str]] = [(XYZ, 3, "XYZ")]
-    if XYZ_0 is not None:
-        args.append((XYZ_0, 3, "XYZ_0"))
-    if C_XZ is not None:
-        args.append((C_XZ, 2, "C_XZ"))
-    lead, parts = _rows(*args)
-    white = parts[1] if XYZ_0 is not None else None
-    c_xz = parts[-1] if C_XZ is not None else None
-    return np.asarray(_core.surface_index(method, parts[0], white, c_xz)).reshape(lead)
+    lead = np.broadcast_shapes(*(p.shape[:-1] if k else p.shape for p, (_, k, _) in zip(parts, arrays)))
+    rows = np.concatenate([np.broadcast_to(p if k else p[..., None], lead + (k or 1,)) for p, (_, k, _) in zip(parts, arrays)], -1)
+    out = np.asarray(_core.surface_index(method, np.ascontiguousarray(rows.reshape(-1, rows.shape[-1]))))
+    return out.reshape(lead + out.shape[1:])
 
 
 def whiteness_Berger1959(XYZ: ArrayLike, XYZ_0: ArrayLike) -> NDArray[np.float64]:
@@ -2355,7 +2340,7 @@ def whiteness_Berger1959(XYZ: ArrayLike, XYZ_0: ArrayLike) -> NDArray[np.float64
     >>> float(chromata.whiteness_Berger1959([95.0, 100.0, 105.0], [94.80966767, 100.0, 107.30513595]).round(6))  # colour's: 30.3638017…
     30.363802
     """
-    return _index("Berger 1959", XYZ, XYZ_0)
+    return _index("Berger 1959", (XYZ, 3, "XYZ"), (XYZ_0, 3, "XYZ_0"))
 
 
 def whiteness_Taube1960(XYZ: ArrayLike, XYZ_0: ArrayLike) -> NDArray[np.float64]:
@@ -2368,7 +2353,7 @@ def whiteness_Taube1960(XYZ: ArrayLike, XYZ_0: ArrayLike) -> NDArray[np.float64]
     >>> float(chromata.whiteness_Taube1960([95.0, 100.0, 105.0], [94.80966767, 100.0, 107.30513595]).round(7))  # colour's docstring: 91.4071738…
     91.4071738
     """
-    return _index("Taube 1960", XYZ, XYZ_0)
+    return _index("Taube 1960", (XYZ, 3, "XYZ"), (XYZ_0, 3, "XYZ_0"))
 
 
 def whiteness_Stensby1968(Lab: ArrayLike) -> NDArray[np.float64]:
@@ -2381,7 +2366,7 @@ def whiteness_Stensby1968(Lab: ArrayLike) -> NDArray[np.float64]:
     >>> float(chromata.whiteness_Stensby1968([100.0, -2.46875131, -16.72486654]).round(6))  # colour's: 142.7683456…
     142.768346
     """
-    return _index("Stensby 1968", Lab)
+    return _index("Stensby 1968", (Lab, 3, "Lab"))
 
 
 def whiteness_ASTME313(XYZ: ArrayLike) -> NDArray[np.float64]:
@@ -2394,7 +2379,7 @@ def whiteness_ASTME313(XYZ: ArrayLike) -> NDArray[np.float64]:
     >>> float(chromata.whiteness_ASTME313([95.0, 100.0, 105.0]).round(1))  # colour's docstring: 55.74
     55.7
     """
-    return _index("ASTM E313", XYZ)
+    return _index("ASTM E313", (XYZ, 3, "XYZ"))
 
 
 def whiteness_Ganz1979(xy: ArrayLike, Y: ArrayLike) -> NDArray[np.float64]:
@@ -2407,8 +2392,7 @@ def whiteness_Ganz1979(xy: ArrayLike, Y: ArrayLike) -> NDArray[np.float64]:
     >>> chromata.whiteness_Ganz1979([0.3167, 0.3334], 100).round(7).tolist()  # colour's docstring: 85.6003766…, 0.6789003…
     [85.6003766, 0.6789003]
     """
-    lead, (c, y) = _rows((xy, 2, "xy"), (Y, 0, "Y"))
-    return np.asarray(_core.whiteness_tint("Ganz 1979", c, y)).reshape(lead + (2,))
+    return _index("Ganz 1979", (xy, 2, "xy"), (Y, 0, "Y"))
 
 
 def whiteness_CIE2004(xy: ArrayLike, Y: ArrayLike, xy_n: ArrayLike, observer: str = "CIE 1931 2 Degree Standard Observer") -> NDArray[np.float64]:
@@ -2425,8 +2409,7 @@ def whiteness_CIE2004(xy: ArrayLike, Y: ArrayLike, xy_n: ArrayLike, observer: st
     o = _core.canonical_observer(observer)
     if o not in ("CIE 1931 2", "CIE 1964 10"):
         raise ValueError(f"CIE 2004 whiteness is defined for the CIE 1931 2° and 1964 10° observers, not {observer!r}")
-    lead, (c, y, n) = _rows((xy, 2, "xy"), (Y, 0, "Y"), (xy_n, 2, "xy_n"))
-    return np.asarray(_core.whiteness_tint("CIE 2004", c, y, n, o == "CIE 1964 10")).reshape(lead + (2,))
+    return _index("CIE 2004 10" if o == "CIE 1964 10" else "CIE 2004 2", (xy, 2, "xy"), (Y, 0, "Y"), (xy_n, 2, "xy_n"))
 
 
 WHITENESS_METHODS: tuple[str, ...] = ("Berger 1959", "Taube 1960", "Stensby 1968", "ASTM E313", "Ganz 1979", "CIE 2004")
@@ -2471,7 +2454,7 @@ def yellowness_ASTMD1925(XYZ: ArrayLike) -> NDArray[np.float64]:
     >>> float(chromata.yellowness_ASTMD1925([95.0, 100.0, 105.0]).round(1))  # colour's docstring: 10.2999999…
     10.3
     """
-    return _index("ASTM D1925", XYZ)
+    return _index("ASTM D1925", (XYZ, 3, "XYZ"))
 
 
 def yellowness_ASTME313_alternative(XYZ: ArrayLike) -> NDArray[np.float64]:
@@ -2484,7 +2467,7 @@ def yellowness_ASTME313_alternative(XYZ: ArrayLike) -> NDArray[np.float64]:
     >>> float(chromata.yellowness_ASTME313_alternative([95.0, 100.0, 105.0]).round(4))  # colour's docstring: 11.065
     11.065
     """
-    return _index("ASTM E313 Alternative", XYZ)
+    return _index("ASTM E313 Alternative", (XYZ, 3, "XYZ"))
 
 
 YELLOWNESS_COEFFICIENTS_ASTME313: dict[str, dict[str, tuple[float, float]]] = {
@@ -2505,7 +2488,7 @@ def yellowness_ASTME313(XYZ: ArrayLike, C_XZ: ArrayLike = YELLOWNESS_COEFFICIENT
     >>> float(chromata.yellowness_ASTME313([95.0, 100.0, 105.0]).round(6))  # colour's: 4.34
     4.34
     """
-    return _index("ASTM E313 yellowness", XYZ, None, C_XZ)
+    return _index("ASTM E313 yellowness", (XYZ, 3, "XYZ"), (C_XZ, 2, "C_XZ"))
 
 
 YELLOWNESS_METHODS: tuple[str, ...] = ("ASTM D1925", "ASTM E313 Alternative", "ASTM E313")

@@ -31,6 +31,7 @@ methods make emission S(λ)·(their reflectance-type solution).
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import pathlib
@@ -493,10 +494,15 @@ def XYZ_to_RGB_Smits1999(XYZ: ArrayLike) -> NDArray[np.float64]:
     >>> chromata.XYZ_to_RGB_Smits1999([0.21781186, 0.12541048, 0.04697113]).round(6).tolist()  # colour's: 0.4063959, 0.0275289, 0.0398219
     [0.406396, 0.027529, 0.039822]
     """
+    return np.asarray(as_float64(XYZ, "XYZ") @ _smits_xyz_to_rgb().T)
+
+
+@functools.lru_cache(maxsize=1)
+def _smits_xyz_to_rgb() -> NDArray[np.float64]:
+    """XYZ → RGB of Smits' space (sRGB's primaries, white E), built once."""
     from .rgb import normalised_primary_matrix
 
-    M = np.linalg.inv(normalised_primary_matrix(color_space("sRGB").primaries, [1 / 3, 1 / 3]))
-    return np.asarray(as_float64(XYZ, "XYZ") @ M.T)
+    return np.asarray(np.linalg.inv(normalised_primary_matrix(color_space("sRGB").primaries, [1 / 3, 1 / 3])), dtype=np.float64)
 
 
 def sd_Jakob2019(coefficients: ArrayLike, shape: Sequence[float] = (360, 780, 5)) -> Spectrum:

@@ -259,100 +259,46 @@ fn canonical_lef(name: &str) -> PyResult<&'static str> {
     photo::canonical_lef_name(name).map_err(to_py_err)
 }
 
-/// A whiteness or yellowness index with one value per colour (`colorimetry::whiteness`):
-/// `method` "Berger 1959" / "Taube 1960" (with `white`), "Stensby 1968" (`values` are L*a*b*),
-/// "ASTM E313" (whiteness), "ASTM D1925", "ASTM E313 Alternative", "ASTM E313 yellowness" (with
-/// `c_xz`); `values` `(n, 3)`, `white` `(n, 3)`, `c_xz` `(n, 2)`, all broadcast by the caller.
+/// A whiteness or yellowness index (`colorimetry::whiteness`) of `rows` `(n, k)`, the caller's
+/// arrays broadcast and side by side: "Berger 1959" / "Taube 1960" (X Y Z X₀ Y₀ Z₀), "Stensby
+/// 1968" (L* a* b*), "ASTM E313" whiteness, "ASTM D1925", "ASTM E313 Alternative" (X Y Z),
+/// "ASTM E313 yellowness" (X Y Z C_X C_Z) → `(n,)`; "Ganz 1979" (x y Y) and "CIE 2004 2" /
+/// "CIE 2004 10" (x y Y x_n y_n) → W and T `(n, 2)`.
 #[pyfunction]
-#[pyo3(signature = (method, values, white=None, c_xz=None))]
-fn surface_index<'py>(
-    py: Python<'py>,
-    method: &str,
-    values: PyReadonlyArrayDyn<'py, f64>,
-    white: Option<PyReadonlyArrayDyn<'py, f64>>,
-    c_xz: Option<PyReadonlyArrayDyn<'py, f64>>,
-) -> Out<'py> {
+fn surface_index<'py>(py: Python<'py>, method: &str, rows: PyReadonlyArrayDyn<'py, f64>) -> Out<'py> {
     use chromata::colorimetry::whiteness as w;
-    let v = input(&values, Some(3), "values")?;
-    let n = v.data().len() / 3;
-    let rows = |a: &[f64], k: usize| -> PyResult<Vec<f64>> {
-        if a.len() != n * k {
-            return Err(pyo3::exceptions::PyValueError::new_err("the arrays do not broadcast to the colours' shape"));
-        }
-        Ok(a.to_vec())
-    };
-    let white = match &white {
-        Some(a) => Some(rows(input(a, Some(3), "XYZ_0")?.data(), 3)?),
-        None => None,
-    };
-    let c_xz = match &c_xz {
-        Some(a) => Some(rows(input(a, Some(2), "C_XZ")?.data(), 2)?),
-        None => None,
-    };
-    let data = v.data().to_vec();
-    let at3 = |a: &[f64], i: usize| [a[3 * i], a[3 * i + 1], a[3 * i + 2]];
-    let need = |o: &Option<Vec<f64>>, what: &str| {
-        o.clone().ok_or_else(|| pyo3::exceptions::PyValueError::new_err(format!("{method} needs {what}")))
-    };
-    let out: Vec<f64> = match method {
-        "Berger 1959" | "Taube 1960" => {
-            let wh = need(&white, "the white XYZ_0")?;
-            let f = if method == "Berger 1959" { w::berger_1959 } else { w::taube_1960 };
-            detach(py, || (0..n).map(|i| f(at3(&data, i), at3(&wh, i))).collect())
-        }
-        "Stensby 1968" => detach(py, || (0..n).map(|i| w::stensby_1968(at3(&data, i))).collect()),
-        "ASTM E313" => detach(py, || (0..n).map(|i| w::astm_e313_whiteness(at3(&data, i))).collect()),
-        "ASTM D1925" => detach(py, || (0..n).map(|i| w::astm_d1925_yellowness(at3(&data, i))).collect()),
-        "ASTM E313 Alternative" => {
-            detach(py, || (0..n).map(|i| w::astm_e313_alternative_yellowness(at3(&data, i))).collect())
-        }
-        "ASTM E313 yellowness" => {
-            let c = need(&c_xz, "the coefficients C_XZ")?;
-            detach(py, || (0..n).map(|i| w::astm_e313_yellowness(at3(&data, i), [c[2 * i], c[2 * i + 1]])).collect())
-        }
-        _ => return Err(pyo3::exceptions::PyValueError::new_err(format!("unknown index {method:?}"))),
-    };
-    output(py, out, v.lead(), None)
-}
-
-/// Ganz 1979 or CIE 2004 whiteness and tint `(n, 2)` of xy `(n, 2)`, Y `(n,)` and (CIE 2004)
-/// the white's xy_n `(n, 2)`, broadcast by the caller.
-#[pyfunction]
-#[pyo3(signature = (method, xy, y, xy_n=None, ten_degree=false))]
-fn whiteness_tint<'py>(
-    py: Python<'py>,
-    method: &str,
-    xy: PyReadonlyArrayDyn<'py, f64>,
-    y: PyReadonlyArrayDyn<'py, f64>,
-    xy_n: Option<PyReadonlyArrayDyn<'py, f64>>,
-    ten_degree: bool,
-) -> Out<'py> {
-    use chromata::colorimetry::whiteness as w;
-    let c = input(&xy, Some(2), "xy")?;
-    let n = c.data().len() / 2;
-    let lum = input(&y, None, "Y")?;
-    let xy_n = match &xy_n {
-        Some(a) => Some(input(a, Some(2), "xy_n")?.data().to_vec()),
-        None => None,
-    };
-    if lum.data().len() != n || xy_n.as_ref().is_some_and(|a| a.len() != 2 * n) {
-        return Err(pyo3::exceptions::PyValueError::new_err("xy, Y and xy_n do not broadcast together"));
+    fn by_rows<'py, const N: usize, const M: usize>(
+        py: Python<'py>,
+        rows: &PyReadonlyArrayDyn<'py, f64>,
+        f: impl Fn([f64; N]) -> [f64; M] + Sync + Send,
+    ) -> Out<'py> {
+        let v = input(rows, Some(N), "rows")?;
+        let out = detach(py, || map_rows::<N, M, _>(v.data(), f));
+        output(py, out, v.lead(), (M > 1).then_some(M))
     }
-    let (xyd, yd) = (c.data().to_vec(), lum.data().to_vec());
-    let out: Vec<[f64; 2]> = match (method, xy_n) {
-        ("Ganz 1979", _) => detach(py, || (0..n).map(|i| w::ganz_1979([xyd[2 * i], xyd[2 * i + 1]], yd[i])).collect()),
-        ("CIE 2004", Some(wn)) => detach(py, || {
-            (0..n)
-                .map(|i| w::cie_2004([xyd[2 * i], xyd[2 * i + 1]], yd[i], [wn[2 * i], wn[2 * i + 1]], ten_degree))
-                .collect()
-        }),
-        _ => {
-            return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "{method:?}: Ganz 1979, or CIE 2004 with xy_n"
-            )))
+    let three = |r: [f64; 6]| ([r[0], r[1], r[2]], [r[3], r[4], r[5]]);
+    match method {
+        "Berger 1959" | "Taube 1960" => {
+            let f = if method == "Berger 1959" { w::berger_1959 } else { w::taube_1960 };
+            by_rows(py, &rows, move |r: [f64; 6]| {
+                let (xyz, white) = three(r);
+                [f(xyz, white)]
+            })
         }
-    };
-    output(py, out.into_iter().flatten().collect(), c.lead(), Some(2))
+        "Stensby 1968" => by_rows(py, &rows, |r| [w::stensby_1968(r)]),
+        "ASTM E313" => by_rows(py, &rows, |r| [w::astm_e313_whiteness(r)]),
+        "ASTM D1925" => by_rows(py, &rows, |r| [w::astm_d1925_yellowness(r)]),
+        "ASTM E313 Alternative" => by_rows(py, &rows, |r| [w::astm_e313_alternative_yellowness(r)]),
+        "ASTM E313 yellowness" => {
+            by_rows(py, &rows, |r: [f64; 5]| [w::astm_e313_yellowness([r[0], r[1], r[2]], [r[3], r[4]])])
+        }
+        "Ganz 1979" => by_rows(py, &rows, |r: [f64; 3]| w::ganz_1979([r[0], r[1]], r[2])),
+        "CIE 2004 2" | "CIE 2004 10" => {
+            let ten = method.ends_with("10");
+            by_rows(py, &rows, move |r: [f64; 5]| w::cie_2004([r[0], r[1]], r[2], [r[3], r[4]], ten))
+        }
+        _ => Err(pyo3::exceptions::PyValueError::new_err(format!("unknown index {method:?}"))),
+    }
 }
 
 /// ASTM E313's yellowness coefficients (C_X, C_Z) for an observer and illuminant.
@@ -677,7 +623,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(lagrange_coefficients_astm_e2022, m)?)?;
     m.add_function(wrap_pyfunction!(cmf_transformation, m)?)?;
     m.add_function(wrap_pyfunction!(surface_index, m)?)?;
-    m.add_function(wrap_pyfunction!(whiteness_tint, m)?)?;
     m.add_function(wrap_pyfunction!(astm_e313_coefficients, m)?)?;
     m.add_function(wrap_pyfunction!(named_lef, m)?)?;
     m.add_function(wrap_pyfunction!(lef_names, m)?)?;

@@ -524,7 +524,7 @@ impl Pipeline {
 
     /// The same transform with 8- and 16-bit images converted by the lookup tables on every
     /// CPU: the same codes on every machine. (Where the CPU has AVX-512 they otherwise run the
-    /// arithmetic kernel of `int_avx512`, 1.4–1.6× faster, whose codes differ from the tables'
+    /// arithmetic kernel of `int_avx512`, 1.3–1.8× faster, whose codes differ from the tables'
     /// by at most one where either rounds the other way.)
     pub fn with_table_kernels(mut self) -> Self {
         self.tables_only = true;

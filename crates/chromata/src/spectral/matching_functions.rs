@@ -65,19 +65,15 @@ pub fn table(name: &str) -> Result<(&'static SpectralTable, Kind)> {
 /// wavelength outside the table or not finite.
 pub fn at(name: &str, wavelengths: &[f64]) -> Result<Vec<[f64; 3]>> {
     let (t, _) = table(name)?;
-    tabulated_at(t, wavelengths)
-}
-
-/// The three columns of `t` at each of `wavelengths`, NaN outside the table.
-pub(crate) fn tabulated_at(t: &SpectralTable, wavelengths: &[f64]) -> Result<Vec<[f64; 3]>> {
     let (lo, hi) = (t.wavelengths[0], *t.wavelengths.last().ok_or_else(|| invalid!("an empty table"))?);
     let inside = |w: f64| (lo..=hi).contains(&w);
+    // Outside wavelengths (and NaN) are evaluated at the table's start, then replaced by NaN.
     let targets: Vec<f64> = wavelengths.iter().map(|&w| if inside(w) { w } else { lo }).collect();
     let v = resample_points(&t.wavelengths, &t.values, &targets, Interpolation::Sprague, Extrapolation::Constant)?;
     Ok(wavelengths
         .iter()
-        .enumerate()
-        .map(|(i, &w)| if inside(w) { [v[3 * i], v[3 * i + 1], v[3 * i + 2]] } else { [f64::NAN; 3] })
+        .zip(v.chunks_exact(3))
+        .map(|(&w, c)| if inside(w) { [c[0], c[1], c[2]] } else { [f64::NAN; 3] })
         .collect())
 }
 
