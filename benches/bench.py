@@ -242,6 +242,10 @@ def bench_upsampling() -> None:
     many = rng.uniform(0.05, 0.95, (2000, 3))
     t_solve = best_of(lambda: ch.RGB_to_sd(many, "sRGB", table=table, exact=True), repeat=3) / len(many)
     record("per-colour exact Jakob 2019 solve (exact=True)", "colour XYZ_to_sd_Jakob2019 (per colour)", t_solve, t_solve_peer)
+    # The same problem as colour's: XYZ under D65 through the 1931 CMFs on 360–780 nm at 5 nm,
+    # both stopping at colour's default max_error (ΔE*ab 0.023), the same XYZ for both.
+    t_xyz = best_of(lambda: ch.XYZ_to_sd_Jakob2019(XYZ)) / len(XYZ)
+    record("XYZ_to_sd_Jakob2019, per colour (the same 5)", "colour XYZ_to_sd_Jakob2019 (per colour)", t_xyz, t_solve_peer, "both stop at ΔE*ab 0.023")
     wl = np.arange(360.0, 831.0, 1.0)
     coef = table.coefficients(rgb[:20000])
     t_eval = best_of(lambda: ch.sigmoid_polynomial(coef, wl))

@@ -397,7 +397,10 @@ def test_xyz_to_sd_dispatcher(rng):
     XYZ = c.sd_to_XYZ(c.Spectrum(np.arange(380, 740, 10), rng.uniform(0.1, 0.9, (5, 36))), illuminant="D65", shape=(380, 730, 10))
     np.testing.assert_array_equal(c.XYZ_to_sd(XYZ, shape=(380, 730, 10)).values, c.XYZ_to_sd_Meng2015(XYZ, shape=(380, 730, 10)).values)
     np.testing.assert_array_equal(c.XYZ_to_sd(XYZ, "Otsu 2018").values, c.XYZ_to_sd_Otsu2018(XYZ).values)
-    for method in ("Jakob 2019", "Smits 1999", "Mallett 2019"):
+    sd = c.XYZ_to_sd(XYZ, "Jakob 2019", optimisation_kwargs={"max_error": None})
+    np.testing.assert_array_equal(sd.values, c.XYZ_to_sd_Jakob2019(XYZ, optimisation_kwargs={"max_error": None}).values)
+    np.testing.assert_allclose(c.sd_to_XYZ(sd, illuminant="D65", shape=(360, 780, 5)), XYZ, atol=1e-9)
+    for method in ("Smits 1999", "Mallett 2019"):
         sd = c.XYZ_to_sd(XYZ, method)
         np.testing.assert_array_equal(sd.values, c.RGB_to_sd(c.XYZ_to_RGB(XYZ, "sRGB"), "sRGB", method).values)
         if method != "Smits 1999":  # (Smits' seven spectra only approximate a colour)

@@ -175,6 +175,17 @@ ADAPTERS = {
         "D65" if illuminant is None else c.Spectrum.from_colour(illuminant),
         (360, 780, 5) if cmfs is None else (cmfs.shape.start, cmfs.shape.end, cmfs.shape.interval),
     ).to_colour(),
+    "XYZ_to_sd_Jakob2019": lambda XYZ, cmfs=None, illuminant=None, optimisation_kwargs=None, additional_data=False: (
+        lambda r: (r[0].to_colour(), r[1]) if additional_data else r.to_colour()
+    )(
+        c.XYZ_to_sd_Jakob2019(
+            XYZ,
+            None if cmfs is None else c.Spectrum.from_colour(cmfs),
+            None if illuminant is None else c.Spectrum.from_colour(illuminant),
+            optimisation_kwargs,
+            additional_data,
+        )
+    ),
     "RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs": c.RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs,
     "RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs": c.RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs,
     "RGB_10_degree_cmfs_to_LMS_10_degree_cmfs": c.RGB_10_degree_cmfs_to_LMS_10_degree_cmfs,
@@ -446,6 +457,7 @@ CASES = [
     ("colour.models.rgb.transfer_functions.tests.test_itur_bt_2100", "TestOotf_BT2100_HLG_1", ["test_ootf_BT2100_HLG_1", "test_n_dimensional_ootf_BT2100_HLG_1"], ["ootf_BT2100_HLG_1"]),
     ("colour.models.rgb.transfer_functions.tests.test_itur_bt_2100", "TestOotf_inverse_BT2100_HLG_1", ["test_ootf_inverse_BT2100_HLG_1", "test_n_dimensional_ootf_inverse_BT2100_HLG_1", "test_nan_ootf_inverse_BT2100_HLG_1"], ["ootf_inverse_BT2100_HLG_1"]),
     ("colour.recovery.tests.test_meng2015", "TestXYZ_to_sd_Meng2015", ["test_XYZ_to_sd_Meng2015"], ["XYZ_to_sd_Meng2015"]),
+    ("colour.recovery.tests.test_jakob2019", "TestXYZ_to_sd_Jakob2019", ["test_XYZ_to_sd_Jakob2019"], ["XYZ_to_sd_Jakob2019"]),
     ("colour.colorimetry.tests.test_transformations", "TestRGB_2_degree_cmfs_to_XYZ_2_degree_cmfs", ["test_RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs", "test_n_dimensional_RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs", "test_nan_RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs"], ["RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs"]),
     ("colour.colorimetry.tests.test_transformations", "TestRGB_10_degree_cmfs_to_XYZ_10_degree_cmfs", ["test_RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs", "test_n_dimensional_RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs", "test_nan_RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs"], ["RGB_10_degree_cmfs_to_XYZ_10_degree_cmfs"]),
     ("colour.colorimetry.tests.test_transformations", "TestRGB_10_degree_cmfs_to_LMS_10_degree_cmfs", ["test_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs", "test_n_dimensional_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs", "test_nan_RGB_10_degree_cmfs_to_LMS_10_degree_cmfs"], ["RGB_10_degree_cmfs_to_LMS_10_degree_cmfs"]),
@@ -794,6 +806,92 @@ def test_smits_and_jakob_spectra_equal_colour():
     np.testing.assert_allclose(sd.values, theirs, rtol=0, atol=1e-14)
     np.testing.assert_array_equal(sd.wavelengths, colour.recovery.sd_Jakob2019(coefficients[0]).wavelengths)
     assert np.isnan(c.RGB_to_sd_Smits1999([np.nan, 0.2, 0.3]).values).all()
+
+
+def test_find_coefficients_Jakob2019_against_colour():
+    """colour-science's `find_coefficients_Jakob2019` on 20 smooth random reflectances' colours
+    under D65 (360–780 nm, 5 nm): at the default max_error both fits are within ΔE*ab 0.023 and
+    their spectra agree to 5e-3; converged (chromata max_error=None, colour 1e-9, where colour's
+    L-BFGS-B does converge) the spectra agree to 1e-8 — the solution is one spectrum. The
+    dimensionless coefficients are colour's `dimensionalise_coefficients` inverse."""
+    import colour
+    from colour.colorimetry import handle_spectral_arguments
+    from colour.recovery.jakob2019 import SPECTRAL_SHAPE_JAKOB2019, dimensionalise_coefficients
+
+    cmfs, d65 = handle_spectral_arguments(shape_default=SPECTRAL_SHAPE_JAKOB2019)
+    rng = np.random.default_rng(3)
+    w = np.arange(360, 781, 5.0)
+    XYZ = []
+    for _ in range(20):
+        bump = rng.uniform(0, 1) * np.exp(-(((w - rng.uniform(400, 700)) / rng.uniform(30, 120)) ** 2))
+        R = 0.05 + 0.9 * np.clip(bump + rng.uniform(0, 0.3), 0, 1)
+        XYZ.append(colour.sd_to_XYZ(colour.SpectralDistribution(R, w), cmfs, d65) / 100)
+    XYZ = np.array(XYZ)
+    S = lambda k: c.sigmoid_polynomial(np.asarray(k), w)  # noqa: E731
+    ours, error = c.find_coefficients_Jakob2019(XYZ, c.Spectrum.from_colour(cmfs), c.Spectrum.from_colour(d65))
+    assert error.shape == (20,) and (error <= c.JND_CIE1976 / 100).all()
+    theirs = [colour.recovery.find_coefficients_Jakob2019(x, cmfs, d65) for x in XYZ]
+    assert max(t[1] for t in theirs) <= c.JND_CIE1976 / 100
+    assert np.abs(S(ours) - S([t[0] for t in theirs])).max() < 5e-3
+    exact, error = c.find_coefficients_Jakob2019(XYZ, max_error=None)
+    assert error.max() < 1e-9
+    converged = [(i, t) for i, t in ((i, colour.recovery.find_coefficients_Jakob2019(x, cmfs, d65, max_error=1e-9)) for i, x in enumerate(XYZ)) if t[1] < 1e-6]
+    assert len(converged) >= 15
+    idx = [i for i, _ in converged]
+    assert np.abs(S(exact[idx]) - S([t[0] for _, t in converged])).max() < 1e-8
+    u, _ = c.find_coefficients_Jakob2019(XYZ, max_error=None, dimensionalise=False)
+    np.testing.assert_allclose(np.array([dimensionalise_coefficients(x, SPECTRAL_SHAPE_JAKOB2019) for x in u]), exact, rtol=1e-12)
+
+
+def test_mallett2019_published_basis_equals_colour():
+    """`RGB_to_sd_Mallett2019` and `MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019` equal colour-science's
+    (the published basis, its grid; 200 of 2000 random colours checked against colour, out of range included, and a caller's
+    basis). Independent of colour: the paper's basis sums to 1 at every wavelength (to its
+    published rounding, 1e-5), lies in [0, 1], and each row's colour under chromata's forward
+    model is its sRGB primary to 1.4e-4 (the paper used its own CMF and D65 sampling)."""
+    import colour
+
+    theirs = colour.recovery.MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019
+    ours = c.MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019
+    np.testing.assert_array_equal(ours.wavelengths, theirs.wavelengths)
+    np.testing.assert_array_equal(ours.values, theirs.values.T)
+    assert c.SPECTRAL_SHAPE_sRGB_MALLETT2019 == tuple(float(v) for v in (theirs.shape.start, theirs.shape.end, theirs.shape.interval))
+    rng = np.random.default_rng(12)
+    X = rng.uniform(-0.1, 1.2, (2000, 3))
+    sd = c.RGB_to_sd_Mallett2019(X)
+    assert sd.values.shape == (2000, 81)
+    np.testing.assert_allclose(sd.values[:200], np.array([colour.recovery.RGB_to_sd_Mallett2019(x).values for x in X[:200]]), rtol=0, atol=1e-15)
+    other = c.Spectrum(np.arange(400.0, 701.0, 10.0), rng.uniform(0, 1, (3, 31)))
+    np.testing.assert_allclose(c.RGB_to_sd_Mallett2019(X[:5], other).values, X[:5] @ other.values, rtol=0, atol=0)
+    assert abs(ours.values.sum(0) - 1).max() < 1e-5 and ours.values.min() >= 0 and ours.values.max() <= 1
+    np.testing.assert_allclose(c.sd_to_RGB(ours, "sRGB"), np.eye(3), atol=1.4e-4)
+    assert np.isnan(c.RGB_to_sd_Mallett2019([np.nan, 0.2, 0.3]).values).all()
+    with pytest.raises(ValueError, match="3 rows"):
+        c.RGB_to_sd_Mallett2019(X, c.Spectrum(np.arange(400.0, 701.0, 10.0), np.ones((2, 31))))
+    with pytest.raises(ValueError, match="end in 3"):
+        c.RGB_to_sd_Mallett2019([0.1, 0.2])
+    with pytest.raises(ValueError, match="read-only"):
+        ours.values[0, 0] = 2.0
+
+
+def test_colour_science_own_mallett2019_check(monkeypatch):
+    """colour-science's own `TestRGB_to_sd_Mallett2019` check (a flat white, the primaries in
+    range, the ColorChecker within ΔE*ab 4·JND/100) run on chromata's `RGB_to_sd_Mallett2019`:
+    its set-up is a pytest fixture, so its attributes are set here as the fixture sets them."""
+    import colour
+    from colour.recovery.tests import test_mallett2019 as t
+
+    monkeypatch.setattr(
+        t,
+        "RGB_to_sd_Mallett2019",
+        lambda RGB, basis: c.RGB_to_sd_Mallett2019(RGB, c.Spectrum.from_colour(basis)).to_colour(),
+    )
+    case = t.TestRGB_to_sd_Mallett2019()
+    case._cmfs = colour.colorimetry.reshape_msds(colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"], colour.SpectralShape(360, 780, 10))
+    case._sd_D65 = colour.colorimetry.reshape_sd(colour.SDS_ILLUMINANTS["D65"], case._cmfs.shape)
+    case._xy_D65 = colour.CCS_ILLUMINANTS["CIE 1931 2 Degree Standard Observer"]["D65"]
+    case.setup_method()
+    case.test_RGB_to_sd_Mallett2019()
 
 
 def test_whiteness_and_yellowness_equal_colour_and_the_dispatcher_follows_cie_015():

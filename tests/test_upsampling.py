@@ -239,6 +239,49 @@ def test_meng():
             assert rough(s) >= rough(s0) - 1e-12
 
 
+def test_jakob2019_from_xyz():
+    """`find_coefficients_Jakob2019` / `XYZ_to_sd_Jakob2019` (colour-science's names): the fit
+    reproduces the colour under its illuminant and observer, on the CMFs' grid; colour-science's
+    docstring example (its spectrum at 360 / 550 / 780 nm, 10 nm CMFs: 0.4893773, 0.0538256,
+    0.9968976, a fit it stops at ΔE 0.014) within that fit's tolerance."""
+    XYZ = np.array([0.20654008, 0.12197225, 0.05136952])
+    cmfs10 = c.MSDS_CMFS["CIE 1931 2"].interpolate(np.arange(360.0, 781.0, 10.0))
+    sd, error = c.XYZ_to_sd_Jakob2019(XYZ, cmfs10, "D65", additional_data=True)
+    assert sd.wavelengths.tolist() == np.arange(360.0, 781.0, 10.0).tolist() and error <= 0.023
+    np.testing.assert_allclose(sd.values[[0, 19, 42]], [0.4893773, 0.0538256, 0.9968976], atol=3e-3)
+    # Converged, the colour is exact under the same summation (ΔE*ab 1e-10 ↔ XYZ ~1e-12).
+    sd = c.XYZ_to_sd_Jakob2019(XYZ, optimisation_kwargs={"max_error": None})
+    np.testing.assert_allclose(c.sd_to_XYZ(sd, illuminant="D65", shape=(360, 780, 5)), XYZ, atol=1e-11)
+    # Another observer and illuminant: the colour under them.
+    XYZ_A = c.sd_to_XYZ(c.Spectrum(WL, 0.2 + 0.6 * (WL > 550)), "CIE 1964 10", illuminant="A", shape=(360, 780, 5))
+    sd = c.XYZ_to_sd_Jakob2019(XYZ_A, "CIE 1964 10", "A", optimisation_kwargs={"max_error": None})
+    np.testing.assert_allclose(c.sd_to_XYZ(sd, "CIE 1964 10", illuminant="A", shape=(360, 780, 5)), XYZ_A, atol=1e-11)
+    # Vectorised, starts broadcast, NaN for its colour only, the unreachable warned about.
+    batch = np.array([XYZ, [np.nan, 0.1, 0.1], XYZ * 0.5])
+    with pytest.warns(c.ChromataWarning, match=r"1 colour\(s\) have no reflectance"):
+        k, e = c.find_coefficients_Jakob2019(np.vstack([batch, [[1.2, 1.3, 1.4]]]), coefficients_0=[0, 0, 0])
+    assert k.shape == (4, 3) and e.shape == (4,)
+    assert np.isnan(k[1]).all() and np.isnan(e[1]) and np.isfinite(k[[0, 2, 3]]).all() and e[3] > 1
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        k1, e1 = c.find_coefficients_Jakob2019(XYZ)
+    assert k1.shape == (3,) and isinstance(e1, float)
+    np.testing.assert_array_equal(k[0], k1)
+    # Refused up front.
+    with pytest.raises(ValueError, match="max_error"):
+        c.find_coefficients_Jakob2019(XYZ, max_error=-1)
+    with pytest.raises(ValueError, match="end in 3 values"):
+        c.find_coefficients_Jakob2019([0.1, 0.2])
+    with pytest.raises(ValueError, match="do not broadcast"):
+        c.find_coefficients_Jakob2019(np.zeros((4, 3)), coefficients_0=np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="3 rows"):
+        c.find_coefficients_Jakob2019(XYZ, c.Spectrum(WL, np.ones((2, WL.size))))
+    with pytest.raises(TypeError, match="optimisation_kwargs takes"):
+        c.XYZ_to_sd_Jakob2019(XYZ, optimisation_kwargs={"method": "L-BFGS-B"})
+    with pytest.raises(ValueError, match="observer"):
+        c.find_coefficients_Jakob2019(XYZ, "CIE 1931 3")
+
+
 def test_emission_modes():
     # Saturated colours of a wide space: the full-locus emission reaches them; pbrt's scaled
     # reflectance cannot.

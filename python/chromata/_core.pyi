@@ -63,6 +63,16 @@ def xyz_to_sd_meng2015(
     wavelengths: Sequence[float],
     cmfs: tuple[list[float], list[float], str] | None = None,
 ) -> _F64: ...
+def jakob2019_xyz(
+    rows: _F64,
+    observer: str,
+    illuminant: tuple[list[float], list[float], str],
+    wavelengths: Sequence[float],
+    cmfs: tuple[list[float], list[float], str] | None,
+    max_error: float,
+    dimensionalise: bool,
+) -> _F64: ...
+def mallett2019_published() -> tuple[list[float], _F64]: ...
 def outer_surface(
     observer: str,
     illuminant: tuple[list[float], list[float], str] | None,

@@ -80,6 +80,7 @@ __all__ = [
     "XYZ_to_Lab",
     "Lab_to_XYZ",
     "delta_E",
+    "JND_CIE1976",
     "DELTA_E_METHODS",
     "xy_to_z",
     "XYZ_to_UCS",
@@ -1134,6 +1135,12 @@ def Lab_to_XYZ(Lab: ArrayLike, white: ArrayLike | str | None = None) -> NDArray[
     [0.96419, 1.0, 0.82514]
     """
     return _core.lab_to_xyz(as_float64(Lab, "Lab"), _white_XYZ(white))
+
+
+JND_CIE1976: float = 2.3
+"""The just-noticeable colour difference in ΔE*ab (CIE 1976), 2.3 (Mahy, Van Eycken &
+Oosterlinck 1994, "Evaluation of uniform color spaces developed after the adoption of CIELAB
+and CIELUV", Color Res. Appl. 19(2)), as colour-science's `JND_CIE1976`."""
 
 
 def delta_E(

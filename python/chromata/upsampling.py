@@ -49,6 +49,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from ._util import ChromataWarning, as_float64, as_wavelengths, resolve_name
+from .colorimetry import JND_CIE1976
 from .rgb import ColorSpace, color_space
 from .spectral import Spectrum, as_spectrum
 
@@ -62,8 +63,13 @@ __all__ = [
     "XYZ_to_sd_Otsu2018",
     "RGB_to_sd_Smits1999",
     "XYZ_to_RGB_Smits1999",
+    "RGB_to_sd_Mallett2019",
+    "MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019",
+    "SPECTRAL_SHAPE_sRGB_MALLETT2019",
     "sd_Jakob2019",
     "XYZ_to_sd_Meng2015",
+    "XYZ_to_sd_Jakob2019",
+    "find_coefficients_Jakob2019",
     "XYZ_to_sd",
     "XYZ_TO_SD_METHODS",
 ]
@@ -484,6 +490,47 @@ def RGB_to_sd_Smits1999(RGB: ArrayLike) -> Spectrum:
     return Spectrum(wl, values, "linear")
 
 
+SPECTRAL_SHAPE_sRGB_MALLETT2019: tuple[float, float, float] = (380.0, 780.0, 5.0)
+"""The grid of Mallett & Yuksel's published basis (colour-science's
+`SPECTRAL_SHAPE_sRGB_MALLETT2019`)."""
+
+
+def _mallett_published() -> Spectrum:
+    wl, values = _core.mallett2019_published()
+    values.flags.writeable = False  # shared: `MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019` is read-only
+    return Spectrum(wl, values, "sprague", _owned=True)
+
+
+def RGB_to_sd_Mallett2019(RGB: ArrayLike, basis_functions: Spectrum | None = None) -> Spectrum:
+    """Mallett & Yuksel (2019) as colour-science's `RGB_to_sd_Mallett2019`: linear RGB `(..., 3)`
+    times the three basis spectra, R·b_red + G·b_green + B·b_blue — by default the authors'
+    published sRGB basis (`MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019`, 380–780 nm at 5 nm), else
+    `basis_functions`, a Spectrum of three rows (red, green, blue), on its grid. Taken as
+    published (no reachability check; `RGB_to_sd(..., method="Mallett 2019")` uses a basis
+    regenerated for chromata's forward model, `mallett_basis`). Values in [0, 1] for RGB in
+    [0, 1]; NaN in a colour gives a NaN spectrum.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.RGB_to_sd_Mallett2019([0.4, 0.2, 0.1]).values[:2].round(6).tolist()
+    [0.231423, 0.230094]
+    """
+    basis = MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019 if basis_functions is None else as_spectrum(basis_functions, "basis_functions")
+    if basis.shape != (3,):
+        raise ValueError(f"basis_functions must be a Spectrum of 3 rows (red, green, blue), got batch shape {basis.shape}")
+    rgb = as_float64(RGB, "RGB")
+    if rgb.shape[-1:] != (3,):
+        raise ValueError(f"RGB must end in 3 values, got shape {rgb.shape}")
+    return Spectrum(basis.wavelengths, rgb @ basis.values, basis.interpolation, _owned=True)
+
+
+MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019: Spectrum = _mallett_published()
+"""Mallett & Yuksel (2019)'s published sRGB basis, red, green and blue rows on 380–780 nm at
+5 nm (colour-science's `MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019`; values read-only). Each row's
+colour under chromata's forward model is its sRGB primary to 1.4e-4."""
+
+
 def XYZ_to_RGB_Smits1999(XYZ: ArrayLike) -> NDArray[np.float64]:
     """XYZ `(..., 3)` → linear RGB in Smits' space (sRGB's primaries and the equal-energy white
     E, no adaptation), colour-science's `XYZ_to_RGB_Smits1999`.
@@ -585,17 +632,117 @@ def XYZ_to_sd_Meng2015(
     return Spectrum(w, values, _owned=True)
 
 
+def find_coefficients_Jakob2019(
+    XYZ: ArrayLike,
+    cmfs: str | Spectrum | None = None,
+    illuminant: Spectrum | str | None = None,
+    coefficients_0: ArrayLike = (0, 0, 0),
+    max_error: float | None = JND_CIE1976 / 100,
+    dimensionalise: bool = True,
+) -> tuple[NDArray[np.float64], Any]:
+    """Jakob & Hanika (2019)'s coefficients of the reflectance σ(c₀λ² + c₁λ + c₂) whose colour is
+    XYZ `(..., 3)` (perfect reflector Y = 1) under `illuminant` (default D65) through `cmfs` (an
+    observer's name — then 360–780 nm at 5 nm, colour-science's `SPECTRAL_SHAPE_JAKOB2019` —
+    or colour-matching functions as a Spectrum of three rows, summed on their own grid), as
+    colour-science's `find_coefficients_Jakob2019`. Returns (coefficients `(..., 3)`, ΔE*ab
+    `(...)`): the CIE 1976 difference between XYZ and the spectrum's colour in CIELAB relative
+    to the illuminant's white (a float for one colour, as colour gives).
+
+    The fit is Levenberg–Marquardt on that Lab difference from `coefficients_0` (dimensionless,
+    on the grid's range; broadcast against XYZ), then from greys and along a path from the grey
+    of XYZ's lightness (colour: L-BFGS-B after a similar continuation, and it does not use
+    `coefficients_0`); it stops once ΔE*ab ≤ `max_error` (None: 1e-10, converged). Coefficients
+    are in nm with `dimensionalise=True`, else on the grid's range (u = (λ − start)/(end −
+    start), colour's dimensionless form). A colour no reflectance has — outside the
+    object-colour solid, e.g. Y above the perfect reflector's — gets the nearest spectrum found
+    and a `ChromataWarning` with the worst ΔE*ab; NaN XYZ gives NaN.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> c, error = chromata.find_coefficients_Jakob2019([0.20654008, 0.12197225, 0.05136952])
+    >>> c.round(6).tolist(), bool(error <= 0.023)  # colour-science's docstring: 1.3723791e-04, -1.3514399e-01, 3.0838973e+01
+    ([0.000137, -0.135181, 30.847227], True)
+    """
+    wavelengths, observer, cm = _jakob_grid(cmfs)
+    xyz = as_float64(XYZ, "XYZ")
+    start = as_float64(coefficients_0, "coefficients_0")
+    if xyz.shape[-1:] != (3,) or start.shape[-1:] != (3,):
+        raise ValueError(f"XYZ and coefficients_0 must end in 3 values, got shapes {xyz.shape} and {start.shape}")
+    try:
+        xyz, start = np.broadcast_arrays(xyz, start)
+    except ValueError:
+        raise ValueError(f"XYZ {xyz.shape} and coefficients_0 {start.shape} do not broadcast") from None
+    tolerance = 1e-10 if max_error is None else float(max_error)
+    if not tolerance >= 0:
+        raise ValueError(f"max_error must be ≥ 0 or None, got {max_error!r}")
+    ill = _illuminant_needed("D65" if illuminant is None else illuminant)
+    rows = np.ascontiguousarray(np.concatenate([xyz, start], axis=-1))
+    out = _core.jakob2019_xyz(rows, observer, ill, wavelengths.tolist(), cm, tolerance, bool(dimensionalise))
+    coefficients, error = out[..., :3].copy(), out[..., 3].copy()
+    worst = np.nanmax(error) if np.isfinite(error).any() else np.nan
+    if worst > tolerance:
+        warnings.warn(
+            f"find_coefficients_Jakob2019: {int(np.count_nonzero(error > tolerance))} colour(s) have no reflectance "
+            f"within ΔE*ab {tolerance:g} (worst {worst:.3g}): the nearest spectrum found is returned",
+            ChromataWarning,
+            stacklevel=2,
+        )
+    return coefficients, (float(error) if error.ndim == 0 else error)
+
+
+def _jakob_grid(cmfs: str | Spectrum | None) -> tuple[NDArray[np.float64], str, tuple[list[float], list[float], str] | None]:
+    """The grid, observer name and caller's CMFs (parts for the core) of Jakob 2019's XYZ fit."""
+    if cmfs is None or isinstance(cmfs, str):
+        return _core.grid(360.0, 780.0, 5.0), "CIE 1931 2" if cmfs is None else cmfs, None
+    cm = as_spectrum(cmfs, "cmfs")
+    if cm.shape != (3,):
+        raise ValueError(f"colour-matching functions must be a Spectrum of 3 rows, got batch shape {cm.shape}")
+    return cm.wavelengths, "CIE 1931 2", (cm.wavelengths.tolist(), cm.values.ravel().tolist(), cm.interpolation)
+
+
+def XYZ_to_sd_Jakob2019(
+    XYZ: ArrayLike,
+    cmfs: str | Spectrum | None = None,
+    illuminant: Spectrum | str | None = None,
+    optimisation_kwargs: dict[str, Any] | None = None,
+    additional_data: bool = False,
+) -> Any:
+    """The Jakob & Hanika (2019) reflectance whose colour is XYZ `(..., 3)` under `illuminant`
+    through `cmfs`, on the CMFs' grid (360–780 nm at 5 nm for an observer's name), as
+    colour-science's `XYZ_to_sd_Jakob2019`: `find_coefficients_Jakob2019(XYZ, cmfs, illuminant,
+    **optimisation_kwargs)` then `sd_Jakob2019`. With `additional_data=True`, (spectrum, ΔE*ab).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> sd = chromata.XYZ_to_sd_Jakob2019([0.20654008, 0.12197225, 0.05136952])
+    >>> chromata.sd_to_XYZ(sd, illuminant="D65", shape=(360, 780, 5)).round(4).tolist()
+    [0.2065, 0.122, 0.0514]
+    """
+    kwargs = dict(optimisation_kwargs or {})
+    unknown = set(kwargs) - {"coefficients_0", "max_error"}
+    if unknown:
+        raise TypeError(
+            f"XYZ_to_sd_Jakob2019: optimisation_kwargs takes coefficients_0 and max_error, got {sorted(unknown)}"
+        )
+    wavelengths, _, _ = _jakob_grid(cmfs)
+    coefficients, error = find_coefficients_Jakob2019(XYZ, cmfs, illuminant, dimensionalise=True, **kwargs)
+    sd = Spectrum(wavelengths, sigmoid_polynomial(coefficients, wavelengths), "sprague")
+    return (sd, error) if additional_data else sd
+
+
 XYZ_TO_SD_METHODS: tuple[str, ...] = ("Meng 2015", "Otsu 2018", "Jakob 2019", "Mallett 2019", "Smits 1999")
 """The methods `XYZ_to_sd` takes (colour-science's list)."""
 
 
 def XYZ_to_sd(XYZ: ArrayLike, method: str = "Meng 2015", **kwargs: Any) -> Any:
     """A reflectance whose colour is XYZ `(..., 3)`, by `method` (colour-science's dispatcher and
-    default): "Meng 2015" and "Otsu 2018" take XYZ itself (`XYZ_to_sd_Meng2015`,
-    `XYZ_to_sd_Otsu2018`, their keywords); "Jakob 2019", "Mallett 2019" and "Smits 1999" work in
+    default): "Meng 2015", "Otsu 2018" and "Jakob 2019" take XYZ itself (`XYZ_to_sd_Meng2015`,
+    `XYZ_to_sd_Otsu2018`, `XYZ_to_sd_Jakob2019`, their keywords); "Mallett 2019" and "Smits 1999" work in
     linear sRGB, so XYZ is taken relative to sRGB's D65 white and converted by its matrix, then
     `RGB_to_sd(..., "sRGB", method, **kwargs)`. Returns a Spectrum (with `return_error=True`
-    for the RGB methods, `RGB_to_sd`'s pair).
+    for the RGB methods, `RGB_to_sd`'s pair; `additional_data=True` for Jakob 2019, its pair).
 
     Examples
     --------
@@ -610,6 +757,8 @@ def XYZ_to_sd(XYZ: ArrayLike, method: str = "Meng 2015", **kwargs: Any) -> Any:
         return XYZ_to_sd_Meng2015(XYZ, **kwargs)
     if name == "Otsu 2018":
         return XYZ_to_sd_Otsu2018(XYZ, **kwargs)
+    if name == "Jakob 2019":
+        return XYZ_to_sd_Jakob2019(XYZ, **kwargs)
     from .rgb import XYZ_to_RGB
 
     rgb = XYZ_to_RGB(as_float64(XYZ, "XYZ"), "sRGB")

@@ -264,6 +264,60 @@ fn xyz_to_sd_otsu2018<'py>(
     output(py, out, a.lead(), Some(n))
 }
 
+/// The XYZ forward model on `wavelengths` under the illuminant (wavelengths, values,
+/// interpolation), through `cmfs` (three rows) or else the named observer's.
+fn xyz_model(
+    observer: &str,
+    illuminant: SpectrumParts,
+    wavelengths: &[f64],
+    cmfs: Option<SpectrumParts>,
+) -> PyResult<chromata::upsampling::ForwardModel> {
+    let (w, v, m) = illuminant;
+    let ill = spectrum(w, v, vec![], &m)?;
+    let cmfs = match cmfs {
+        Some((w, v, m)) => spectrum(w, v, vec![3], &m)?,
+        None => chromata::Observer::from_name(observer).map_err(to_py_err)?.cmfs(),
+    };
+    chromata::upsampling::ForwardModel::xyz(&cmfs, &ill, wavelengths).map_err(to_py_err)
+}
+
+/// Jakob 2019 fits to XYZ: rows `(..., 6)` of XYZ and a start (dimensionless, on the grid's
+/// span) → `(..., 4)`, the coefficients (in nm with `dimensionalise`, else on the span) and
+/// ΔE*ab, for the observer (or `cmfs`) and illuminant on `wavelengths`
+/// (`chromata::upsampling::jakob_xyz::fit_xyz`).
+#[pyfunction]
+#[pyo3(signature = (rows, observer, illuminant, wavelengths, cmfs, max_error, dimensionalise))]
+#[allow(clippy::too_many_arguments)]
+fn jakob2019_xyz<'py>(
+    py: Python<'py>,
+    rows: PyReadonlyArrayDyn<'py, f64>,
+    observer: &str,
+    illuminant: SpectrumParts,
+    wavelengths: Vec<f64>,
+    cmfs: Option<SpectrumParts>,
+    max_error: f64,
+    dimensionalise: bool,
+) -> Out<'py> {
+    use chromata::upsampling::jakob::Span;
+    let model = xyz_model(observer, illuminant, &wavelengths, cmfs)?;
+    let span = Span::of(&wavelengths);
+    let a = input(&rows, Some(6), "rows")?;
+    let out = detach(py, || {
+        chromata::parallel::map_rows::<6, 4, _>(a.data(), |r| {
+            let (c, e) = chromata::upsampling::jakob_xyz::fit_xyz(
+                &model,
+                span,
+                [r[0], r[1], r[2]],
+                [r[3], r[4], r[5]],
+                max_error,
+            );
+            let c = if dimensionalise { span.to_nm(c) } else { c };
+            [c[0], c[1], c[2], e]
+        })
+    });
+    output(py, out, a.lead(), Some(4))
+}
+
 /// Meng 2015 reflectances `(..., n)` on `wavelengths` of XYZ `(..., 3)` under the illuminant
 /// (wavelengths, values, interpolation) for `observer`; NaN where the solve does not settle.
 #[pyfunction]
@@ -276,13 +330,7 @@ fn xyz_to_sd_meng2015<'py>(
     wavelengths: Vec<f64>,
     cmfs: Option<SpectrumParts>,
 ) -> PyResult<Bound<'py, numpy::PyArrayDyn<f64>>> {
-    let (w, v, m) = illuminant;
-    let ill = spectrum(w, v, vec![], &m)?;
-    let cmfs = match cmfs {
-        Some((w, v, m)) => spectrum(w, v, vec![3], &m)?,
-        None => chromata::Observer::from_name(observer).map_err(to_py_err)?.cmfs(),
-    };
-    let model = chromata::upsampling::ForwardModel::xyz(&cmfs, &ill, &wavelengths).map_err(to_py_err)?;
+    let model = xyz_model(observer, illuminant, &wavelengths, cmfs)?;
     let a = input(&xyz, Some(3), "XYZ")?;
     let n = wavelengths.len();
     let mut out = vec![0.0; a.data().len() / 3 * n];
@@ -295,6 +343,14 @@ fn xyz_to_sd_meng2015<'py>(
         })
     });
     output(py, out, a.lead(), Some(n))
+}
+
+/// Mallett & Yuksel's published sRGB basis: its wavelengths and the `(3, n)` rows.
+#[pyfunction]
+fn mallett2019_published<'py>(py: Python<'py>) -> PyResult<(Vec<f64>, Bound<'py, PyArrayDyn<f64>>)> {
+    let s = chromata::upsampling::classic::mallett_published_table().map_err(to_py_err)?;
+    let n = s.wavelengths().len();
+    Ok((s.wavelengths().to_vec(), output(py, s.values().to_vec(), &[3], Some(n))?))
 }
 
 /// The Otsu 2018 dataset's wavelengths.
@@ -315,5 +371,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(xyz_to_sd_otsu2018, m)?)?;
     m.add_function(wrap_pyfunction!(otsu2018_wavelengths, m)?)?;
     m.add_function(wrap_pyfunction!(xyz_to_sd_meng2015, m)?)?;
+    m.add_function(wrap_pyfunction!(jakob2019_xyz, m)?)?;
+    m.add_function(wrap_pyfunction!(mallett2019_published, m)?)?;
     Ok(())
 }

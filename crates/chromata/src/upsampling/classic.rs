@@ -134,13 +134,19 @@ pub fn smits(basis: &[Vec<f64>], rgb: [f64; 3]) -> Vec<f64> {
     out
 }
 
-/// Mallett & Yuksel's published sRGB basis on `wavelengths` (linear, constant ends).
-pub fn mallett_published(wavelengths: &[f64]) -> Result<[Vec<f64>; 3]> {
+/// Mallett & Yuksel's published sRGB basis (red, green, blue rows) on its own grid, 380–780 nm
+/// at 5 nm (colour-science's `MSDS_BASIS_FUNCTIONS_sRGB_MALLETT2019`).
+pub fn mallett_published_table() -> Result<Spectrum> {
     let t = parse(
         include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/data/upsampling/mallett2019_srgb_basis.csv")),
         "mallett2019_srgb_basis.csv",
     )?;
-    let s = Spectrum::new(t.wavelengths.clone(), t.values.clone(), vec![3])?.with_interpolation(Interpolation::Linear);
+    Spectrum::new(t.wavelengths.clone(), t.values.clone(), vec![3])
+}
+
+/// Mallett & Yuksel's published sRGB basis on `wavelengths` (linear, constant ends).
+pub fn mallett_published(wavelengths: &[f64]) -> Result<[Vec<f64>; 3]> {
+    let s = mallett_published_table()?.with_interpolation(Interpolation::Linear);
     let r = s.interpolate(wavelengths, None, Extrapolation::Constant)?;
     Ok([r.row(0).to_vec(), r.row(1).to_vec(), r.row(2).to_vec()])
 }

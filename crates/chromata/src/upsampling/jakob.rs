@@ -82,19 +82,54 @@ pub fn sigmoid_inverse(v: f64) -> f64 {
     }
 }
 
-/// Coefficients in normalised u → in nm.
-pub fn to_nm(c: [f64; 3]) -> [f64; 3] {
-    let d = LAMBDA_MAX - LAMBDA_MIN;
-    let l0 = LAMBDA_MIN;
-    [c[0] / (d * d), c[1] / d - 2.0 * c[0] * l0 / (d * d), c[0] * l0 * l0 / (d * d) - c[1] * l0 / d + c[2]]
+/// The wavelength range a fit normalises over, u = (λ − lo)/(hi − lo) ∈ [0, 1]: the table's
+/// 360–830 nm (`Span::TABLE`), or a caller's grid (colour-science's dimensionless coefficients
+/// are on the CMFs' own range). The same spectrum has different coefficients on each.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Span {
+    /// The wavelength at u = 0, in nm.
+    pub lo: f64,
+    /// The wavelength at u = 1, in nm.
+    pub hi: f64,
 }
 
-/// Coefficients in nm → in normalised u.
+impl Span {
+    /// The span of the coefficient tables, 360–830 nm.
+    pub const TABLE: Span = Span { lo: LAMBDA_MIN, hi: LAMBDA_MAX };
+
+    /// The span of a grid: its first and last wavelengths.
+    pub fn of(wavelengths: &[f64]) -> Span {
+        Span { lo: wavelengths[0], hi: wavelengths[wavelengths.len() - 1] }
+    }
+
+    /// u of a wavelength.
+    #[inline]
+    pub fn u(self, wavelength: f64) -> f64 {
+        (wavelength - self.lo) / (self.hi - self.lo)
+    }
+
+    /// Coefficients in this span's u → in nm (colour-science's `dimensionalise_coefficients`).
+    pub fn to_nm(self, c: [f64; 3]) -> [f64; 3] {
+        let (d, l0) = (self.hi - self.lo, self.lo);
+        [c[0] / (d * d), c[1] / d - 2.0 * c[0] * l0 / (d * d), c[0] * l0 * l0 / (d * d) - c[1] * l0 / d + c[2]]
+    }
+
+    /// Coefficients in nm → in this span's u.
+    pub fn from_nm(self, c: [f64; 3]) -> [f64; 3] {
+        let (d, l0) = (self.hi - self.lo, self.lo);
+        // p(λ) = c0 λ² + c1 λ + c2 with λ = l0 + d u.
+        [c[0] * d * d, (2.0 * c[0] * l0 + c[1]) * d, c[0] * l0 * l0 + c[1] * l0 + c[2]]
+    }
+}
+
+/// Coefficients in the table's normalised u → in nm.
+pub fn to_nm(c: [f64; 3]) -> [f64; 3] {
+    Span::TABLE.to_nm(c)
+}
+
+/// Coefficients in nm → in the table's normalised u.
 pub fn from_nm(c: [f64; 3]) -> [f64; 3] {
-    let d = LAMBDA_MAX - LAMBDA_MIN;
-    let l0 = LAMBDA_MIN;
-    // p(λ) = c0 λ² + c1 λ + c2 with λ = l0 + d u.
-    [c[0] * d * d, (2.0 * c[0] * l0 + c[1]) * d, c[0] * l0 * l0 + c[1] * l0 + c[2]]
+    Span::TABLE.from_nm(c)
 }
 
 /// The fitting problem for one colour space on the model's grid.
@@ -117,9 +152,14 @@ fn lab_jacobian(xyz: [f64; 3], w: [f64; 3]) -> Mat3 {
 }
 
 impl<'a> Fitter<'a> {
-    /// The problem of a forward model.
+    /// The problem of a forward model, coefficients on the table's span (360–830 nm).
     pub fn new(model: &'a ForwardModel) -> Self {
-        let u = model.wavelengths.iter().map(|l| (l - LAMBDA_MIN) / (LAMBDA_MAX - LAMBDA_MIN)).collect();
+        Self::on_span(model, Span::TABLE)
+    }
+
+    /// The problem of a forward model, coefficients on `span`.
+    pub fn on_span(model: &'a ForwardModel, span: Span) -> Self {
+        let u = model.wavelengths.iter().map(|&l| span.u(l)).collect();
         Fitter { model, u, m: model.rgb_to_xyz }
     }
 

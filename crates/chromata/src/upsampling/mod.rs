@@ -21,6 +21,7 @@
 
 pub mod classic;
 pub mod jakob;
+pub mod jakob_xyz;
 pub mod otsu;
 pub mod reach;
 
@@ -330,8 +331,7 @@ fn emission_shape(model: &ForwardModel, rgb: [f64; 3]) -> Option<Vec<f64>> {
         return None;
     }
     let target = crate::colorimetry::chromaticity::xyz_to_upvp(xyz_t);
-    let u: Vec<f64> =
-        model.wavelengths.iter().map(|l| (l - jakob::LAMBDA_MIN) / (jakob::LAMBDA_MAX - jakob::LAMBDA_MIN)).collect();
+    let u: Vec<f64> = model.wavelengths.iter().map(|&l| jakob::Span::TABLE.u(l)).collect();
     let shape = |c: [f64; 2]| -> Vec<f64> { u.iter().map(|&x| (c[0] * x * x + c[1] * x).exp()).collect() };
     let resid = |c: [f64; 2]| -> ([f64; 2], f64) {
         let g = shape(c);
