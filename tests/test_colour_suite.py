@@ -894,6 +894,33 @@ def test_colour_science_own_mallett2019_check(monkeypatch):
     case.test_RGB_to_sd_Mallett2019()
 
 
+def test_published_lamp_chromaticities_and_illuminant_tristimulus_equal_colour():
+    """`CCS_LIGHT_SOURCES` and `TVS_ILLUMINANTS` hold colour-science's values (its published
+    tables: the RIT / NIST CQS 7.4 spreadsheets, CIE 015:2018 Table 4) under its keys and
+    chromata's spellings; the core rebuilds both from the spectra (crates' tests). Observers and
+    names the tables do not have are KeyErrors naming what they do have."""
+    import colour
+
+    for long, short in (("CIE 1931 2 Degree Standard Observer", "CIE 1931 2"), ("CIE 1964 10 Degree Standard Observer", "cie_10_1964")):
+        theirs = colour.CCS_LIGHT_SOURCES[long]
+        assert set(c.CCS_LIGHT_SOURCES[short]) == set(theirs)
+        for name, xy in theirs.items():
+            np.testing.assert_array_equal(c.CCS_LIGHT_SOURCES[long][name], xy)
+        theirs = colour.colorimetry.TVS_ILLUMINANTS[long]
+        assert set(c.TVS_ILLUMINANTS[short]) == set(theirs)
+        for name, XYZ in theirs.items():
+            np.testing.assert_array_equal(c.TVS_ILLUMINANTS[long][name.lower()], XYZ)
+    assert list(c.TVS_ILLUMINANTS) == list(c.CCS_LIGHT_SOURCES) == ["CIE 1931 2", "CIE 1964 10"]
+    np.testing.assert_array_equal(c.CCS_LIGHT_SOURCES["CIE 1931 2"]["f32t8/tl841 (triphosphor)"], [0.385376686681605, 0.390370762102806])  # NIST CQS 7.4
+    with pytest.raises(KeyError, match="CIE 1931 2 and CIE 1964 10 observers only"):
+        c.TVS_ILLUMINANTS["CIE 2015 10"]
+    with pytest.raises(KeyError, match="D75 only, not 'FL2'"):
+        c.TVS_ILLUMINANTS["CIE 1931 2"]["FL2"]
+    with pytest.raises(KeyError, match='did you mean "HPS"'):
+        c.CCS_LIGHT_SOURCES["CIE 1931 2"]["HPX"]
+    assert "CIE 2015 2" not in c.CCS_LIGHT_SOURCES and "FL2" not in c.TVS_ILLUMINANTS["CIE 1931 2"]
+
+
 def test_whiteness_and_yellowness_equal_colour_and_the_dispatcher_follows_cie_015():
     """Every whiteness and yellowness index equals colour-science's on 10³ random colours; the
     dispatcher too, except Ganz 1979 and CIE 2004, where colour-science 0.4.7's `whiteness`

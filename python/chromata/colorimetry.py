@@ -53,6 +53,8 @@ __all__ = [
     "LMS_2_degree_cmfs_to_XYZ_2_degree_cmfs",
     "LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs",
     "CCS_ILLUMINANTS",
+    "CCS_LIGHT_SOURCES",
+    "TVS_ILLUMINANTS",
     "planck_law",
     "blackbody_spectral_radiance",
     "rayleigh_jeans_law",
@@ -946,6 +948,57 @@ CCS_ILLUMINANTS: Mapping[str, Mapping[str, NDArray[np.float64]]] = _Named(
 """colour-science's `CCS_ILLUMINANTS`: `white_point(name, observer)` as
 `CCS_ILLUMINANTS[observer][name]`. The values are the CIE's tabulated ones (CIE 015:2004 Table
 T.3: D65 2° = (0.31272, 0.32903)), where colour files sRGB's rounded (0.3127, 0.3290) for D65."""
+
+
+_PUBLISHED_OBSERVERS = ("CIE 1931 2", "CIE 1964 10")
+
+
+def _published_observer(key: str) -> str:
+    """The canonical name of the CIE 1931 2° or 1964 10° observer, the two the published
+    tables have; ValueError for any other."""
+    name: str = _core.canonical_observer(key)
+    if name not in _PUBLISHED_OBSERVERS:
+        raise ValueError(f"published for the CIE 1931 2 and CIE 1964 10 observers only, not {name!r}")
+    return name
+
+
+def _light_source_chromaticities(observer_name: str) -> Mapping[str, NDArray[np.float64]]:
+    def make(name: str) -> NDArray[np.float64]:
+        xy = _core.light_source_chromaticity(name, observer_name)
+        assert xy is not None  # every lamp is published for both observers (tested in the core)
+        return np.array(xy)
+
+    return _Named(LIGHT_SOURCES, make, _core.canonical_light_source, f"lamp chromaticities, {observer_name}")
+
+
+CCS_LIGHT_SOURCES: Mapping[str, Mapping[str, NDArray[np.float64]]] = _Named(
+    _PUBLISHED_OBSERVERS, _light_source_chromaticities, _published_observer, "lamp chromaticities by observer"
+)
+"""colour-science's `CCS_LIGHT_SOURCES`: each measured lamp's (x, y) as its source publishes it
+(the RIT and NIST CQS 7.4 spreadsheets), `CCS_LIGHT_SOURCES[observer][lamp]`, for the CIE 1931
+2° and 1964 10° observers. The sources summed the spectra (`SDS_LIGHT_SOURCES`) over 380–780 nm
+at 5 nm: the same sums here give these values to 4e-5, where chromata's CIE 015 integration
+(the spectra extended to 360–830 nm) differs by up to 3e-4."""
+
+
+def _tabulated_tristimulus(observer_name: str) -> Mapping[str, NDArray[np.float64]]:
+    def canonical(key: str) -> str:
+        name: str = _core.canonical_illuminant(key)
+        if name not in names:
+            raise ValueError(f"CIE 015:2018 tabulates the tristimulus values of {', '.join(names)} only, not {name!r}")
+        return name
+
+    names = tuple(_core.tabulated_tristimulus_names())
+    return _Named(names, lambda name: np.array(_core.tabulated_tristimulus(name, observer_name)), canonical, f"illuminant XYZ, {observer_name}")
+
+
+TVS_ILLUMINANTS: Mapping[str, Mapping[str, NDArray[np.float64]]] = _Named(
+    _PUBLISHED_OBSERVERS, _tabulated_tristimulus, _published_observer, "illuminant tristimulus values by observer"
+)
+"""colour-science's `TVS_ILLUMINANTS`: CIE 015:2018 Table 4's XYZ (Y = 100, two decimals) of A,
+C, D50, D55, D65 and D75 for the CIE 1931 2° and 1964 10° observers,
+`TVS_ILLUMINANTS[observer][name]` — the CIE's sums of its 5 nm tables over 380–780 nm (e.g. D65
+2° = (95.04, 100, 108.88), where the 1 nm integration gives 95.047, 108.883)."""
 
 
 # -- chromaticity ----------------------------------------------------------------------------

@@ -569,6 +569,27 @@ fn tabulated_white_point(name: &str, observer: &str) -> PyResult<Option<(f64, f6
     Ok(ill::tabulated_white_point(name, o).map_err(to_py_err)?.map(|[x, y]| (x, y)))
 }
 
+/// CIE 015:2018's tabulated XYZ (Y = 100) of a named illuminant, or None where it tabulates none.
+#[pyfunction]
+fn tabulated_tristimulus(name: &str, observer: &str) -> PyResult<Option<(f64, f64, f64)>> {
+    let o = Observer::from_name(observer).map_err(to_py_err)?;
+    Ok(ill::tabulated_tristimulus(name, o).map_err(to_py_err)?.map(|[x, y, z]| (x, y, z)))
+}
+
+/// The illuminants with CIE 015:2018 tabulated tristimulus values.
+#[pyfunction]
+fn tabulated_tristimulus_names() -> Vec<&'static str> {
+    ill::tabulated_tristimulus_names()
+}
+
+/// A lamp's published (x, y), or None for an observer its source did not publish.
+#[pyfunction]
+fn light_source_chromaticity(name: &str, observer: &str) -> PyResult<Option<(f64, f64)>> {
+    let o = Observer::from_name(observer).map_err(to_py_err)?;
+    let xy = chromata::spectral::light_sources::published_chromaticity(name, o).map_err(to_py_err)?;
+    Ok(xy.map(|[x, y]| (x, y)))
+}
+
 /// Adds this domain's functions and classes to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(xyz_to_xy, m)?)?;
@@ -628,5 +649,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(lef_names, m)?)?;
     m.add_function(wrap_pyfunction!(canonical_lef, m)?)?;
     m.add_function(wrap_pyfunction!(tabulated_white_point, m)?)?;
+    m.add_function(wrap_pyfunction!(tabulated_tristimulus, m)?)?;
+    m.add_function(wrap_pyfunction!(tabulated_tristimulus_names, m)?)?;
+    m.add_function(wrap_pyfunction!(light_source_chromaticity, m)?)?;
     Ok(())
 }

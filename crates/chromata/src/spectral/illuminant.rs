@@ -317,9 +317,62 @@ pub fn tabulated_white_point(name: &str, observer: Observer) -> Result<Option<[f
     Ok(table.iter().find(|(n, _)| *n == name).map(|(_, xy)| *xy))
 }
 
+/// CIE 015:2018 Table 4's tristimulus values of the CIE illuminants (Y = 100), to its two
+/// decimals, for the CIE 1931 2° and 1964 10° observers: (name, 2°, 10°). The CIE computed
+/// them from the 5 nm tables over 380–780 nm (the test rebuilds every value that way).
+const TRISTIMULUS_015: &[(&str, [f64; 3], [f64; 3])] = &[
+    ("A", [109.85, 100.00, 35.58], [111.14, 100.00, 35.20]),
+    ("C", [98.07, 100.00, 118.22], [97.29, 100.00, 116.14]),
+    ("D50", [96.42, 100.00, 82.51], [96.72, 100.00, 81.43]),
+    ("D55", [95.68, 100.00, 92.14], [95.80, 100.00, 90.93]),
+    ("D65", [95.04, 100.00, 108.88], [94.81, 100.00, 107.32]),
+    ("D75", [94.97, 100.00, 122.61], [94.42, 100.00, 120.64]),
+];
+
+/// The illuminants CIE 015:2018 tabulates tristimulus values for (`tabulated_tristimulus`).
+pub fn tabulated_tristimulus_names() -> Vec<&'static str> {
+    TRISTIMULUS_015.iter().map(|(n, _, _)| *n).collect()
+}
+
+/// CIE 015:2018's tabulated XYZ (Y = 100) of a named illuminant for the CIE 1931 2° or 1964 10°
+/// observer (colour-science's `TVS_ILLUMINANTS`); `Ok(None)` where the CIE tabulates none.
+pub fn tabulated_tristimulus(name: &str, observer: Observer) -> Result<Option<[f64; 3]>> {
+    let name = canonical_name(name)?;
+    let row = TRISTIMULUS_015.iter().find(|(n, _, _)| *n == name);
+    Ok(match observer {
+        Observer::Cie1931_2 => row.map(|r| r.1),
+        Observer::Cie1964_10 => row.map(|r| r.2),
+        _ => None,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// CIE 015:2018 Table 4 rebuilt: the 5 nm tables (illuminant and CMFs) summed over 380–780 nm,
+    /// Y = 100, round to every printed value (within half its last digit, plus 2e-4 where a
+    /// value sits on the rounding edge).
+    #[test]
+    fn tabulated_tristimulus_values_are_the_cie_sums_rounded() {
+        let w: Vec<f64> = (0..=80).map(|i| 380.0 + 5.0 * i as f64).collect();
+        for observer in [Observer::Cie1931_2, Observer::Cie1964_10] {
+            let cmfs = observer.cmfs().interpolate(&w, None, Extrapolation::Zero).unwrap();
+            for name in tabulated_tristimulus_names() {
+                let s = illuminant_on(name, &w).unwrap();
+                let sum = |r: usize| cmfs.row(r).iter().zip(s.values()).map(|(a, b)| a * b).sum::<f64>();
+                let y = sum(1);
+                let expected = tabulated_tristimulus(name, observer).unwrap().unwrap();
+                for (r, e) in expected.iter().enumerate() {
+                    let v = 100.0 * sum(r) / y;
+                    assert!((v - e).abs() <= 0.005 + 2e-4, "{name} {observer:?} [{r}]: {v} against {e}");
+                }
+            }
+        }
+        assert_eq!(tabulated_tristimulus("FL2", Observer::Cie1931_2).unwrap(), None);
+        assert_eq!(tabulated_tristimulus("D65", Observer::Cie2015_2).unwrap(), None);
+        assert!(tabulated_tristimulus("D66", Observer::Cie1931_2).is_err());
+    }
 
     #[test]
     fn every_listed_illuminant_loads_and_names_are_unambiguous() {
