@@ -280,6 +280,15 @@ def test_jakob2019_from_xyz():
         c.XYZ_to_sd_Jakob2019(XYZ, optimisation_kwargs={"method": "L-BFGS-B"})
     with pytest.raises(ValueError, match="observer"):
         c.find_coefficients_Jakob2019(XYZ, "CIE 1931 3")
+    cm = c.MSDS_CMFS["CIE 1931 2"]
+    with pytest.raises(ValueError, match="must be uniform with at least 2"):  # plain sums need equal bands
+        c.find_coefficients_Jakob2019(XYZ, cm.interpolate(np.r_[np.arange(360.0, 500.0, 5.0), np.arange(500.0, 781.0, 10.0)]))
+    with pytest.raises(ValueError, match="must be uniform with at least 2"):
+        c.find_coefficients_Jakob2019(XYZ, cm.interpolate([550.0]))
+    with pytest.raises(ValueError, match="not finite on the grid"):
+        c.find_coefficients_Jakob2019(XYZ, illuminant=c.Spectrum([400.0, 700.0], [1.0, np.inf]))
+    with pytest.raises(ValueError, match="no overlap"):
+        c.find_coefficients_Jakob2019(XYZ, illuminant=c.Spectrum([400.0, 700.0], [0.0, 0.0]))
 
 
 def test_emission_modes():

@@ -135,6 +135,16 @@ impl ForwardModel {
     pub fn xyz(cmfs: &Spectrum, illuminant: &Spectrum, wavelengths: &[f64]) -> Result<Self> {
         use crate::spectral::interpolation::Extrapolation;
         crate::spectral::interpolation::validate_wavelengths(wavelengths)?;
+        // Plain sums: each sample stands for an equal band, so the grid must be uniform.
+        if wavelengths.len() < 2 || !crate::spectral::interpolation::is_uniform(wavelengths) {
+            return Err(invalid!(
+                "the spectra are summed without band weights, so their grid must be uniform with at least 2 wavelengths \
+                 (got {} from {} to {} nm); resample them first",
+                wavelengths.len(),
+                wavelengths[0],
+                wavelengths[wavelengths.len() - 1]
+            ));
+        }
         if cmfs.rows() != 3 {
             return Err(invalid!("the colour-matching functions must be three spectra (x̄, ȳ, z̄), got {}", cmfs.rows()));
         }
@@ -142,7 +152,12 @@ impl ForwardModel {
         let s = illuminant.interpolate(wavelengths, None, Extrapolation::Constant)?.values().to_vec();
         let (xb, yb, zb) = (c.row(0), c.row(1), c.row(2));
         let norm: f64 = (0..wavelengths.len()).map(|i| s[i] * yb[i]).sum();
-        if !(norm.is_finite() && norm > 0.0) {
+        if !norm.is_finite() {
+            return Err(invalid!(
+                "the illuminant or the colour-matching functions are not finite on the grid (Σ S·ȳ = {norm})"
+            ));
+        }
+        if norm <= 0.0 {
             return Err(invalid!("the illuminant and ȳ have no overlap on the grid (Σ S·ȳ = {norm})"));
         }
         let weights: Vec<[f64; 3]> =
