@@ -921,6 +921,46 @@ def test_published_lamp_chromaticities_and_illuminant_tristimulus_equal_colour()
     assert "CIE 2015 2" not in c.CCS_LIGHT_SOURCES and "FL2" not in c.TVS_ILLUMINANTS["CIE 1931 2"]
 
 
+def test_colour_method_lists_and_data_names():
+    """colour-science's method lists: every name in colour's lists is taken by chromata's
+    function of that list (its aliases too: "Integration" is the CIE 015 summation, "astm2015"
+    ASTM E308, "Planck 1900" the exact method); the daylight basis equals colour's; the shapes
+    and observer mapping are colour's."""
+    import colour
+    import colour.colorimetry as C
+    import colour.temperature as T
+
+    for colour_list, ours, call in (
+        (T.UV_TO_CCT_METHODS, c.UV_TO_CCT_METHODS, lambda m: c.uv_to_CCT([0.2, 0.31], method=m)),
+        (T.CCT_TO_UV_METHODS, c.CCT_TO_UV_METHODS, lambda m: c.CCT_to_uv([5000, 0.0], method=m)),
+        (T.XY_TO_CCT_METHODS, c.XY_TO_CCT_METHODS, lambda m: c.xy_to_CCT([0.34, 0.35], method=m)),
+        (T.CCT_TO_XY_METHODS, c.CCT_TO_XY_METHODS, lambda m: c.CCT_to_xy([5000, 0.0], method=m)),
+        (C.SD_GAUSSIAN_METHODS, c.SD_GAUSSIAN_METHODS, lambda m: c.sd_gaussian(550, 20, method=m)),
+        (C.SD_SINGLE_LED_METHODS, c.SD_SINGLE_LED_METHODS, lambda m: c.sd_single_led(550, 20, method=m)),
+        (C.SD_MULTI_LEDS_METHODS, c.SD_MULTI_LEDS_METHODS, lambda m: c.sd_multi_leds([450, 550], [20, 30], method=m)),
+        (C.SD_TO_XYZ_METHODS, c.SD_TO_XYZ_METHODS, lambda m: c.sd_to_XYZ(c.illuminant("A"), method=m)),
+        (C.MSDS_TO_XYZ_METHODS, c.MSDS_TO_XYZ_METHODS, lambda m: c.msds_to_XYZ(c.illuminant("A"), method=m)),
+    ):
+        for m in list(colour_list) + list(ours):
+            assert np.isfinite(call(m)).all(), m
+    sd = c.illuminant("A")
+    np.testing.assert_array_equal(c.sd_to_XYZ(sd, method="Integration"), c.sd_to_XYZ(sd, method="CIE 015"))
+    np.testing.assert_array_equal(c.msds_to_XYZ(sd, method="astm2015"), c.msds_to_XYZ(sd, method="ASTM E308"))
+    with pytest.raises(ValueError, match="unknown integration method"):
+        c.sd_to_XYZ(sd, method="Integrate 2")
+    for name, theirs in C.SDS_BASIS_FUNCTIONS_CIE_ILLUMINANT_D_SERIES.items():
+        ours = c.SDS_BASIS_FUNCTIONS_CIE_ILLUMINANT_D_SERIES[name]
+        np.testing.assert_array_equal(ours.wavelengths, theirs.wavelengths)
+        np.testing.assert_array_equal(ours.values, theirs.values)
+    # CIE 015:2018 Table 6: S0 at 560 nm is 100, S1 and S2 are 0 there.
+    assert [c.SDS_BASIS_FUNCTIONS_CIE_ILLUMINANT_D_SERIES[n].values[52] for n in ("S0", "S1", "S2")] == [100.0, 0.0, 0.0]
+    s = C.SPECTRAL_SHAPE_ASTME308
+    assert c.SPECTRAL_SHAPE_ASTME308 == (s.start, s.end, s.interval)
+    assert set(c.MSDS_CMFS_STANDARD_OBSERVER) == set(c.OBSERVERS)
+    for key in colour.colorimetry.MSDS_CMFS_STANDARD_OBSERVER:
+        assert key in c.MSDS_CMFS_STANDARD_OBSERVER, key
+
+
 def test_whiteness_and_yellowness_equal_colour_and_the_dispatcher_follows_cie_015():
     """Every whiteness and yellowness index equals colour-science's on 10³ random colours; the
     dispatcher too, except Ganz 1979 and CIE 2004, where colour-science 0.4.7's `whiteness`

@@ -54,6 +54,12 @@ __all__ = [
     "LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs",
     "CCS_ILLUMINANTS",
     "CCS_LIGHT_SOURCES",
+    "SDS_BASIS_FUNCTIONS_CIE_ILLUMINANT_D_SERIES",
+    "SPECTRAL_SHAPE_ASTME308",
+    "SD_GAUSSIAN_METHODS",
+    "SD_SINGLE_LED_METHODS",
+    "SD_MULTI_LEDS_METHODS",
+    "MSDS_CMFS_STANDARD_OBSERVER",
     "TVS_ILLUMINANTS",
     "planck_law",
     "blackbody_spectral_radiance",
@@ -65,6 +71,8 @@ __all__ = [
     "CONSTANT_C2",
     "CONSTANT_N",
     "sd_to_XYZ",
+    "SD_TO_XYZ_METHODS",
+    "MSDS_TO_XYZ_METHODS",
     "sd_white_point",
     "white_point",
     "XYZ_to_xy",
@@ -459,6 +467,24 @@ def _as_illuminant(ill: Spectrum | str) -> Spectrum:
     return ill
 
 
+SD_TO_XYZ_METHODS: tuple[str, ...] = ("CIE 015", "ASTM E308")
+"""The `method=` names of `sd_to_XYZ` (colour-science's `SD_TO_XYZ_METHODS`); colour's spellings
+"Integration" (its name for the CIE 015 summation, `sd_to_XYZ_integration`) and "astm2015" are
+taken too."""
+
+MSDS_TO_XYZ_METHODS: tuple[str, ...] = SD_TO_XYZ_METHODS
+"""The `method=` names of `msds_to_XYZ` (colour-science's `MSDS_TO_XYZ_METHODS`), as
+`SD_TO_XYZ_METHODS`."""
+
+_INTEGRATION_ALIASES = {"Integration": "CIE 015", "astm2015": "ASTM E308"}
+
+
+def _integration_method(method: str) -> str:
+    """The canonical integration method of a name, colour-science's spellings included."""
+    key = resolve_name(method, SD_TO_XYZ_METHODS + tuple(_INTEGRATION_ALIASES), "integration method")
+    return _INTEGRATION_ALIASES.get(key, key)
+
+
 def sd_to_XYZ(
     sd: Spectrum,
     observer: str = "CIE 1931 2",
@@ -499,7 +525,7 @@ def sd_to_XYZ(
     >>> float(chromata.sd_to_XYZ(patch, illuminant='D65')[1].round(6))  # a 50 % grey under D65
     0.5
     """
-    key = resolve_name(method, ("CIE 015", "ASTM E308"), "integration method")
+    key = _integration_method(method)
     if k is not None and scale != "relative":
         raise ValueError(f"k= replaces scale=; give one of them (scale={scale!r}, k={k!r})")
     if key == "ASTM E308":
@@ -617,7 +643,7 @@ def msds_to_XYZ(
     >>> chromata.msds_to_XYZ(lamps, illuminant='D65')[:, 1].round(6).tolist()
     [1.0, 0.5]
     """
-    key = resolve_name(method, ("CIE 015", "ASTM E308"), "integration method")
+    key = _integration_method(method)
     if key == "ASTM E308":
         return msds_to_XYZ_ASTME308(msds, observer, illuminant, k=k, **kwargs)
     unknown = set(kwargs) - {"shape"}
@@ -838,6 +864,9 @@ MSDS_CMFS: Mapping[str, Spectrum] = _Named(OBSERVERS, observer, _core.canonical_
 colour's "CIE 1931 2 Degree Standard Observer", or its aliases "cie_2_1931", "cie_10_1964").
 The cone fundamentals and RGB CMFs colour also files there are not included."""
 
+MSDS_CMFS_STANDARD_OBSERVER: Mapping[str, Spectrum] = MSDS_CMFS
+"""colour-science's `MSDS_CMFS_STANDARD_OBSERVER`: the CIE standard observers, as `MSDS_CMFS`."""
+
 
 def matching_functions(name: str) -> Spectrum:
     """A set of cone fundamentals or of RGB colour-matching functions, values `(3, n)` (l̄m̄s̄ or
@@ -979,6 +1008,25 @@ CCS_LIGHT_SOURCES: Mapping[str, Mapping[str, NDArray[np.float64]]] = _Named(
 2° and 1964 10° observers. The sources summed the spectra (`SDS_LIGHT_SOURCES`) over 380–780 nm
 at 5 nm: the same sums here give these values to 4e-5, where chromata's CIE 015 integration
 (the spectra extended to 360–830 nm) differs by up to 3e-4."""
+
+
+def _daylight_basis_function(name: str) -> Spectrum:
+    wl, values = _core.daylight_basis()
+    return Spectrum(wl, values[("S0", "S1", "S2").index(name)], "linear", _owned=True)
+
+
+SDS_BASIS_FUNCTIONS_CIE_ILLUMINANT_D_SERIES: Mapping[str, Spectrum] = _Named(
+    ("S0", "S1", "S2"),
+    _daylight_basis_function,
+    lambda key: resolve_name(key, ("S0", "S1", "S2"), "daylight basis function"),
+    "the CIE daylight basis",
+)
+"""colour-science's `SDS_BASIS_FUNCTIONS_CIE_ILLUMINANT_D_SERIES`: the CIE daylight basis S0,
+S1, S2 (CIE 015:2018 Table 6, 300–830 nm at 5 nm), the spectra `daylight` combines; linearly
+interpolated, as chromata resamples the D series."""
+
+SPECTRAL_SHAPE_ASTME308: tuple[float, float, float] = (360.0, 780.0, 1.0)
+"""ASTM E308's practice range and the 1 nm interval (colour-science's `SPECTRAL_SHAPE_ASTME308`)."""
 
 
 def _tabulated_tristimulus(observer_name: str) -> Mapping[str, NDArray[np.float64]]:
@@ -2086,6 +2134,16 @@ def sd_ones(shape: Sequence[float] | None = None) -> Spectrum:
     return sd_constant(1.0, shape)
 
 
+SD_GAUSSIAN_METHODS: tuple[str, ...] = ("Normal", "FWHM")
+"""The `method=` names of `sd_gaussian` (colour-science's `SD_GAUSSIAN_METHODS`)."""
+
+SD_SINGLE_LED_METHODS: tuple[str, ...] = ("Ohno 2005",)
+"""The `method=` names of `sd_single_led` (colour-science's `SD_SINGLE_LED_METHODS`)."""
+
+SD_MULTI_LEDS_METHODS: tuple[str, ...] = ("Ohno 2005",)
+"""The `method=` names of `sd_multi_leds` (colour-science's `SD_MULTI_LEDS_METHODS`)."""
+
+
 def sd_gaussian(
     mu_peak_wavelength: ArrayLike, sigma_fwhm: ArrayLike, shape: Sequence[float] | None = None, method: str = "Normal"
 ) -> Spectrum:
@@ -2099,7 +2157,7 @@ def sd_gaussian(
     >>> [float(g.values[g.wavelengths == w][0].round(6)) for w in (530, 555, 580)]  # half maximum 25 nm either side
     [0.5, 1.0, 0.5]
     """
-    key = resolve_name(method, ("Normal", "FWHM"), "Gaussian method")
+    key = resolve_name(method, SD_GAUSSIAN_METHODS, "Gaussian method")
     mu, width = np.broadcast_arrays(as_float64(mu_peak_wavelength, "mu"), as_float64(sigma_fwhm, "sigma"))
     sigma = width / (2.0 * np.sqrt(2.0 * np.log(2.0))) if key == "FWHM" else width
     w = _grid(shape)
@@ -2120,7 +2178,7 @@ def sd_single_led(
     >>> float(led.values.max()), int(led.wavelengths[led.values.argmax()])
     (1.0, 555)
     """
-    resolve_name(method, ("Ohno 2005",), "LED model")
+    resolve_name(method, SD_SINGLE_LED_METHODS, "LED model")
     peak, width = np.broadcast_arrays(as_float64(peak_wavelength, "peak_wavelength"), as_float64(half_spectral_width, "half_spectral_width"))
     params = np.stack([peak, width, np.ones_like(peak)], axis=-1)[..., None, :]
     w = _grid(shape)
@@ -2245,7 +2303,7 @@ def sd_multi_leds(
     >>> float(chromata.luminous_efficacy(lamp).round(1)), chromata.sd_to_CCT(lamp).round(0).tolist()[0]  # lm/W, K
     (352.3, 4939.0)
     """
-    resolve_name(method, ("Ohno 2005",), "LED model")
+    resolve_name(method, SD_MULTI_LEDS_METHODS, "LED model")
     peaks = as_float64(peak_wavelengths, "peak_wavelengths")
     ratios = np.ones_like(peaks) if peak_power_ratios is None else as_float64(peak_power_ratios, "peak_power_ratios")
     try:

@@ -55,6 +55,10 @@ from .spectral import Spectrum
 
 __all__ = [
     "CCT_METHODS",
+    "UV_TO_CCT_METHODS",
+    "CCT_TO_UV_METHODS",
+    "XY_TO_CCT_METHODS",
+    "CCT_TO_XY_METHODS",
     "uv_to_CCT",
     "xy_to_CCT",
     "XYZ_to_CCT",
@@ -89,6 +93,17 @@ __all__ = [
 
 CCT_METHODS: tuple[str, ...] = tuple(_core.cct_method_names())
 """The `method=` names of the CCT functions."""
+
+UV_TO_CCT_METHODS: tuple[str, ...] = CCT_METHODS
+"""colour-science's `UV_TO_CCT_METHODS`: every method works in every direction in chromata
+(each converts between uv and xy as needed), so all four lists are `CCT_METHODS`; colour's
+spellings ("Planck 1900", "CIE Illuminant D Series", "daylight", …) are taken too."""
+CCT_TO_UV_METHODS: tuple[str, ...] = CCT_METHODS
+"""colour-science's `CCT_TO_UV_METHODS` (`CCT_METHODS`)."""
+XY_TO_CCT_METHODS: tuple[str, ...] = CCT_METHODS
+"""colour-science's `XY_TO_CCT_METHODS` (`CCT_METHODS`)."""
+CCT_TO_XY_METHODS: tuple[str, ...] = CCT_METHODS
+"""colour-science's `CCT_TO_XY_METHODS` (`CCT_METHODS`)."""
 
 _OPTIONS = {
     "Robertson 1968": {"table"},

@@ -194,6 +194,20 @@ fn canonical_matching_functions(name: &str) -> PyResult<&'static str> {
     chromata::spectral::matching_functions::canonical_name(name).map_err(to_py_err)
 }
 
+/// The CIE daylight basis S0, S1, S2 (CIE 015:2018 Table 6): its wavelengths and `(3, n)` rows.
+#[pyfunction]
+fn daylight_basis<'py>(py: Python<'py>) -> PyResult<(Vec<f64>, Bound<'py, PyArrayDyn<f64>>)> {
+    let t = chromata::spectral::data::daylight_basis();
+    let n = t.wavelengths.len();
+    let mut values = Vec::with_capacity(3 * n);
+    for name in ["S0", "S1", "S2"] {
+        values.extend_from_slice(t.column(name).ok_or_else(|| {
+            pyo3::exceptions::PyRuntimeError::new_err(format!("the daylight basis has no {name} column"))
+        })?);
+    }
+    Ok((t.wavelengths.clone(), output(py, values, &[3], Some(n))?))
+}
+
 #[pyfunction]
 fn light_source_names() -> Vec<&'static str> {
     chromata::spectral::light_sources::names()
@@ -339,6 +353,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(light_source, m)?)?;
     m.add_function(wrap_pyfunction!(resample_points, m)?)?;
     m.add_function(wrap_pyfunction!(light_source_names, m)?)?;
+    m.add_function(wrap_pyfunction!(daylight_basis, m)?)?;
     m.add_function(wrap_pyfunction!(matching_functions, m)?)?;
     m.add_function(wrap_pyfunction!(matching_function_names, m)?)?;
     m.add_function(wrap_pyfunction!(canonical_matching_functions, m)?)?;
