@@ -749,6 +749,19 @@ def bench_models(n: int = 100_000) -> None:
     t_peer = best_of(lambda: colour.temperature.uv_to_CCT_Ohno2013(uvT[:2000]), repeat=2) * (n / 2000)
     np.testing.assert_allclose(ch.uv_to_CCT_Ohno2013(uvT[:2000])[:, 0], colour.temperature.uv_to_CCT_Ohno2013(uvT[:2000])[:, 0], rtol=1.2e-5)
     record("uv_to_CCT_Ohno2013 10⁵", "colour", t_ours, t_peer, "colour timed on 2000 (a table search per colour), scaled")
+    # The seventh session's names: colour correction from a 24-patch chart (fit, then applied
+    # to 10⁵ pixels), the same matrix for both in the apply rows.
+    import colour.characterisation as CH
+
+    M_T = rng.uniform(0.02, 0.9, (24, 3))
+    M_R = M_T @ rng.uniform(-0.3, 1.2, (3, 3))
+    for method, kw in (("Cheung 2004", {"terms": 10}), ("Finlayson 2015", {"degree": 3}), ("Vandermonde", {"degree": 2})):
+        label = f"{method} {', '.join(f'{k}={v}' for k, v in kw.items())}"
+        pair(f"matrix_colour_correction {label}, 24 patches", lambda m=method, k=kw: ch.matrix_colour_correction(M_T, M_R, m, **k),
+             lambda m=method, k=kw: CH.matrix_colour_correction(M_T, M_R, m, **k), rtol=1e-7, atol=1e-7)
+        CCM = CH.matrix_colour_correction(M_T, M_R, method, **kw)
+        pair(f"apply_matrix_colour_correction {label} 10⁵", lambda m=method, k=kw, M=CCM: ch.apply_matrix_colour_correction(rgb01, M, m, **k),
+             lambda m=method, k=kw, M=CCM: CH.apply_matrix_colour_correction(rgb01, M, m, **k), rtol=1e-10, atol=1e-10)
 
 
 def main() -> None:

@@ -376,6 +376,7 @@ ADAPTERS.update({n: getattr(c, n) for n in ("lightness_Glasser1958", "lightness_
 
 # colour's per-curve test classes run through the dispatchers: (module, class, function); each
 # class's value, n-dimensional and NaN tests.
+ADAPTERS.update({n: getattr(c, n) for n in ("matrix_augmented_Cheung2004", "polynomial_expansion_Finlayson2015", "polynomial_expansion_Vandermonde", "matrix_colour_correction_Cheung2004", "matrix_colour_correction_Finlayson2015", "matrix_colour_correction_Vandermonde", "apply_matrix_colour_correction_Cheung2004", "apply_matrix_colour_correction_Finlayson2015", "apply_matrix_colour_correction_Vandermonde", "colour_correction_Cheung2004", "colour_correction_Finlayson2015", "colour_correction_Vandermonde")})
 _TF = "colour.models.rgb.transfer_functions.tests."
 DISPATCHED = [
     ("test_smpte_240m", "TestOetf_SMPTE240M", "oetf_SMPTE240M"),
@@ -426,6 +427,18 @@ DISPATCHED = [
 
 # (module, class, test method, the names it uses that are replaced).
 CASES = [
+    ("colour.characterisation.tests.test_correction", "TestMatrixAugmentedCheung2004", ['test_matrix_augmented_Cheung2004', 'test_raise_exception_matrix_augmented_Cheung2004', 'test_nan_matrix_augmented_Cheung2004'], ['matrix_augmented_Cheung2004']),
+    ("colour.characterisation.tests.test_correction", "TestPolynomialExpansionFinlayson2015", ['test_polynomial_expansion_Finlayson2015', 'test_raise_exception_polynomial_expansion_Finlayson2015', 'test_nan_polynomial_expansion_Finlayson2015'], ['polynomial_expansion_Finlayson2015']),
+    ("colour.characterisation.tests.test_correction", "TestPolynomialExpansionVandermonde", ['test_polynomial_expansion_Vandermonde', 'test_nan_polynomial_expansion_Vandermonde'], ['polynomial_expansion_Vandermonde']),
+    ("colour.characterisation.tests.test_correction", "TestMatrixColourCorrectionCheung2004", ['test_matrix_colour_correction_Cheung2004'], ['matrix_colour_correction_Cheung2004']),
+    ("colour.characterisation.tests.test_correction", "TestMatrixColourCorrectionFinlayson2015", ['test_matrix_colour_correction_Finlayson2015'], ['matrix_colour_correction_Finlayson2015']),
+    ("colour.characterisation.tests.test_correction", "TestMatrixColourCorrectionVandermonde", ['test_matrix_colour_correction_Vandermonde'], ['matrix_colour_correction_Vandermonde']),
+    ("colour.characterisation.tests.test_correction", "TestApplyMatrixColourCorrectionCheung2004", ['test_apply_matrix_colour_correction_Cheung2004', 'test_n_dimensional_apply_matrix_colour_correction_Cheung2004', 'test_nan_apply_matrix_colour_correction_Cheung2004'], ['apply_matrix_colour_correction_Cheung2004']),
+    ("colour.characterisation.tests.test_correction", "TestApplyMatrixColourCorrectionFinlayson2015", ['test_apply_matrix_colour_correction_Finlayson2015', 'test_n_dimensional_apply_matrix_colour_correction_Finlayson2015', 'test_nan_apply_matrix_colour_correction_Finlayson2015'], ['apply_matrix_colour_correction_Finlayson2015']),
+    ("colour.characterisation.tests.test_correction", "TestApplyMatrixColourCorrectionVandermonde", ['test_apply_matrix_colour_correction_Vandermonde', 'test_n_dimensional_apply_matrix_colour_correction_Vandermonde'], ['apply_matrix_colour_correction_Vandermonde']),
+    ("colour.characterisation.tests.test_correction", "TestColourCorrectionCheung2004", ['test_colour_correction_Cheung2004', 'test_n_dimensional_colour_correction_Cheung2004'], ['colour_correction_Cheung2004']),
+    ("colour.characterisation.tests.test_correction", "TestColourCorrectionFinlayson2015", ['test_colour_correction_Finlayson2015', 'test_n_dimensional_colour_correction_Finlayson2015'], ['colour_correction_Finlayson2015']),
+    ("colour.characterisation.tests.test_correction", "TestColourCorrectionVandermonde", ['test_colour_correction_Vandermonde', 'test_n_dimensional_colour_correction_Vandermonde'], ['colour_correction_Vandermonde']),
     ("colour.colorimetry.tests.test_lightness", "TestLightnessGlasser1958", ["test_lightness_Glasser1958", "test_n_dimensional_lightness_Glasser1958", "test_nan_lightness_Glasser1958"], ["lightness_Glasser1958"]),
     ("colour.colorimetry.tests.test_lightness", "TestLightnessWyszecki1963", ["test_lightness_Wyszecki1963", "test_n_dimensional_lightness_Wyszecki1963", "test_nan_lightness_Wyszecki1963"], ["lightness_Wyszecki1963"]),
     ("colour.colorimetry.tests.test_lightness", "TestIntermediateLightnessFunctionCIE1976", ["test_intermediate_lightness_function_CIE1976", "test_n_dimensional_intermediate_lightness_function_CIE1976", "test_nan_intermediate_lightness_function_CIE1976"], ["intermediate_lightness_function_CIE1976"]),
@@ -580,6 +593,9 @@ CASES = [
 ]
 
 SKIPPED = {
+    "TestApplyMatrixColourCorrectionVandermonde::test_nan_apply_matrix_colour_correction_Vandermonde": "colour skips it "
+    "on Linux and macOS (\"hangs\"); it passes a (1, 3, 4) matrix (np.dstack), which chromata refuses as not (3, terms); "
+    "NaN input gives NaN colours (test_colour_correction_against_colour)",
     "TestMatrixChromaticAdaptationVonKries / TestChromaticAdaptationVonKries (value tests)": "their \"Von Kries\" case "
     "uses colour's D65-normalised HPE matrix; chromata's is the equal-energy normalised one rounded to 4 decimals (the "
     "same transform up to that rounding: 8e-6); every other transform is checked in test_von_kries_names_against_colour",
@@ -959,6 +975,67 @@ def test_colour_method_lists_and_data_names():
     assert set(c.MSDS_CMFS_STANDARD_OBSERVER) == set(c.OBSERVERS)
     for key in colour.colorimetry.MSDS_CMFS_STANDARD_OBSERVER:
         assert key in c.MSDS_CMFS_STANDARD_OBSERVER, key
+
+
+def _correction_methods():
+    yield from (("Cheung 2004", {"terms": t}) for t in (3, 4, 5, 7, 8, 10, 11, 14, 16, 17, 19, 20, 22, 35))
+    yield from (("Finlayson 2015", {"degree": d, "root_polynomial_expansion": r}) for d in (1, 2, 3, 4) for r in (True, False))
+    yield from (("Vandermonde", {"degree": d}) for d in (1, 2, 3, 4))
+
+
+def test_colour_correction_against_colour():
+    """Every expansion and fit against colour-science on random 24-patch charts (and 40-patch
+    ones): the expansions equal to 1e-15; the fitted matrices equal to 1e-10 relative where the
+    expansion's condition number is below 1e6, and everywhere their predictions on the chart
+    agree to 1e-7 (the least-squares residual is unique; a matrix of an ill-conditioned
+    expansion is not, to rounding: chromata's residual is as small as numpy's); applied to 10⁴
+    random colours, equal to colour's with the same matrix to 1e-13 of the sum of its coefficients'
+    magnitudes (times the terms' bound, 2⁴: the summation order differs). A NaN pixel is NaN, its
+    neighbours not; Vandermonde of degree 0 (a constant) works where colour's raises."""
+    import colour.characterisation as C
+
+    rng = np.random.default_rng(21)
+    rgb = rng.uniform(-0.05, 1.1, (10_000, 3))
+    for n in (24, 40):
+        M_T = rng.uniform(0.02, 0.9, (n, 3))
+        M_R = M_T @ rng.uniform(-0.3, 1.2, (3, 3)) + 0.05 * rng.normal(size=(n, 3))
+        for method, kw in _correction_methods():
+            E = c.polynomial_expansion(M_T, method, **kw)
+            np.testing.assert_allclose(E, C.polynomial_expansion(M_T, method, **kw), rtol=1e-15, atol=1e-15, err_msg=f"{method} {kw}")
+            ours = c.matrix_colour_correction(M_T, M_R, method, **kw)
+            theirs = C.matrix_colour_correction(M_T, M_R, method, **kw)
+            assert ours.shape == theirs.shape == (3, E.shape[-1])
+            sv = np.linalg.svd(E, compute_uv=False)
+            if sv[0] / sv[-1] < 1e6 and E.shape[-1] <= n:
+                np.testing.assert_allclose(ours, theirs, rtol=0, atol=1e-10 * np.abs(theirs).max(), err_msg=f"{method} {kw}")
+            np.testing.assert_allclose(E @ ours.T, E @ theirs.T, rtol=0, atol=1e-7, err_msg=f"{method} {kw}")
+            np.testing.assert_allclose(
+                c.apply_matrix_colour_correction(rgb, theirs, method, **kw),
+                C.apply_matrix_colour_correction(rgb, theirs, method, **kw),
+                rtol=0, atol=1e-13 * max(1.0, np.abs(theirs).sum(1).max()) * 2.0**4, err_msg=f"{method} {kw}",
+            )
+    CCM = c.matrix_colour_correction(M_T, M_R, "Finlayson 2015", degree=2)
+    out = c.apply_matrix_colour_correction(np.array([[0.2, np.nan, 0.3], [0.2, 0.4, 0.3]]), CCM, "Finlayson 2015", degree=2)
+    assert np.isnan(out[0]).all() and np.isfinite(out[1]).all()
+    np.testing.assert_allclose(c.matrix_colour_correction(M_T, M_R, "Vandermonde", degree=0), M_R.mean(0)[:, None], rtol=1e-12)  # the mean is the best constant
+    with pytest.raises(ValueError, match="patch 3"):
+        c.matrix_colour_correction(np.where(np.arange(n)[:, None] == 3, np.inf, M_T), M_R)
+    with pytest.raises(ValueError, match="same number of patches"):
+        c.matrix_colour_correction(M_T[:5], M_R)
+    with pytest.raises(ValueError, match="the nearest is 5"):
+        c.matrix_augmented_Cheung2004(M_T, 6)
+    with pytest.raises(ValueError, match="degree 1, 2, 3 or 4"):
+        c.polynomial_expansion_Finlayson2015(M_T, 5)
+    with pytest.raises(ValueError, match=r"\(3, terms\)"):
+        c.apply_matrix_colour_correction(rgb, np.eye(4))
+    with pytest.raises(ValueError, match="3 × 4"):
+        c.apply_matrix_colour_correction(rgb, np.eye(3), terms=4)
+    with pytest.raises(TypeError, match="unexpected keyword"):
+        c.colour_correction(rgb, M_T, M_R, degre=2)
+    with pytest.raises(ValueError, match='did you mean "Vandermonde"'):
+        c.colour_correction(rgb, M_T, M_R, "Vandermond")
+    with pytest.raises(ValueError, match="non-negative whole number"):
+        c.polynomial_expansion_Vandermonde(M_T, 1.5)
 
 
 def test_whiteness_and_yellowness_equal_colour_and_the_dispatcher_follows_cie_015():

@@ -358,3 +358,296 @@ def read_dng_info(path: str | os.PathLike[str]) -> dict[str, Any]:
     else:
         info["as_shot_xy"] = None
     return info
+
+
+# -- colour correction from a chart (colour-science's `colour.characterisation` correction) ------
+
+POLYNOMIAL_EXPANSION_METHODS: tuple[str, ...] = ("Cheung 2004", "Finlayson 2015", "Vandermonde")
+"""The expansions of the colour correction functions (colour-science's method names; there
+mappings to functions, here the names `method=` takes)."""
+MATRIX_COLOUR_CORRECTION_METHODS: tuple[str, ...] = POLYNOMIAL_EXPANSION_METHODS
+"""The methods of `matrix_colour_correction` (`POLYNOMIAL_EXPANSION_METHODS`)."""
+APPLY_MATRIX_COLOUR_CORRECTION_METHODS: tuple[str, ...] = POLYNOMIAL_EXPANSION_METHODS
+"""The methods of `apply_matrix_colour_correction` (`POLYNOMIAL_EXPANSION_METHODS`)."""
+COLOUR_CORRECTION_METHODS: tuple[str, ...] = POLYNOMIAL_EXPANSION_METHODS
+"""The methods of `colour_correction` (`POLYNOMIAL_EXPANSION_METHODS`)."""
+
+_CORRECTION_KEYWORDS = {"terms", "degree", "root_polynomial_expansion"}
+
+
+def _expansion(method: str, kwargs: dict[str, Any], caller: str) -> tuple[str, int, bool]:
+    """(method, size, root) of a dispatcher's keywords: `terms` for Cheung 2004, `degree` and
+    `root_polynomial_expansion` for the others; a keyword of another method is ignored, as
+    colour-science's dispatchers ignore it; an unknown one is a TypeError."""
+    from ._util import resolve_name
+
+    unknown = set(kwargs) - _CORRECTION_KEYWORDS
+    if unknown:
+        raise TypeError(f"{caller}() got unexpected keyword(s) {sorted(unknown)}; it takes {sorted(_CORRECTION_KEYWORDS)}")
+    name = resolve_name(method, POLYNOMIAL_EXPANSION_METHODS, "colour correction method")
+    size = kwargs.get("terms", 3) if name == "Cheung 2004" else kwargs.get("degree", 1)
+    return name, _count(size, "terms" if name == "Cheung 2004" else "degree"), bool(kwargs.get("root_polynomial_expansion", True))
+
+
+def _count(value: Any, what: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 0:
+        raise ValueError(f"{what} must be a non-negative whole number, got {value!r}")
+    return int(value)
+
+
+def polynomial_expansion(a: ArrayLike, method: str = "Cheung 2004", **kwargs: Any) -> NDArray[np.float64]:
+    """RGB `(..., 3)` expanded into polynomial terms `(..., terms)` by `method`, colour-science's
+    `polynomial_expansion`: "Cheung 2004" (`terms=3`), "Finlayson 2015" (`degree=1`,
+    `root_polynomial_expansion=True`) or "Vandermonde" (`degree=1`).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.polynomial_expansion([0.5, 0.25, 0.1], "Cheung 2004", terms=4).tolist()
+    [0.5, 0.25, 0.1, 1.0]
+    """
+    name, size, root = _expansion(method, kwargs, "polynomial_expansion")
+    return _core.colour_correction_expand(as_float64(a, "RGB"), name, size, root)
+
+
+def matrix_augmented_Cheung2004(RGB: ArrayLike, terms: int = 3) -> NDArray[np.float64]:
+    """Cheung et al. (2004)'s augmented matrix of RGB `(..., 3)`: `(..., terms)` for `terms` in
+    3, 4, 5, 7, 8, 10, 11, 14, 16, 17, 19, 20, 22, 35 (colour-science's term order; another
+    count is a ValueError naming the nearest).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.matrix_augmented_Cheung2004([0.5, 0.25, 0.1], 5).tolist()  # R, G, B, RGB, 1
+    [0.5, 0.25, 0.1, 0.0125, 1.0]
+    """
+    return polynomial_expansion(RGB, "Cheung 2004", terms=terms)
+
+
+def polynomial_expansion_Finlayson2015(
+    RGB: ArrayLike, degree: int = 1, root_polynomial_expansion: bool = True
+) -> NDArray[np.float64]:
+    """Finlayson, Mackiewicz & Hurlbert (2015)'s expansion of RGB `(..., 3)` of `degree` 1–4:
+    root-polynomial terms (each the k-th root of a degree-k monomial, signed: exposure
+    invariant) or, with `root_polynomial_expansion=False`, the plain polynomial.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.polynomial_expansion_Finlayson2015([0.5, 0.5, 0.125], 2).tolist()  # R G B √RG √GB √RB
+    [0.5, 0.5, 0.125, 0.5, 0.25, 0.25]
+    """
+    return polynomial_expansion(RGB, "Finlayson 2015", degree=degree, root_polynomial_expansion=root_polynomial_expansion)
+
+
+def polynomial_expansion_Vandermonde(a: ArrayLike, degree: int = 1) -> NDArray[np.float64]:
+    """The Vandermonde expansion of RGB `(..., 3)`: R^d, G^d, B^d, …, R, G, B, 1 (3·degree + 1
+    terms, degree 0–16), as colour-science's `polynomial_expansion_Vandermonde`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.polynomial_expansion_Vandermonde([0.5, 0.25, 0.1], 2).tolist()
+    [0.25, 0.0625, 0.010000000000000002, 0.5, 0.25, 0.1, 1.0]
+    """
+    return polynomial_expansion(a, "Vandermonde", degree=degree)
+
+
+def matrix_colour_correction(M_T: ArrayLike, M_R: ArrayLike, method: str = "Cheung 2004", **kwargs: Any) -> NDArray[np.float64]:
+    """The colour correction matrix `(3, terms)` that maps the test colours `M_T` `(n, 3)` (the
+    camera RGB of a chart's patches), expanded by `method`, onto the reference colours `M_R`
+    `(n, 3)` in the least-squares sense (colour-science's `matrix_colour_correction`): the
+    minimal-norm solution by the pseudo-inverse (numpy's `pinv` cut-off), so also with more
+    terms than patches. Non-finite patches or different counts are a ValueError.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> M_T = np.array([[0.2, 0.1, 0.05], [0.5, 0.6, 0.3], [0.1, 0.3, 0.7], [0.9, 0.8, 0.7]])
+    >>> CCM = chromata.matrix_colour_correction(M_T, M_T * [1.0, 0.5, 2.0])
+    >>> (CCM.round(12) + 0.0).tolist()  # a diagonal fits it exactly
+    [[1.0, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 2.0]]
+    """
+    name, size, root = _expansion(method, kwargs, "matrix_colour_correction")
+    test, reference = np.asarray(as_float64(M_T, "M_T")), np.asarray(as_float64(M_R, "M_R"))
+    if test.ndim != 2 or reference.ndim != 2:
+        raise ValueError(f"M_T and M_R must be (n, 3) arrays of patches, got shapes {test.shape} and {reference.shape}")
+    return _core.colour_correction_fit(test, reference, name, size, root)
+
+
+def matrix_colour_correction_Cheung2004(M_T: ArrayLike, M_R: ArrayLike, terms: int = 3) -> NDArray[np.float64]:
+    """`matrix_colour_correction(M_T, M_R, "Cheung 2004", terms=terms)`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> M_T = np.array([[0.2, 0.1, 0.05], [0.5, 0.6, 0.3], [0.1, 0.3, 0.7], [0.9, 0.8, 0.7], [0.3, 0.3, 0.3]])
+    >>> chromata.matrix_colour_correction_Cheung2004(M_T, M_T * 2, terms=4).shape
+    (3, 4)
+    """
+    return matrix_colour_correction(M_T, M_R, "Cheung 2004", terms=terms)
+
+
+def matrix_colour_correction_Finlayson2015(
+    M_T: ArrayLike, M_R: ArrayLike, degree: int = 1, root_polynomial_expansion: bool = True
+) -> NDArray[np.float64]:
+    """`matrix_colour_correction(M_T, M_R, "Finlayson 2015", degree=…, root_polynomial_expansion=…)`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> M_T = np.array([[0.2, 0.1, 0.05], [0.5, 0.6, 0.3], [0.1, 0.3, 0.7], [0.9, 0.8, 0.7], [0.3, 0.3, 0.3]])
+    >>> chromata.matrix_colour_correction_Finlayson2015(M_T, M_T * 2, degree=2).shape
+    (3, 6)
+    """
+    return matrix_colour_correction(M_T, M_R, "Finlayson 2015", degree=degree, root_polynomial_expansion=root_polynomial_expansion)
+
+
+def matrix_colour_correction_Vandermonde(M_T: ArrayLike, M_R: ArrayLike, degree: int = 1) -> NDArray[np.float64]:
+    """`matrix_colour_correction(M_T, M_R, "Vandermonde", degree=degree)`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> M_T = np.array([[0.2, 0.1, 0.05], [0.5, 0.6, 0.3], [0.1, 0.3, 0.7], [0.9, 0.8, 0.7], [0.3, 0.3, 0.3]])
+    >>> (chromata.matrix_colour_correction_Vandermonde(M_T, M_T * 2).round(9) + 0.0).tolist()[0]  # R·2 + 0
+    [2.0, 0.0, 0.0, 0.0]
+    """
+    return matrix_colour_correction(M_T, M_R, "Vandermonde", degree=degree)
+
+
+def apply_matrix_colour_correction(RGB: ArrayLike, CCM: ArrayLike, method: str = "Cheung 2004", **kwargs: Any) -> NDArray[np.float64]:
+    """RGB `(..., 3)` (an image too: multi-threaded, the GIL released) through a colour
+    correction matrix `CCM` `(3, terms)` of `method`'s expansion (colour-science's
+    `apply_matrix_colour_correction`). A NaN channel gives a NaN colour for that pixel.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.apply_matrix_colour_correction([0.5, 0.25, 0.1], [[1, 0, 0, 0.1], [0, 1, 0, 0], [0, 0, 1, 0]], terms=4).tolist()
+    [0.6, 0.25, 0.1]
+    """
+    name, size, root = _expansion(method, kwargs, "apply_matrix_colour_correction")
+    m = np.asarray(as_float64(CCM, "CCM"))
+    if m.ndim != 2 or m.shape[0] != 3:
+        raise ValueError(f"CCM must be a (3, terms) matrix, got shape {m.shape}")
+    return _core.colour_correction_apply(as_float64(RGB, "RGB"), m.ravel().tolist(), name, size, root)
+
+
+def apply_matrix_colour_correction_Cheung2004(RGB: ArrayLike, CCM: ArrayLike, terms: int = 3) -> NDArray[np.float64]:
+    """`apply_matrix_colour_correction(RGB, CCM, "Cheung 2004", terms=terms)`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> chromata.apply_matrix_colour_correction_Cheung2004([0.5, 0.25, 0.1], 2 * np.eye(3)).tolist()
+    [1.0, 0.5, 0.2]
+    """
+    return apply_matrix_colour_correction(RGB, CCM, "Cheung 2004", terms=terms)
+
+
+def apply_matrix_colour_correction_Finlayson2015(
+    RGB: ArrayLike, CCM: ArrayLike, degree: int = 1, root_polynomial_expansion: bool = True
+) -> NDArray[np.float64]:
+    """`apply_matrix_colour_correction(RGB, CCM, "Finlayson 2015", degree=…, root_polynomial_expansion=…)`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> chromata.apply_matrix_colour_correction_Finlayson2015([0.5, 0.25, 0.1], 2 * np.eye(3)).tolist()
+    [1.0, 0.5, 0.2]
+    """
+    return apply_matrix_colour_correction(RGB, CCM, "Finlayson 2015", degree=degree, root_polynomial_expansion=root_polynomial_expansion)
+
+
+def apply_matrix_colour_correction_Vandermonde(RGB: ArrayLike, CCM: ArrayLike, degree: int = 1) -> NDArray[np.float64]:
+    """`apply_matrix_colour_correction(RGB, CCM, "Vandermonde", degree=degree)`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> chromata.apply_matrix_colour_correction_Vandermonde([0.5, 0.25, 0.1], np.hstack([2 * np.eye(3), np.ones((3, 1))])).tolist()
+    [2.0, 1.5, 1.2]
+    """
+    return apply_matrix_colour_correction(RGB, CCM, "Vandermonde", degree=degree)
+
+
+def colour_correction(RGB: ArrayLike, M_T: ArrayLike, M_R: ArrayLike, method: str = "Cheung 2004", **kwargs: Any) -> NDArray[np.float64]:
+    """RGB `(..., 3)` corrected by the matrix fitted from `M_T` to `M_R` (colour-science's
+    `colour_correction`): `matrix_colour_correction` then `apply_matrix_colour_correction`. To
+    correct many images with one chart, fit once and apply the matrix.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> M_T = np.array([[0.2, 0.1, 0.05], [0.5, 0.6, 0.3], [0.1, 0.3, 0.7], [0.9, 0.8, 0.7]])
+    >>> chromata.colour_correction([0.4, 0.4, 0.4], M_T, M_T * [1.0, 0.5, 2.0]).round(12).tolist()
+    [0.4, 0.2, 0.8]
+    """
+    CCM = matrix_colour_correction(M_T, M_R, method, **kwargs)
+    return apply_matrix_colour_correction(RGB, CCM, method, **kwargs)
+
+
+def colour_correction_Cheung2004(RGB: ArrayLike, M_T: ArrayLike, M_R: ArrayLike, terms: int = 3) -> NDArray[np.float64]:
+    """`colour_correction(RGB, M_T, M_R, "Cheung 2004", terms=terms)`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> M_T = np.array([[0.2, 0.1, 0.05], [0.5, 0.6, 0.3], [0.1, 0.3, 0.7], [0.9, 0.8, 0.7], [0.3, 0.3, 0.3]])
+    >>> chromata.colour_correction_Cheung2004([0.4, 0.4, 0.4], M_T, M_T * 2).round(9).tolist()
+    [0.8, 0.8, 0.8]
+    """
+    return colour_correction(RGB, M_T, M_R, "Cheung 2004", terms=terms)
+
+
+def colour_correction_Finlayson2015(
+    RGB: ArrayLike, M_T: ArrayLike, M_R: ArrayLike, degree: int = 1, root_polynomial_expansion: bool = True
+) -> NDArray[np.float64]:
+    """`colour_correction(RGB, M_T, M_R, "Finlayson 2015", degree=…, root_polynomial_expansion=…)`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> M_T = np.array([[0.2, 0.1, 0.05], [0.5, 0.6, 0.3], [0.1, 0.3, 0.7], [0.9, 0.8, 0.7], [0.3, 0.3, 0.3]])
+    >>> chromata.colour_correction_Finlayson2015([0.4, 0.4, 0.4], M_T, M_T * 2).round(9).tolist()
+    [0.8, 0.8, 0.8]
+    """
+    return colour_correction(RGB, M_T, M_R, "Finlayson 2015", degree=degree, root_polynomial_expansion=root_polynomial_expansion)
+
+
+def colour_correction_Vandermonde(RGB: ArrayLike, M_T: ArrayLike, M_R: ArrayLike, degree: int = 1) -> NDArray[np.float64]:
+    """`colour_correction(RGB, M_T, M_R, "Vandermonde", degree=degree)`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> M_T = np.array([[0.2, 0.1, 0.05], [0.5, 0.6, 0.3], [0.1, 0.3, 0.7], [0.9, 0.8, 0.7], [0.3, 0.3, 0.3]])
+    >>> chromata.colour_correction_Vandermonde([0.4, 0.4, 0.4], M_T, M_T * 2).round(9).tolist()
+    [0.8, 0.8, 0.8]
+    """
+    return colour_correction(RGB, M_T, M_R, "Vandermonde", degree=degree)
+
+
+__all__ += [
+    "POLYNOMIAL_EXPANSION_METHODS",
+    "MATRIX_COLOUR_CORRECTION_METHODS",
+    "APPLY_MATRIX_COLOUR_CORRECTION_METHODS",
+    "COLOUR_CORRECTION_METHODS",
+    "polynomial_expansion",
+    "matrix_augmented_Cheung2004",
+    "polynomial_expansion_Finlayson2015",
+    "polynomial_expansion_Vandermonde",
+    "matrix_colour_correction",
+    "matrix_colour_correction_Cheung2004",
+    "matrix_colour_correction_Finlayson2015",
+    "matrix_colour_correction_Vandermonde",
+    "apply_matrix_colour_correction",
+    "apply_matrix_colour_correction_Cheung2004",
+    "apply_matrix_colour_correction_Finlayson2015",
+    "apply_matrix_colour_correction_Vandermonde",
+    "colour_correction",
+    "colour_correction_Cheung2004",
+    "colour_correction_Finlayson2015",
+    "colour_correction_Vandermonde",
+]

@@ -3,6 +3,7 @@
 
 use crate::arrays::{input, output, to_py_err};
 use crate::{detach, Out};
+use chromata::camera::correction::{ColourCorrection, Expansion};
 use chromata::camera::light_source::LightSource;
 use chromata::camera::{dng, Calibration, CameraProfile};
 use chromata::math::Mat3;
@@ -170,6 +171,66 @@ fn read_dng_info<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<Bou
     Ok(d)
 }
 
+/// The expansion of a colour correction method ("Cheung 2004" terms, "Finlayson 2015" or
+/// "Vandermonde" degree).
+fn expansion(method: &str, size: usize, root: bool) -> PyResult<Expansion> {
+    Expansion::from_name(method, size, root).map_err(to_py_err)
+}
+
+/// RGB `(..., 3)` expanded into the method's terms `(..., terms)`.
+#[pyfunction]
+fn colour_correction_expand<'py>(
+    py: Python<'py>,
+    rgb: PyReadonlyArrayDyn<'py, f64>,
+    method: &str,
+    size: usize,
+    root: bool,
+) -> Out<'py> {
+    let e = expansion(method, size, root)?;
+    let a = input(&rgb, Some(3), "RGB")?;
+    let t = e.terms();
+    let mut out =
+        chromata::parallel::try_zeros(a.data().len() / 3, t, || "the expanded terms".to_string()).map_err(to_py_err)?;
+    detach(py, || chromata::parallel::for_each_row(a.data(), 3, &mut out, t, |x, o| e.expand([x[0], x[1], x[2]], o)));
+    output(py, out, a.lead(), Some(t))
+}
+
+/// The least-squares correction matrix `(3, terms)` from test `(n, 3)` to reference `(n, 3)`.
+#[pyfunction]
+fn colour_correction_fit<'py>(
+    py: Python<'py>,
+    test: PyReadonlyArrayDyn<'py, f64>,
+    reference: PyReadonlyArrayDyn<'py, f64>,
+    method: &str,
+    size: usize,
+    root: bool,
+) -> Out<'py> {
+    let e = expansion(method, size, root)?;
+    let rows = |a: &[f64]| a.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect::<Vec<_>>();
+    let (t, r) = (input(&test, Some(3), "M_T")?, input(&reference, Some(3), "M_R")?);
+    let (t, r) = (rows(t.data()), rows(r.data()));
+    let c = detach(py, || ColourCorrection::fit(&t, &r, e)).map_err(to_py_err)?;
+    output(py, c.matrix, &[3], Some(e.terms()))
+}
+
+/// RGB `(..., 3)` through a correction matrix `(3, terms)` of the method.
+#[pyfunction]
+fn colour_correction_apply<'py>(
+    py: Python<'py>,
+    rgb: PyReadonlyArrayDyn<'py, f64>,
+    matrix: Vec<f64>,
+    method: &str,
+    size: usize,
+    root: bool,
+) -> Out<'py> {
+    let c = ColourCorrection::new(expansion(method, size, root)?, matrix).map_err(to_py_err)?;
+    let a = input(&rgb, Some(3), "RGB")?;
+    let mut out = chromata::parallel::try_zeros(a.data().len() / 3, 3, || "the corrected colours".to_string())
+        .map_err(to_py_err)?;
+    detach(py, || chromata::parallel::for_each_chunk(a.data(), 3, &mut out, 3, |x, o| c.apply_rows(x, o)));
+    output(py, out, a.lead(), Some(3))
+}
+
 /// Adds this domain's functions to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(camera_profile_check, m)?)?;
@@ -177,5 +238,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(xy_to_camera_neutral, m)?)?;
     m.add_function(wrap_pyfunction!(camera_matrices, m)?)?;
     m.add_function(wrap_pyfunction!(read_dng_info, m)?)?;
+    m.add_function(wrap_pyfunction!(colour_correction_expand, m)?)?;
+    m.add_function(wrap_pyfunction!(colour_correction_fit, m)?)?;
+    m.add_function(wrap_pyfunction!(colour_correction_apply, m)?)?;
     Ok(())
 }

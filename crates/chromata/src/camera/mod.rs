@@ -19,6 +19,9 @@
 //!   ColorMatrix · Bradford(D50 → white) scaled so that D50 just saturates the largest channel.
 //! - `light_source`: the EXIF LightSource codes with the temperatures and whites the SDK gives
 //!   them; `dng`: the DNG tags read from the file's TIFF structure.
+//! - `correction`: colour correction matrices fitted from a chart's camera RGB to its reference
+//!   colours (Cheung et al. 2004, Finlayson et al. 2015's root-polynomials, Vandermonde), as
+//!   colour-science's `colour.characterisation` defines them.
 //!
 //! Two choices where the SDK is inconsistent, documented in docs/accuracy.md: the SDK
 //! premultiplies AB·CC into ColorMatrix1/2 but not into ColorMatrix3, and normalises
@@ -39,6 +42,7 @@
 //! assert!((back[0] / back[1] - 0.5).abs() < 1e-6);
 //! ```
 
+pub mod correction;
 pub mod dng;
 pub mod light_source;
 
