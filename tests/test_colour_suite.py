@@ -1038,6 +1038,76 @@ def test_colour_correction_against_colour():
         c.polynomial_expansion_Vandermonde(M_T, 1.5)
 
 
+def _derived(name):
+    """colour-science's space with matrices derived from its primaries and white, as chromata's."""
+    import colour
+
+    cs = colour.RGB_COLOURSPACES[name].copy()
+    cs.use_derived_transformation_matrices(True)
+    return cs
+
+
+def _lab_volume_by_quadrature(space, n=160):
+    """An independent construction of an RGB space's CIELAB volume (white D65 as sRGB rounds
+    it, CAT02 to the space's white, as colour samples it): ∫ over the RGB cube of |det ∂Lab/∂RGB|,
+    by the midpoint rule on n³ cells. L*a*b* of (f_x, f_y, f_z) has determinant 116·500·200;
+    each f(t) has derivative t^(−2/3)/3 above (6/29)³, 841/108 below."""
+    cs = c.color_space(space)
+    A = c.matrix_chromatic_adaptation([0.3127, 0.3290], cs.white, "CAT02")
+    to_xyz = np.linalg.inv(A) @ cs.matrix_RGB_to_XYZ  # RGB → XYZ relative to the Lab white
+    white = c.xy_to_XYZ([0.3127, 0.3290])
+    t = (np.arange(n) + 0.5) / n
+    total = 0.0
+    for r in t:
+        G, B = np.meshgrid(t, t, indexing="ij")
+        rgb = np.stack([np.full_like(G, r), G, B], -1).reshape(-1, 3)
+        q = (rgb @ to_xyz.T) / white
+        d = np.where(q > (6 / 29) ** 3, np.cbrt(q) ** -2 / 3, 841 / 108) / white
+        total += np.sum(np.prod(d, axis=-1))
+    return 116 * 500 * 200 * abs(np.linalg.det(to_xyz)) * total / n**3
+
+
+def test_rgb_colourspace_volume_and_coverage_against_colour():
+    """The `colour.volume` Monte-Carlo functions: from the same `random_state` chromata draws
+    colour's points and counts what colour counts (its spaces taken with derived matrices, as
+    chromata's are); the volume estimate agrees with an independent quadrature of the Jacobian
+    within 4 standard errors; the corner limits and the optimal colour stimuli equal colour's."""
+    import colour
+    import colour.volume as V
+    from colour.volume.rgb import sample_RGB_colourspace_volume_MonteCarlo as sample
+
+    for name in ("sRGB", "Display P3", "ITU-R BT.2020"):
+        theirs = _derived(name)
+        for seed in (1, 2):
+            assert c.sample_RGB_colourspace_volume_MonteCarlo(name, 50_000, random_state=np.random.RandomState(seed)) == sample(
+                theirs, 50_000, random_state=np.random.RandomState(seed)
+            )
+        assert c.RGB_colourspace_pointer_gamut_coverage_MonteCarlo(name, 50_000, random_state=np.random.RandomState(3)) == (
+            V.RGB_colourspace_pointer_gamut_coverage_MonteCarlo(theirs, 50_000, random_state=np.random.RandomState(3))
+        )
+        np.testing.assert_allclose(c.RGB_colourspace_limits(name), V.RGB_colourspace_limits(theirs), rtol=0, atol=1e-10)
+    assert c.RGB_colourspace_visible_spectrum_coverage_MonteCarlo("sRGB", 2000, random_state=np.random.RandomState(4)) == (
+        V.RGB_colourspace_visible_spectrum_coverage_MonteCarlo(_derived("sRGB"), 2000, random_state=np.random.RandomState(4))
+    )
+    for name in ("sRGB", "Display P3"):
+        exact = _lab_volume_by_quadrature(name)
+        N = 10**6
+        estimate = c.RGB_colourspace_volume_MonteCarlo(name, N, random_state=np.random.RandomState(5))
+        p = exact / (100 * 300 * 300)
+        sigma = exact * np.sqrt((1 - p) / (p * N))
+        assert abs(estimate - exact) < 4 * sigma, (name, estimate, exact, sigma)
+    for k in ("A", "C", "D65"):
+        np.testing.assert_array_equal(c.OPTIMAL_COLOUR_STIMULI_ILLUMINANTS[k], V.OPTIMAL_COLOUR_STIMULI_ILLUMINANTS[k])
+    # A caller's sampler and generator; refusals.
+    hits = c.RGB_colourspace_volume_coverage_MonteCarlo("sRGB", lambda XYZ: XYZ[:, 1] < 0.5, 10_000, random_state=np.random.RandomState(6))
+    assert 0 < hits < 100
+    assert np.isnan(c.RGB_colourspace_volume_coverage_MonteCarlo("sRGB", lambda XYZ: np.zeros(len(XYZ), bool), 100))
+    with pytest.raises(ValueError, match="positive whole number"):
+        c.RGB_colourspace_volume_MonteCarlo("sRGB", 0)
+    with pytest.raises(ValueError, match="three"):
+        c.sample_RGB_colourspace_volume_MonteCarlo("sRGB", 10, limits=[[0, 1]])
+
+
 def test_whiteness_and_yellowness_equal_colour_and_the_dispatcher_follows_cie_015():
     """Every whiteness and yellowness index equals colour-science's on 10³ random colours; the
     dispatcher too, except Ganz 1979 and CIE 2004, where colour-science 0.4.7's `whiteness`

@@ -54,6 +54,7 @@ __all__ = [
     "LMS_10_degree_cmfs_to_XYZ_10_degree_cmfs",
     "CCS_ILLUMINANTS",
     "CCS_LIGHT_SOURCES",
+    "OPTIMAL_COLOUR_STIMULI_ILLUMINANTS",
     "SDS_BASIS_FUNCTIONS_CIE_ILLUMINANT_D_SERIES",
     "SPECTRAL_SHAPE_ASTME308",
     "SD_GAUSSIAN_METHODS",
@@ -2394,6 +2395,17 @@ def generate_pulse_waves(bins: int, pulse_order: str = "Bins", filter_jagged_pul
     if isinstance(bins, bool) or not isinstance(bins, (int, np.integer)) or bins < 1:
         raise ValueError(f"bins must be a positive whole number, got {bins!r}")
     return _core.pulse_waves(int(bins), str(pulse_order), bool(filter_jagged_pulses))
+
+
+OPTIMAL_COLOUR_STIMULI_ILLUMINANTS: Mapping[str, NDArray[np.float64]] = _Named(
+    ("A", "C", "D65"),
+    lambda name: _core.optimal_colour_stimuli(name),
+    lambda key: resolve_name(key, ("A", "C", "D65"), "optimal colour stimuli illuminant"),
+    "optimal colour stimuli",
+)
+"""colour-science's `OPTIMAL_COLOUR_STIMULI_ILLUMINANTS`: the tabulated optimal colour stimuli
+(MacAdam 1935 and later tabulations) under A (220), C (197) and D65 (240), xyY `(n, 3)` with Y
+in percent; `is_within_macadam_limits` tests their convex hull."""
 
 
 def is_within_macadam_limits(xyY: ArrayLike, illuminant: str = "D65", tolerance: float | None = None) -> NDArray[np.bool_]:

@@ -15,7 +15,7 @@ to ~1e-8), float64 runs the exact functions.
 from __future__ import annotations
 
 import functools
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -26,6 +26,12 @@ from .colorimetry import XYZ_to_xy, xy_to_XYZ
 from ._util import _pipeline, as_float64, same_buffer, warn_if_percent_scale
 
 __all__ = [
+    "sample_RGB_colourspace_volume_MonteCarlo",
+    "RGB_colourspace_volume_MonteCarlo",
+    "RGB_colourspace_limits",
+    "RGB_colourspace_volume_coverage_MonteCarlo",
+    "RGB_colourspace_pointer_gamut_coverage_MonteCarlo",
+    "RGB_colourspace_visible_spectrum_coverage_MonteCarlo",
     "normalised_primary_matrix",
     "matrix_RGB_to_RGB",
     "chromatically_adapted_primaries",
@@ -780,6 +786,194 @@ def out_of_gamut(RGB: ArrayLike, tolerance: float = 0.0) -> NDArray[np.bool_]:
     [False, True]
     """
     return np.asarray(_core.out_of_gamut(as_float64(RGB, "RGB"), float(tolerance)))
+
+
+# -- the volume of an RGB space and what it covers (colour-science's `colour.volume`) -------------
+
+_LAB_LIMITS = ([0.0, 100.0], [-150.0, 150.0], [-150.0, 150.0])
+_D65_SRGB = (0.3127, 0.3290)
+_MONTE_CARLO_CHUNK = 1_000_000
+
+
+def _random_triplets(size: int, limits: Any = ([0, 1], [0, 1], [0, 1]), random_state: Any = None) -> NDArray[np.float64]:
+    """colour-science's `random_triplet_generator`: `size` points uniform in the box `limits`,
+    one axis after another from `random_state` (a `numpy.random.RandomState`; a fresh one if
+    None), so the same state gives colour's points."""
+    rs = random_state if random_state is not None else np.random.RandomState()
+    lim = np.asarray(limits, dtype=np.float64)
+    if lim.shape != (3, 2):
+        raise ValueError(f"limits must be three (low, high) pairs, got shape {lim.shape}")
+    return np.stack([rs.uniform(lim[k, 0], lim[k, 1], size=size) for k in range(3)], axis=-1)
+
+
+def _samples(samples: Any) -> int:
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
+        raise ValueError(f"samples must be a positive whole number, got {samples!r}")
+    return int(samples)
+
+
+def _in_cube(RGB: NDArray[np.float64]) -> int:
+    # colour counts min ≥ 0 and max ≤ 1: a NaN channel is outside (`out_of_gamut` calls it in).
+    return int(np.count_nonzero(np.all((RGB >= 0.0) & (RGB <= 1.0), axis=-1)))
+
+
+def sample_RGB_colourspace_volume_MonteCarlo(
+    colourspace: str | ColorSpace,
+    samples: int = 1_000_000,
+    limits: Any = _LAB_LIMITS,
+    illuminant_Lab: ArrayLike = _D65_SRGB,
+    chromatic_adaptation_transform: str | None = "CAT02",
+    random_generator: Callable[..., Any] | None = None,
+    random_state: Any = None,
+) -> int:
+    """How many of `samples` CIELAB colours, uniform in the box `limits` (relative to the white
+    `illuminant_Lab`, xy), fall inside the RGB space's cube: Lab → XYZ, adapted to the space's
+    white by `chromatic_adaptation_transform` (None: not adapted), → linear RGB in [0, 1]
+    (colour-science's `sample_RGB_colourspace_volume_MonteCarlo`; the same `random_state` gives
+    colour's points and count). `random_generator(size, limits, random_state)` replaces the
+    uniform sampler.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> chromata.sample_RGB_colourspace_volume_MonteCarlo("sRGB", 1000, random_state=np.random.RandomState(1))
+    86
+    """
+    cs = color_space(colourspace)
+    n = _samples(samples)
+    generate = random_generator if random_generator is not None else _random_triplets
+    white = as_float64(illuminant_Lab, "illuminant_Lab")
+    m = cs.matrix_XYZ_to_RGB
+    if chromatic_adaptation_transform is not None:
+        m = m @ matrix_chromatic_adaptation(white, cs.white, chromatic_adaptation_transform)
+    from .colorimetry import Lab_to_XYZ
+
+    # The matrix by the compiled kernel (numpy's (n, 3) @ (3, 3) goes through BLAS: 0.3 s a 10⁶).
+    to_rgb = _pipeline("linear", tuple(map(tuple, m.tolist())), "linear", None, None)
+    inside = 0
+    for start in range(0, n, _MONTE_CARLO_CHUNK):
+        size = min(_MONTE_CARLO_CHUNK, n - start)
+        Lab = np.asarray(generate(size, limits, random_state), dtype=np.float64)
+        inside += _in_cube(to_rgb.apply(Lab_to_XYZ(Lab, white)))
+    return inside
+
+
+def RGB_colourspace_volume_MonteCarlo(
+    colourspace: str | ColorSpace,
+    samples: int = 1_000_000,
+    limits: Any = _LAB_LIMITS,
+    illuminant_Lab: ArrayLike = _D65_SRGB,
+    chromatic_adaptation_transform: str | None = "CAT02",
+    random_generator: Callable[..., Any] | None = None,
+    random_state: Any = None,
+) -> float:
+    """The CIELAB volume of an RGB space's cube estimated from `samples` random colours:
+    the box's volume × the fraction inside (`sample_RGB_colourspace_volume_MonteCarlo`),
+    colour-science's `RGB_colourspace_volume_MonteCarlo`. Its standard error is about
+    V·√((1 − p)/(p·samples)) for the fraction p (0.3 % for sRGB at 10⁶ samples). colour splits
+    the samples over processes that each start from the same `random_state` (so they repeat one
+    another's points); here one stream of `samples` points.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> v = chromata.RGB_colourspace_volume_MonteCarlo("sRGB", 10**6, random_state=np.random.RandomState(2))
+    >>> round(v, -4)  # sRGB's gamut is about 8.2·10⁵ in CIELAB units
+    820000.0
+    """
+    count = sample_RGB_colourspace_volume_MonteCarlo(
+        colourspace, samples, limits, illuminant_Lab, chromatic_adaptation_transform, random_generator, random_state
+    )
+    box = float(np.prod([np.sum(np.abs(x)) for x in np.asarray(limits, dtype=np.float64)]))
+    return box * count / _samples(samples)
+
+
+def RGB_colourspace_limits(colourspace: str | ColorSpace) -> NDArray[np.float64]:
+    """The (min, max) of L*, a* and b* `(3, 2)` over the eight corners of an RGB space's cube,
+    relative to the space's white (colour-science's `RGB_colourspace_limits`; the extremes of
+    a* and b* over the whole cube can lie on its edges, beyond these).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.RGB_colourspace_limits("sRGB").round(2).tolist()  # colour: −86.18, 98.26, −107.85, 94.49 with IEC's rounded matrix
+    [[0.0, 100.0], [-86.18, 98.24], [-107.86, 94.48]]
+    """
+    from .colorimetry import XYZ_to_Lab
+
+    cs = color_space(colourspace)
+    corners = np.array([[r, g, b] for r in (0.0, 1.0) for g in (0.0, 1.0) for b in (0.0, 1.0)])
+    Lab = XYZ_to_Lab(corners @ cs.matrix_RGB_to_XYZ.T, cs.white)
+    return np.stack([Lab.min(axis=0), Lab.max(axis=0)], axis=-1)
+
+
+def RGB_colourspace_volume_coverage_MonteCarlo(
+    colourspace: str | ColorSpace,
+    coverage_sampler: Callable[[NDArray[np.float64]], Any],
+    samples: int = 1_000_000,
+    random_generator: Callable[..., Any] | None = None,
+    random_state: Any = None,
+) -> float:
+    """The percentage of the colours `coverage_sampler(XYZ)` accepts that the RGB space holds:
+    `samples` XYZ uniform in [0, 1]³, those the sampler accepts converted to the space's linear
+    RGB (XYZ relative to its white, not adapted), the share in [0, 1] (colour-science's
+    `RGB_colourspace_volume_coverage_MonteCarlo`; the same `random_state` gives colour's
+    points). NaN when the sampler accepts none.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> p = chromata.RGB_colourspace_volume_coverage_MonteCarlo("sRGB", chromata.is_within_pointer_gamut, 10**5, random_state=np.random.RandomState(2))
+    >>> round(p)  # percent of Pointer's gamut inside sRGB
+    81
+    """
+    cs = color_space(colourspace)
+    n = _samples(samples)
+    generate = random_generator if random_generator is not None else _random_triplets
+    to_rgb = _pipeline("linear", tuple(map(tuple, cs.matrix_XYZ_to_RGB.tolist())), "linear", None, None)
+    accepted = inside = 0
+    for start in range(0, n, _MONTE_CARLO_CHUNK):
+        size = min(_MONTE_CARLO_CHUNK, n - start)
+        XYZ = np.asarray(generate(size, random_state=random_state), dtype=np.float64)
+        XYZ_vs = np.ascontiguousarray(XYZ[np.asarray(coverage_sampler(XYZ), dtype=bool)])
+        accepted += len(XYZ_vs)
+        inside += _in_cube(to_rgb.apply(XYZ_vs))
+    return 100.0 * inside / accepted if accepted else float("nan")
+
+
+def RGB_colourspace_pointer_gamut_coverage_MonteCarlo(
+    colourspace: str | ColorSpace, samples: int = 1_000_000, random_generator: Callable[..., Any] | None = None, random_state: Any = None
+) -> float:
+    """The percentage of Pointer's gamut (`is_within_pointer_gamut`) inside an RGB space,
+    estimated from `samples` random XYZ (`RGB_colourspace_volume_coverage_MonteCarlo`).
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> round(chromata.RGB_colourspace_pointer_gamut_coverage_MonteCarlo("ITU-R BT.2020", 10**5, random_state=np.random.RandomState(2)))
+    100
+    """
+    from .colorimetry import is_within_pointer_gamut
+
+    return RGB_colourspace_volume_coverage_MonteCarlo(colourspace, is_within_pointer_gamut, samples, random_generator, random_state)
+
+
+def RGB_colourspace_visible_spectrum_coverage_MonteCarlo(
+    colourspace: str | ColorSpace, samples: int = 1_000_000, random_generator: Callable[..., Any] | None = None, random_state: Any = None
+) -> float:
+    """The percentage of the object colours (`is_within_visible_spectrum`, equal-energy white)
+    inside an RGB space, estimated from `samples` random XYZ
+    (`RGB_colourspace_volume_coverage_MonteCarlo`).
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> round(chromata.RGB_colourspace_visible_spectrum_coverage_MonteCarlo("sRGB", 10**5, random_state=np.random.RandomState(2)))
+    49
+    """
+    from .colorimetry import is_within_visible_spectrum
+
+    return RGB_colourspace_volume_coverage_MonteCarlo(colourspace, is_within_visible_spectrum, samples, random_generator, random_state)
 
 
 # -- transfer functions and camera log curves on their own ---------------------------------------

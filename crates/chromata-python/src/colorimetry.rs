@@ -590,6 +590,14 @@ fn light_source_chromaticity(name: &str, observer: &str) -> PyResult<Option<(f64
     Ok(xy.map(|[x, y]| (x, y)))
 }
 
+/// The tabulated optimal colour stimuli xyY (Y in %) under "A", "C" or "D65", `(n, 3)`.
+#[pyfunction]
+fn optimal_colour_stimuli<'py>(py: Python<'py>, illuminant: &str) -> Out<'py> {
+    let v = chromata::colorimetry::solid::optimal_colour_stimuli(illuminant).map_err(to_py_err)?;
+    let n = v.len();
+    output(py, v.into_iter().flatten().collect(), &[n], Some(3))
+}
+
 /// Adds this domain's functions and classes to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(xyz_to_xy, m)?)?;
@@ -652,5 +660,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(tabulated_tristimulus, m)?)?;
     m.add_function(wrap_pyfunction!(tabulated_tristimulus_names, m)?)?;
     m.add_function(wrap_pyfunction!(light_source_chromaticity, m)?)?;
+    m.add_function(wrap_pyfunction!(optimal_colour_stimuli, m)?)?;
     Ok(())
 }

@@ -73,6 +73,33 @@ pub fn macadam_limits(illuminant: &str) -> Result<&'static ConvexPolytope> {
     }))
 }
 
+/// The tabulated optimal colour stimuli (MacAdam 1935 and later tabulations, as colour-science
+/// ships them) under "A" (220), "C" (197) or "D65" (240): xyY with Y in percent, in the
+/// table's order (colour-science's `OPTIMAL_COLOUR_STIMULI_ILLUMINANTS`; `macadam_limits` is
+/// their convex hull).
+pub fn optimal_colour_stimuli(illuminant: &str) -> Result<Vec<[f64; 3]>> {
+    let i = crate::names::lookup(
+        "optimal colour stimuli illuminant",
+        illuminant,
+        &[("A", 0usize), ("C", 1), ("D65", 2)],
+        &["A", "C", "D65"],
+    )?;
+    let text = match i {
+        0 => include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/data/reachability/macadam_A_xyY.csv")),
+        1 => include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/data/reachability/macadam_C_xyY.csv")),
+        _ => include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/data/reachability/macadam_D65_xyY.csv")),
+    };
+    Ok(text
+        .lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let mut v = l.split(',').map(|f| f.trim().parse::<f64>().expect("embedded table is well formed"));
+            [0, 1, 2].map(|_| v.next().expect("embedded table has three columns"))
+        })
+        .collect())
+}
+
 /// The object colour solid as a zonotope (see the module comment).
 #[derive(Debug, Clone)]
 pub struct ObjectColourSolid {
@@ -353,5 +380,15 @@ mod tests {
         assert!(pointer.contains([0.3, 0.3, 0.35], 0.0));
         assert!(!pointer.contains([0.0, 1.0, 0.0], 0.0));
         assert!(macadam_limits("a").is_ok() && macadam_limits("F2").is_err());
+        // The tabulated stimuli are the hull's points: each inside it (to 1e-9), on its surface.
+        for (name, count) in [("A", 220), ("C", 197), ("D65", 240)] {
+            let points = optimal_colour_stimuli(name).unwrap();
+            assert_eq!(points.len(), count);
+            let hull = macadam_limits(name).unwrap();
+            for [x, y, big_y] in points {
+                let xyz = [x * big_y / 100.0 / y, big_y / 100.0, (1.0 - x - y) * big_y / 100.0 / y];
+                assert!(hull.contains(xyz, 1e-9), "{name}: {x} {y} {big_y}");
+            }
+        }
     }
 }
