@@ -762,6 +762,27 @@ def bench_models(n: int = 100_000) -> None:
         CCM = CH.matrix_colour_correction(M_T, M_R, method, **kw)
         pair(f"apply_matrix_colour_correction {label} 10⁵", lambda m=method, k=kw, M=CCM: ch.apply_matrix_colour_correction(rgb01, M, m, **k),
              lambda m=method, k=kw, M=CCM: CH.apply_matrix_colour_correction(rgb01, M, m, **k), rtol=1e-10, atol=1e-10)
+    # colour.volume's estimators from the same RandomState (so the same points): the counts
+    # are equal (tests/test_colour_suite.py); colour's spaces with derived matrices as chromata's.
+    import colour.volume as VOL
+    from colour.volume.rgb import sample_RGB_colourspace_volume_MonteCarlo as sample_volume
+
+    srgb = colour.RGB_COLOURSPACES["sRGB"].copy()
+    srgb.use_derived_transformation_matrices(True)
+    pair("sample_RGB_colourspace_volume_MonteCarlo sRGB 10⁶", lambda: ch.sample_RGB_colourspace_volume_MonteCarlo("sRGB", 10**6, random_state=np.random.RandomState(1)),
+         lambda: sample_volume(srgb, 10**6, random_state=np.random.RandomState(1)), note="the same points; counts equal")
+    pair("RGB_colourspace_pointer_gamut_coverage_MonteCarlo sRGB 10⁵", lambda: ch.RGB_colourspace_pointer_gamut_coverage_MonteCarlo("sRGB", 10**5, random_state=np.random.RandomState(1)),
+         lambda: VOL.RGB_colourspace_pointer_gamut_coverage_MonteCarlo(srgb, 10**5, random_state=np.random.RandomState(1)), note="the same points")
+    t_ours = best_of(lambda: ch.RGB_colourspace_visible_spectrum_coverage_MonteCarlo("sRGB", 10**5, random_state=np.random.RandomState(1)))
+    t_peer = best_of(lambda: VOL.RGB_colourspace_visible_spectrum_coverage_MonteCarlo(srgb, 2000, random_state=np.random.RandomState(1)), repeat=2) * 50
+    record("RGB_colourspace_visible_spectrum_coverage_MonteCarlo sRGB 10⁵", "colour", t_ours, t_peer, "colour timed on 2000 (a Delaunay test), scaled")
+    # The IDT of rawtoaces' Canon EOS 5D Mark II file under D55 (190 training patches).
+    canon = colour.colorimetry.sds_and_msds_to_msds(
+        colour.io.read_sds_from_csv_file(os.path.join(os.path.dirname(__file__), "..", "tests", "data", "canon_eos_5d_mark_ii_rgb_sensitivities.csv")).values()
+    )
+    canon_ch, d55_ch = ch.Spectrum.from_colour(canon), ch.illuminant("D55")
+    pair("matrix_idt (RAW to ACES v1), 190 patches", lambda: ch.matrix_idt(canon_ch, d55_ch)[0],
+         lambda: colour.matrix_idt(canon, colour.SDS_ILLUMINANTS["D55"])[0], atol=1e-6, note="chromata converges; colour's BFGS stops 2e-7 away")
 
 
 def main() -> None:

@@ -14,12 +14,15 @@ tests/test_colour_parity.py.
 from __future__ import annotations
 
 import importlib
+import pathlib
 import warnings
 
 import numpy as np
 import pytest
 
 import chromata as c
+
+DATA = pathlib.Path(__file__).parent / "data"
 
 colour = pytest.importorskip("colour")
 
@@ -377,6 +380,33 @@ ADAPTERS.update({n: getattr(c, n) for n in ("lightness_Glasser1958", "lightness_
 # colour's per-curve test classes run through the dispatchers: (module, class, function); each
 # class's value, n-dimensional and NaN tests.
 ADAPTERS.update({n: getattr(c, n) for n in ("matrix_augmented_Cheung2004", "polynomial_expansion_Finlayson2015", "polynomial_expansion_Vandermonde", "matrix_colour_correction_Cheung2004", "matrix_colour_correction_Finlayson2015", "matrix_colour_correction_Vandermonde", "apply_matrix_colour_correction_Cheung2004", "apply_matrix_colour_correction_Finlayson2015", "apply_matrix_colour_correction_Vandermonde", "colour_correction_Cheung2004", "colour_correction_Finlayson2015", "colour_correction_Vandermonde")})
+_S = c.Spectrum.from_colour
+
+
+def _best_illuminant(RGB_w, sensitivities, illuminants):
+    candidates = list(illuminants.values())
+    ours = [_S(x) for x in candidates]
+    chosen = c.best_illuminant(RGB_w, _S(sensitivities), ours)
+    return candidates[next(i for i, x in enumerate(ours) if x is chosen)]
+
+
+ADAPTERS.update({
+    "white_balance_multipliers": lambda sensitivities, illuminant: c.white_balance_multipliers(_S(sensitivities), _S(illuminant)),
+    "normalise_illuminant": lambda illuminant, sensitivities: c.normalise_illuminant(_S(illuminant), _S(sensitivities)).to_colour(),
+    "best_illuminant": _best_illuminant,
+    "training_data_sds_to_RGB": lambda t, sensitivities, illuminant: c.training_data_sds_to_RGB(_S(t), _S(sensitivities), _S(illuminant)),
+    "training_data_sds_to_XYZ": lambda t, cmfs, illuminant, chromatic_adaptation_transform="CAT02": c.training_data_sds_to_XYZ(
+        _S(t), _S(cmfs), _S(illuminant), chromatic_adaptation_transform
+    ),
+    "whitepoint_preserving_matrix": c.whitepoint_preserving_matrix,
+    "matrix_idt": lambda sensitivities, illuminant, training_data=None, cmfs=None, optimisation_factory=None, optimisation_kwargs=None,
+    chromatic_adaptation_transform="CAT02", additional_data=False: c.matrix_idt(
+        _S(sensitivities), _S(illuminant), None if training_data is None else _S(training_data), None if cmfs is None else _S(cmfs),
+        None, optimisation_kwargs, chromatic_adaptation_transform, additional_data,
+    ),
+    "camera_RGB_to_ACES2065_1": c.camera_RGB_to_ACES2065_1,
+    "read_training_data_rawtoaces_v1": lambda: c.read_training_data_rawtoaces_v1().to_colour(),
+})
 _TF = "colour.models.rgb.transfer_functions.tests."
 DISPATCHED = [
     ("test_smpte_240m", "TestOetf_SMPTE240M", "oetf_SMPTE240M"),
@@ -427,6 +457,13 @@ DISPATCHED = [
 
 # (module, class, test method, the names it uses that are replaced).
 CASES = [
+    ("colour.characterisation.tests.test_aces_it", "TestReadTrainingDataRawtoacesV1", ['test_read_training_data_rawtoaces_v1'], ['read_training_data_rawtoaces_v1']),
+    ("colour.characterisation.tests.test_aces_it", "TestWhiteBalanceMultipliers", ['test_white_balance_multipliers'], ['white_balance_multipliers']),
+    ("colour.characterisation.tests.test_aces_it", "TestBestIlluminant", ['test_best_illuminant'], ['best_illuminant', 'white_balance_multipliers']),
+    ("colour.characterisation.tests.test_aces_it", "TestNormaliseIlluminant", ['test_normalise_illuminant'], ['normalise_illuminant']),
+    ("colour.characterisation.tests.test_aces_it", "TestTrainingDataSdsToRGB", ['test_training_data_sds_to_RGB'], ['training_data_sds_to_RGB']),
+    ("colour.characterisation.tests.test_aces_it", "TestTrainingDataSdsToXYZ", ['test_training_data_sds_to_XYZ'], ['training_data_sds_to_XYZ']),
+    ("colour.characterisation.tests.test_aces_it", "TestWhitepointPreservingMatrix", ['test_whitepoint_preserving_matrix'], ['whitepoint_preserving_matrix']),
     ("colour.characterisation.tests.test_correction", "TestMatrixAugmentedCheung2004", ['test_matrix_augmented_Cheung2004', 'test_raise_exception_matrix_augmented_Cheung2004', 'test_nan_matrix_augmented_Cheung2004'], ['matrix_augmented_Cheung2004']),
     ("colour.characterisation.tests.test_correction", "TestPolynomialExpansionFinlayson2015", ['test_polynomial_expansion_Finlayson2015', 'test_raise_exception_polynomial_expansion_Finlayson2015', 'test_nan_polynomial_expansion_Finlayson2015'], ['polynomial_expansion_Finlayson2015']),
     ("colour.characterisation.tests.test_correction", "TestPolynomialExpansionVandermonde", ['test_polynomial_expansion_Vandermonde', 'test_nan_polynomial_expansion_Vandermonde'], ['polynomial_expansion_Vandermonde']),
@@ -593,6 +630,11 @@ CASES = [
 ]
 
 SKIPPED = {
+    "TestCamera_RGB_to_ACES2065_1 / TestMatrixIdt": "their expected values come from colour's BFGS, which stops 2e-7 from "
+    "the least-squares optimum that chromata's Levenberg–Marquardt reaches (a lower objective: 28.028860492676 against "
+    "28.028860492725); their assertions are in test_matrix_idt_against_rawtoaces_and_colour at 1e-6, beside the "
+    "published RAW to ACES v1 (Ceres) matrix; the Jzazbz / Oklab optimisation factories and "
+    "sd_to_aces_relative_exposure_values are not provided",
     "TestApplyMatrixColourCorrectionVandermonde::test_nan_apply_matrix_colour_correction_Vandermonde": "colour skips it "
     "on Linux and macOS (\"hangs\"); it passes a (1, 3, 4) matrix (np.dstack), which chromata refuses as not (3, terms); "
     "NaN input gives NaN colours (test_colour_correction_against_colour)",
@@ -1106,6 +1148,49 @@ def test_rgb_colourspace_volume_and_coverage_against_colour():
         c.RGB_colourspace_volume_MonteCarlo("sRGB", 0)
     with pytest.raises(ValueError, match="three"):
         c.sample_RGB_colourspace_volume_MonteCarlo("sRGB", 10, limits=[[0, 1]])
+
+
+def test_matrix_idt_against_rawtoaces_and_colour():
+    """The IDT of the Canon EOS 5D Mark II under D55 (rawtoaces' sensitivity file, as colour
+    ships it): within 1e-4 of the RAW to ACES v1 matrix the Academy's rawtoaces fits with Ceres
+    (published in colour's tests: 0.864994 −0.026302 0.161308 / 0.056527 1.122997 −0.179524 /
+    0.023683 −0.202547 1.178864; measured 8.2e-5, the same as colour's own); equal to
+    colour-science's `matrix_idt` to 1e-6 with a lower objective (chromata converges, colour's
+    BFGS stops near); its `camera_RGB_to_ACES2065_1` values to 1e-6; the training RGB and XYZ
+    equal colour's to 1e-14."""
+    import colour
+    from colour.characterisation.aces_it import optimisation_factory_rawtoaces_v1
+
+    sens_c = colour.colorimetry.sds_and_msds_to_msds(
+        colour.io.read_sds_from_csv_file(str(DATA / "canon_eos_5d_mark_ii_rgb_sensitivities.csv")).values()
+    )
+    sens = c.Spectrum.from_colour(sens_c)
+    B, b, XYZ, RGB = c.matrix_idt(sens, c.illuminant("D55"), additional_data=True)
+    Bc, bc, XYZc, RGBc = colour.matrix_idt(sens_c, colour.SDS_ILLUMINANTS["D55"], additional_data=True)
+    ceres = np.array([[0.864994, -0.026302, 0.161308], [0.056527, 1.122997, -0.179524], [0.023683, -0.202547, 1.178864]])
+    np.testing.assert_allclose(B, ceres, atol=1e-4)
+    np.testing.assert_allclose(B, Bc, atol=1e-6)
+    np.testing.assert_allclose(b, [2.34141541, 1.0, 1.51633759], atol=1e-8)  # colour's test values
+    np.testing.assert_allclose(XYZ, XYZc, atol=1e-14)
+    np.testing.assert_allclose(RGB, RGBc, atol=1e-14)
+    np.testing.assert_allclose(B.sum(axis=1), 1.0, atol=1e-14)
+    _, objective, to_lab, _ = optimisation_factory_rawtoaces_v1()
+    six = lambda m: m[:, :2].ravel()  # noqa: E731
+    assert objective(six(B), RGBc, to_lab(XYZc)) <= objective(six(Bc), RGBc, to_lab(XYZc))
+    for rgb, clip, expected in (([0.1, 0.2, 0.3], False, [0.27064400, 0.15614871, 0.50129650]),
+                                ([1.5, 1.5, 1.5], False, [3.36538176, 1.47467189, 2.46068761]),
+                                ([1.0, 1.0, 1.0], False, [2.24358784, 0.98311459, 1.64045840])):  # colour passes k=True there
+        np.testing.assert_allclose(c.camera_RGB_to_ACES2065_1(rgb, B, b, 1, clip), expected, atol=1e-6)
+    # Clipped, a saturated sensor stays neutral: the white-balanced (1, 1, 1) → B·(1, 1, 1) = (1, 1, 1).
+    np.testing.assert_allclose(c.camera_RGB_to_ACES2065_1([1.0, 1.0, 1.0], B, b, 1, True), [1.0, 1.0, 1.0], atol=1e-14)
+    big = np.random.default_rng(3).uniform(0, 1.2, (1000, 3))
+    np.testing.assert_allclose(c.camera_RGB_to_ACES2065_1(big, B, b, 0.8, True), colour.camera_RGB_to_ACES2065_1(big, B, b, 0.8, True), atol=1e-14)
+    with pytest.raises(ValueError, match="RAW to ACES v1's objective"):
+        c.matrix_idt(sens, "D55", optimisation_factory=optimisation_factory_rawtoaces_v1)
+    with pytest.raises(ValueError, match="3 rows"):
+        c.matrix_idt(c.Spectrum(sens.wavelengths, sens.values[:2]), "D55")
+    with pytest.raises(ValueError, match="positive white-balance multipliers"):
+        c.camera_RGB_to_ACES2065_1(big, B, [1.0, 0.0, 1.0])
 
 
 def test_whiteness_and_yellowness_equal_colour_and_the_dispatcher_follows_cie_015():

@@ -651,3 +651,267 @@ __all__ += [
     "colour_correction_Finlayson2015",
     "colour_correction_Vandermonde",
 ]
+
+
+# -- ACES input transforms from camera spectral sensitivities (RAW to ACES v1, P-2013-001) ------
+
+SPECTRAL_SHAPE_RAWTOACES: tuple[float, float, float] = (380.0, 780.0, 5.0)
+"""RAW to ACES v1's spectral grid (colour-science's `SPECTRAL_SHAPE_RAWTOACES`)."""
+
+
+def _grid_of(sd: Any, what: str) -> Any:
+    from .spectral import as_spectrum
+
+    return as_spectrum(sd, what)
+
+
+def _rows3(sd: Any, what: str) -> Any:
+    s = _grid_of(sd, what)
+    if s.shape != (3,):
+        raise ValueError(f"{what} must be a Spectrum of 3 rows (R, G, B or x̄, ȳ, z̄), got batch shape {s.shape}")
+    return s
+
+
+def _on(sd: Any, wavelengths: NDArray[np.float64], what: str) -> NDArray[np.float64]:
+    """`sd`'s values on `wavelengths` (its own interpolation; unchanged when already there)."""
+    s = _grid_of(sd, what)
+    if s.wavelengths.shape == wavelengths.shape and np.array_equal(s.wavelengths, wavelengths):
+        return np.asarray(s.values)
+    return np.asarray(s.interpolate(wavelengths).values)
+
+
+def read_training_data_rawtoaces_v1() -> Any:
+    """RAW to ACES v1's 190 training reflectances (the Academy's rawtoaces, 380–780 nm at 5 nm) as
+    a Spectrum `(190, 81)` (colour-science's `read_training_data_rawtoaces_v1`).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.read_training_data_rawtoaces_v1().values.shape
+    (190, 81)
+    """
+    from .spectral import Spectrum
+
+    wl, values = _core.rawtoaces_training_data()
+    return Spectrum(wl, values, _owned=True)
+
+
+def white_balance_multipliers(sensitivities: Any, illuminant: Any) -> NDArray[np.float64]:
+    """The white-balance multipliers `(3,)` of camera `sensitivities` (a Spectrum of 3 rows, R, G,
+    B) under `illuminant` (taken on the sensitivities' grid): 1 / Σ S·E per channel, the smallest
+    1 (colour-science's `white_balance_multipliers`).
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> w = np.arange(400.0, 701.0, 10.0)
+    >>> cam = chromata.Spectrum(w, [np.exp(-((w - p) / 40) ** 2) for p in (600, 540, 450)])
+    >>> chromata.white_balance_multipliers(cam, chromata.illuminant("A")).round(3).tolist()  # tungsten: blue lifted most
+    [1.0, 1.491, 3.776]
+    """
+    s = _rows3(sensitivities, "sensitivities")
+    e = _on(illuminant, s.wavelengths, "illuminant")
+    return np.array(_core.idt_white_balance_multipliers(s.values.T.ravel().tolist(), e.tolist()))
+
+
+def normalise_illuminant(illuminant: Any, sensitivities: Any) -> Any:
+    """`illuminant` on the sensitivities' grid, scaled so that the channel with the highest peak
+    sensitivity sums to 1 under it (colour-science's `normalise_illuminant`).
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> w = np.arange(400.0, 701.0, 10.0)
+    >>> cam = chromata.Spectrum(w, [np.exp(-((w - p) / 40) ** 2) for p in (600, 540, 450)])
+    >>> e = chromata.normalise_illuminant(chromata.illuminant("D65"), cam)
+    >>> round(float((e.values * cam.values[0]).sum()), 12)
+    1.0
+    """
+    from .spectral import Spectrum
+
+    s = _rows3(sensitivities, "sensitivities")
+    e = _on(illuminant, s.wavelengths, "illuminant")
+    return Spectrum(s.wavelengths, _core.idt_normalise_illuminant(e.tolist(), s.values.T.ravel().tolist()))
+
+
+def best_illuminant(RGB_w: ArrayLike, sensitivities: Any, illuminants: Any) -> Any:
+    """Of `illuminants` (a mapping of Spectra, or a sequence), the one whose white-balance
+    multipliers are nearest `RGB_w` (least Σ (m/RGB_w − 1)²), colour-science's
+    `best_illuminant`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> w = np.arange(400.0, 701.0, 10.0)
+    >>> cam = chromata.Spectrum(w, [np.exp(-((w - p) / 40) ** 2) for p in (600, 540, 450)])
+    >>> lights = {name: chromata.illuminant(name) for name in ("A", "D50", "D65")}
+    >>> m = chromata.white_balance_multipliers(cam, lights["D50"])
+    >>> chromata.best_illuminant(m, cam, lights) is lights["D50"]
+    True
+    """
+    target = as_float64(RGB_w, "RGB_w")
+    candidates = list(illuminants.values()) if hasattr(illuminants, "values") and callable(illuminants.values) else list(illuminants)
+    if not candidates:
+        raise ValueError("illuminants is empty")
+    errors = [float(np.sum((white_balance_multipliers(sensitivities, e) / target - 1) ** 2)) for e in candidates]
+    return candidates[int(np.argmin(errors))]
+
+
+def training_data_sds_to_RGB(training_data: Any, sensitivities: Any, illuminant: Any) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """White-balanced camera RGB `(m, 3)` of the training reflectances (a Spectrum of m rows)
+    under `illuminant` through `sensitivities`, on the sensitivities' grid, and the multipliers
+    (colour-science's `training_data_sds_to_RGB`).
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> w = np.arange(400.0, 701.0, 10.0)
+    >>> cam = chromata.Spectrum(w, [np.exp(-((w - p) / 40) ** 2) for p in (600, 540, 450)])
+    >>> grey = chromata.Spectrum(w, [np.full(w.size, 0.5)])
+    >>> RGB, RGB_w = chromata.training_data_sds_to_RGB(grey, cam, chromata.illuminant("A"))
+    >>> bool(np.allclose(RGB, RGB[0, 0]))  # a grey is neutral after white balance
+    True
+    """
+    s = _rows3(sensitivities, "sensitivities")
+    t = np.ascontiguousarray(_on(training_data, s.wavelengths, "training_data").reshape(-1, s.wavelengths.size))
+    e = _on(illuminant, s.wavelengths, "illuminant")
+    rgb, w = _core.idt_training_rgb(t, s.values.T.ravel().tolist(), e.tolist())
+    return rgb, np.array(w)
+
+
+def _cmfs_spectrum(cmfs: Any) -> Any:
+    from .colorimetry import observer as observer_cmfs
+    from .spectral import Spectrum
+
+    if cmfs is None or isinstance(cmfs, str):
+        start, end, step = SPECTRAL_SHAPE_RAWTOACES
+        w = _core.grid(start, end, step)
+        return Spectrum(w, observer_cmfs("CIE 1931 2" if cmfs is None else cmfs).interpolate(w).values)
+    return _rows3(cmfs, "cmfs")
+
+
+def training_data_sds_to_XYZ(training_data: Any, cmfs: Any, illuminant: Any, chromatic_adaptation_transform: str | None = "CAT02") -> NDArray[np.float64]:
+    """XYZ `(m, 3)` (the perfect reflector's Y = 1) of the training reflectances under
+    `illuminant` through `cmfs` (an observer's name — then on RAW to ACES' 380–780 nm, 5 nm
+    grid — or a Spectrum of 3 rows, on its grid), adapted from the illuminant's white to the
+    ACES white by `chromatic_adaptation_transform` (None: not adapted), colour-science's
+    `training_data_sds_to_XYZ`.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> w = np.arange(380.0, 781.0, 5.0)
+    >>> white = chromata.Spectrum(w, [np.ones(w.size)])
+    >>> chromata.training_data_sds_to_XYZ(white, "CIE 1931 2", chromata.illuminant("D65")).round(5).tolist()  # the ACES white
+    [[0.95265, 1.0, 1.00883]]
+    """
+    from .rgb import color_space
+
+    c = _cmfs_spectrum(cmfs)
+    t = np.ascontiguousarray(_on(training_data, c.wavelengths, "training_data").reshape(-1, c.wavelengths.size))
+    e = _on(illuminant, c.wavelengths, "illuminant")
+    aces = color_space("ACES2065-1").white_XYZ.tolist()
+    return _core.idt_training_xyz(t, c.values.T.ravel().tolist(), e.tolist(), chromatic_adaptation_transform, aces)
+
+
+def whitepoint_preserving_matrix(M: ArrayLike, RGB_w: ArrayLike = (1, 1, 1)) -> NDArray[np.float64]:
+    """`M` with its last column replaced so that each row sums to the entry of `RGB_w`: a matrix
+    that keeps the white (colour-science's `whitepoint_preserving_matrix`; a copy, `M` untouched).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.whitepoint_preserving_matrix([[0.9, 0.2, 0.0], [0.1, 0.8, 0.0], [0.0, 0.1, 0.0]]).tolist()
+    [[0.9, 0.2, -0.10000000000000009], [0.1, 0.8, 0.09999999999999998], [0.0, 0.1, 0.9]]
+    """
+    m = np.array(as_float64(M, "M"), dtype=np.float64)
+    w = as_float64(RGB_w, "RGB_w")
+    m[..., -1] = w - np.sum(m[..., :-1], axis=-1)
+    return m
+
+
+def matrix_idt(
+    sensitivities: Any,
+    illuminant: Any,
+    training_data: Any = None,
+    cmfs: Any = None,
+    optimisation_factory: Any = None,
+    optimisation_kwargs: dict[str, Any] | None = None,
+    chromatic_adaptation_transform: str | None = "CAT02",
+    additional_data: bool = False,
+) -> Any:
+    """The ACES Input Device Transform of a camera by RAW to ACES v1 and P-2013-001
+    (colour-science's `matrix_idt` with its default `optimisation_factory_rawtoaces_v1`):
+    returns (B `(3, 3)`, the white-balance multipliers `(3,)`), with `additional_data=True` also
+    the training XYZ and white-balanced RGB. B maps white-balanced camera RGB to ACES2065-1, its
+    rows summing to 1 (the neutral kept), fitted by least squares on the CIELAB differences of
+    the training reflectances (`training_data`, default `read_training_data_rawtoaces_v1()`)
+    under `illuminant` (scaled by `normalise_illuminant`), their XYZ through `cmfs` (default the
+    CIE 1931 2° observer on 380–780 nm at 5 nm) adapted to the ACES white by
+    `chromatic_adaptation_transform`. Every spectrum is taken on the CMFs' grid. The fit is
+    Levenberg–Marquardt to convergence (rawtoaces: Ceres; colour: BFGS); only this objective is
+    built in: `optimisation_factory` must be None and `optimisation_kwargs` empty.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> w = np.arange(380.0, 781.0, 5.0)
+    >>> cam = chromata.Spectrum(w, [np.exp(-((w - p) / 45) ** 2) for p in (600, 540, 455)])
+    >>> B, b = chromata.matrix_idt(cam, chromata.illuminant("D55"))
+    >>> B.sum(axis=1).round(12).tolist()  # the neutral is kept
+    [1.0, 1.0, 1.0]
+    """
+    from .rgb import color_space
+
+    if optimisation_factory is not None or optimisation_kwargs:
+        raise ValueError(
+            "matrix_idt fits RAW to ACES v1's objective (CIE L*a*b* least squares) only; "
+            "optimisation_factory must be None and optimisation_kwargs empty (the Jzazbz and Oklab factories are not provided)"
+        )
+    c = _cmfs_spectrum(cmfs)
+    w = c.wavelengths
+    s = _rows3(sensitivities, "sensitivities")
+    sens = _on(s, w, "sensitivities")
+    training = read_training_data_rawtoaces_v1() if training_data is None else training_data
+    t = np.ascontiguousarray(_on(training, w, "training_data").reshape(-1, w.size))
+    e = _core.idt_normalise_illuminant(_on(illuminant, w, "illuminant").tolist(), sens.T.ravel().tolist())
+    RGB, RGB_w = _core.idt_training_rgb(t, sens.T.ravel().tolist(), e)
+    aces = color_space("ACES2065-1").white_XYZ.tolist()
+    XYZ = _core.idt_training_xyz(t, c.values.T.ravel().tolist(), e, chromatic_adaptation_transform, aces)
+    m, _ = _core.idt_rawtoaces_v1(RGB, XYZ)
+    B, b = np.array(m).reshape(3, 3), np.array(RGB_w)
+    return (B, b, XYZ, RGB) if additional_data else (B, b)
+
+
+def camera_RGB_to_ACES2065_1(RGB: ArrayLike, B: ArrayLike, b: ArrayLike, k: float = 1, clip: bool = False) -> NDArray[np.float64]:
+    """Camera RGB `(..., 3)` → ACES2065-1 relative exposure values by P-2013-001: k·B·(b ⊙ RGB /
+    min b), the white-balanced RGB clipped to at most 1 first with `clip` (so that saturated
+    sensor values stay neutral); multi-threaded (colour-science's `camera_RGB_to_ACES2065_1`).
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> chromata.camera_RGB_to_ACES2065_1([0.1, 0.2, 0.3], np.eye(3), [2.0, 1.0, 1.5]).round(6).tolist()
+    [0.2, 0.2, 0.45]
+    """
+    m = np.asarray(as_float64(B, "B"))
+    if m.shape != (3, 3):
+        raise ValueError(f"B must be a 3 × 3 matrix, got shape {m.shape}")
+    mult = as_float64(b, "b")
+    if mult.shape != (3,) or not (np.all(np.isfinite(mult)) and np.all(mult > 0)):
+        raise ValueError(f"b must be three positive white-balance multipliers, got {mult.tolist()}")
+    return _core.idt_camera_rgb_to_aces(as_float64(RGB, "RGB"), m.ravel().tolist(), mult.tolist(), float(k), bool(clip))
+
+
+__all__ += [
+    "SPECTRAL_SHAPE_RAWTOACES",
+    "read_training_data_rawtoaces_v1",
+    "white_balance_multipliers",
+    "normalise_illuminant",
+    "best_illuminant",
+    "training_data_sds_to_RGB",
+    "training_data_sds_to_XYZ",
+    "whitepoint_preserving_matrix",
+    "matrix_idt",
+    "camera_RGB_to_ACES2065_1",
+]

@@ -5,7 +5,7 @@ use crate::arrays::{input, output, to_py_err};
 use crate::{detach, Out};
 use chromata::camera::correction::{ColourCorrection, Expansion};
 use chromata::camera::light_source::LightSource;
-use chromata::camera::{dng, Calibration, CameraProfile};
+use chromata::camera::{dng, idt, Calibration, CameraProfile};
 use chromata::math::Mat3;
 use chromata::parallel::map_rows;
 use numpy::PyReadonlyArrayDyn;
@@ -231,6 +231,108 @@ fn colour_correction_apply<'py>(
     output(py, out, a.lead(), Some(3))
 }
 
+/// Rows of three from a flat list (R, G, B per wavelength).
+fn triples(v: &[f64], what: &str) -> PyResult<Vec<[f64; 3]>> {
+    if v.len() % 3 != 0 {
+        return Err(PyValueError::new_err(format!("{what} must be three values per wavelength, got {}", v.len())));
+    }
+    Ok(v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect())
+}
+
+/// White-balance multipliers of sensitivities (R G B per wavelength) under an illuminant.
+#[pyfunction]
+fn idt_white_balance_multipliers(sensitivities: Vec<f64>, illuminant: Vec<f64>) -> PyResult<[f64; 3]> {
+    idt::white_balance_multipliers(&triples(&sensitivities, "sensitivities")?, &illuminant).map_err(to_py_err)
+}
+
+/// The illuminant scaled so the most sensitive channel sums to 1.
+#[pyfunction]
+fn idt_normalise_illuminant(illuminant: Vec<f64>, sensitivities: Vec<f64>) -> PyResult<Vec<f64>> {
+    idt::normalise_illuminant(&illuminant, &triples(&sensitivities, "sensitivities")?).map_err(to_py_err)
+}
+
+/// White-balanced camera RGB `(m, 3)` of training reflectances `(m, n)` and the multipliers.
+#[pyfunction]
+fn idt_training_rgb<'py>(
+    py: Python<'py>,
+    training: PyReadonlyArrayDyn<'py, f64>,
+    sensitivities: Vec<f64>,
+    illuminant: Vec<f64>,
+) -> PyResult<(Bound<'py, numpy::PyArrayDyn<f64>>, [f64; 3])> {
+    let t = input(&training, None, "training data")?;
+    let (rgb, w) =
+        idt::training_rgb(t.data(), &triples(&sensitivities, "sensitivities")?, &illuminant).map_err(to_py_err)?;
+    let m = rgb.len();
+    Ok((output(py, rgb.into_iter().flatten().collect(), &[m], Some(3))?, w))
+}
+
+/// XYZ `(m, 3)` of training reflectances `(m, n)` through CMFs (X Y Z per wavelength) under an
+/// illuminant, adapted to `target_white` by the named transform (None: not adapted).
+#[pyfunction]
+#[pyo3(signature = (training, cmfs, illuminant, transform, target_white))]
+fn idt_training_xyz<'py>(
+    py: Python<'py>,
+    training: PyReadonlyArrayDyn<'py, f64>,
+    cmfs: Vec<f64>,
+    illuminant: Vec<f64>,
+    transform: Option<&str>,
+    target_white: [f64; 3],
+) -> Out<'py> {
+    let cat = match transform {
+        Some(name) => Some(chromata::adaptation::Cat::from_name(name).map_err(to_py_err)?),
+        None => None,
+    };
+    let t = input(&training, None, "training data")?;
+    let xyz =
+        idt::training_xyz(t.data(), &triples(&cmfs, "cmfs")?, &illuminant, cat, target_white).map_err(to_py_err)?;
+    let m = xyz.len();
+    output(py, xyz.into_iter().flatten().collect(), &[m], Some(3))
+}
+
+/// The RAW to ACES v1 IDT matrix of white-balanced camera RGB `(m, 3)` and adapted XYZ `(m, 3)`:
+/// (B as 9 values, root of the summed squared ΔE*ab).
+#[pyfunction]
+fn idt_rawtoaces_v1<'py>(
+    py: Python<'py>,
+    rgb: PyReadonlyArrayDyn<'py, f64>,
+    xyz: PyReadonlyArrayDyn<'py, f64>,
+) -> PyResult<(Vec<f64>, f64)> {
+    let aces = chromata::rgb::color_space("ACES2065-1").map_err(to_py_err)?;
+    let (a, b) = (input(&rgb, Some(3), "RGB")?, input(&xyz, Some(3), "XYZ")?);
+    let rows = |v: &[f64]| v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect::<Vec<_>>();
+    let (a, b) = (rows(a.data()), rows(b.data()));
+    let (m, e) =
+        detach(py, || idt::rawtoaces_v1_matrix(&a, &b, aces.rgb_to_xyz, aces.white_xyz())).map_err(to_py_err)?;
+    Ok((flat(&m), e))
+}
+
+/// Camera RGB `(..., 3)` → ACES2065-1 by P-2013-001 with IDT matrix B (9 values), multipliers b.
+#[pyfunction]
+fn idt_camera_rgb_to_aces<'py>(
+    py: Python<'py>,
+    rgb: PyReadonlyArrayDyn<'py, f64>,
+    b_matrix: [f64; 9],
+    multipliers: [f64; 3],
+    k: f64,
+    clip: bool,
+) -> Out<'py> {
+    let (m, a) = (mat(b_matrix), input(&rgb, Some(3), "RGB")?);
+    let out = detach(py, || map_rows::<3, 3, _>(a.data(), |x| idt::camera_rgb_to_aces(x, &m, multipliers, k, clip)));
+    output(py, out, a.lead(), Some(3))
+}
+
+/// RAW to ACES v1's training reflectances: wavelengths and `(190, n)`.
+#[pyfunction]
+fn rawtoaces_training_data<'py>(py: Python<'py>) -> PyResult<(Vec<f64>, Bound<'py, numpy::PyArrayDyn<f64>>)> {
+    let t = chromata::spectral::data::rawtoaces_training();
+    let n = t.wavelengths.len();
+    let mut v = Vec::with_capacity(t.names.len() * n);
+    for name in &t.names {
+        v.extend_from_slice(t.column(name).ok_or_else(|| PyValueError::new_err("the training table lost a column"))?);
+    }
+    Ok((t.wavelengths.clone(), output(py, v, &[t.names.len()], Some(n))?))
+}
+
 /// Adds this domain's functions to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(camera_profile_check, m)?)?;
@@ -241,5 +343,12 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(colour_correction_expand, m)?)?;
     m.add_function(wrap_pyfunction!(colour_correction_fit, m)?)?;
     m.add_function(wrap_pyfunction!(colour_correction_apply, m)?)?;
+    m.add_function(wrap_pyfunction!(idt_white_balance_multipliers, m)?)?;
+    m.add_function(wrap_pyfunction!(idt_normalise_illuminant, m)?)?;
+    m.add_function(wrap_pyfunction!(idt_training_rgb, m)?)?;
+    m.add_function(wrap_pyfunction!(idt_training_xyz, m)?)?;
+    m.add_function(wrap_pyfunction!(idt_rawtoaces_v1, m)?)?;
+    m.add_function(wrap_pyfunction!(idt_camera_rgb_to_aces, m)?)?;
+    m.add_function(wrap_pyfunction!(rawtoaces_training_data, m)?)?;
     Ok(())
 }

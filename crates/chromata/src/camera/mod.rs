@@ -44,6 +44,7 @@
 
 pub mod correction;
 pub mod dng;
+pub mod idt;
 pub mod light_source;
 
 use crate::colorimetry::chromaticity::{xy_to_xyz, xyz_to_xy};

@@ -72,6 +72,9 @@ table!(cie2008_10_lef, "cvrl", "cie2008_10deg_lef_1nm.csv");
 table!(nist_cqs_lamps, "light_sources", "nist_cqs_7.4_lamps_5nm.csv");
 table!(rit_lamps, "light_sources", "rit_pointer_lamps_5nm.csv");
 table!(kinoton_lamp, "light_sources", "kinoton_75p_2nm.csv");
+// RAW to ACES v1's 190 training reflectances, 380–780 nm, 5 nm (the Academy's rawtoaces, via
+// colour-science 0.4.7; see `camera::idt`).
+table!(rawtoaces_training, "camera", "rawtoaces_190_patches_5nm.csv");
 
 #[cfg(test)]
 mod tests {
