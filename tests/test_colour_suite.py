@@ -1191,6 +1191,13 @@ def test_matrix_idt_against_rawtoaces_and_colour():
         c.matrix_idt(c.Spectrum(sens.wavelengths, sens.values[:2]), "D55")
     with pytest.raises(ValueError, match="positive white-balance multipliers"):
         c.camera_RGB_to_ACES2065_1(big, B, [1.0, 0.0, 1.0])
+    with pytest.raises(ValueError, match="at least 3"):  # fewer patches leave B undetermined
+        c.matrix_idt(sens, "D55", training_data=c.read_training_data_rawtoaces_v1()[:2])
+    with pytest.raises(ValueError, match="not every value is finite"):
+        c.matrix_idt(c.Spectrum(sens.wavelengths, np.where(sens.wavelengths > 500, np.nan, sens.values)), "D55")
+    with pytest.raises(ValueError, match='did you mean "CAT02"'):
+        c.matrix_idt(sens, "D55", chromatic_adaptation_transform="CAT03")
+    np.testing.assert_allclose(c.white_balance_multipliers(sens, "D55"), b, rtol=1e-14)  # an illuminant by name
 
 
 def test_whiteness_and_yellowness_equal_colour_and_the_dispatcher_follows_cie_015():

@@ -660,8 +660,14 @@ SPECTRAL_SHAPE_RAWTOACES: tuple[float, float, float] = (380.0, 780.0, 5.0)
 
 
 def _grid_of(sd: Any, what: str) -> Any:
+    """A Spectrum of `sd`: a chromata Spectrum, colour-science's distribution, or (for an
+    illuminant) a name `illuminant` knows."""
     from .spectral import as_spectrum
 
+    if isinstance(sd, str):
+        from .colorimetry import illuminant
+
+        return illuminant(sd)
     return as_spectrum(sd, what)
 
 

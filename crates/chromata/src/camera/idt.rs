@@ -26,6 +26,8 @@ use crate::math::Mat3;
 /// `illuminant` (one value per wavelength): 1 / Σ S·E per channel, scaled so that the smallest is 1.
 pub fn white_balance_multipliers(sensitivities: &[[f64; 3]], illuminant: &[f64]) -> Result<[f64; 3]> {
     same_grid(sensitivities.len(), illuminant.len(), "sensitivities", "illuminant")?;
+    finite(sensitivities.iter().flatten().copied(), "the camera sensitivities")?;
+    finite(illuminant.iter().copied(), "the illuminant")?;
     let response = [0, 1, 2].map(|c| sensitivities.iter().zip(illuminant).map(|(s, e)| s[c] * e).sum::<f64>());
     if !response.iter().all(|v| v.is_finite() && *v > 0.0) {
         return Err(invalid!(
@@ -40,6 +42,8 @@ pub fn white_balance_multipliers(sensitivities: &[[f64; 3]], illuminant: &[f64])
 /// The illuminant scaled so that the channel with the highest peak sensitivity sums to 1 under it.
 pub fn normalise_illuminant(illuminant: &[f64], sensitivities: &[[f64; 3]]) -> Result<Vec<f64>> {
     same_grid(sensitivities.len(), illuminant.len(), "sensitivities", "illuminant")?;
+    finite(sensitivities.iter().flatten().copied(), "the camera sensitivities")?;
+    finite(illuminant.iter().copied(), "the illuminant")?;
     let peak = |c: usize| sensitivities.iter().map(|s| s[c]).fold(f64::NEG_INFINITY, f64::max);
     // numpy's argmax: the first channel of the highest peak.
     let channel = (0..3).fold(0, |best, c| if peak(c) > peak(best) { c } else { best });
@@ -110,9 +114,10 @@ pub fn rawtoaces_v1_matrix(
     rgb_to_xyz: Mat3,
     white: [f64; 3],
 ) -> Result<(Mat3, f64)> {
-    if rgb.len() != xyz.len() || rgb.is_empty() {
+    // Three patches give nine residuals for the six free entries; fewer leave B undetermined.
+    if rgb.len() != xyz.len() || rgb.len() < 3 {
         return Err(invalid!(
-            "the camera RGB and XYZ must be the same patches (at least one), got {} and {}",
+            "the camera RGB and XYZ must be the same patches, at least 3 (B has six free entries), got {} and {}",
             rgb.len(),
             xyz.len()
         ));
@@ -211,6 +216,14 @@ pub fn camera_rgb_to_aces(rgb: [f64; 3], b_matrix: &Mat3, multipliers: [f64; 3],
         }
     });
     b_matrix.mul_vec(balanced).map(|v| v * k)
+}
+
+fn finite(mut values: impl Iterator<Item = f64>, what: &str) -> Result<()> {
+    if values.all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(invalid!("{what}: not every value is finite"))
+    }
 }
 
 fn same_grid(a: usize, b: usize, what_a: &str, what_b: &str) -> Result<()> {
