@@ -406,6 +406,7 @@ ADAPTERS.update({
     ),
     "camera_RGB_to_ACES2065_1": c.camera_RGB_to_ACES2065_1,
     "read_training_data_rawtoaces_v1": lambda: c.read_training_data_rawtoaces_v1().to_colour(),
+    "generate_illuminants_rawtoaces_v1": c.generate_illuminants_rawtoaces_v1,
 })
 _TF = "colour.models.rgb.transfer_functions.tests."
 DISPATCHED = [
@@ -458,6 +459,7 @@ DISPATCHED = [
 # (module, class, test method, the names it uses that are replaced).
 CASES = [
     ("colour.characterisation.tests.test_aces_it", "TestReadTrainingDataRawtoacesV1", ['test_read_training_data_rawtoaces_v1'], ['read_training_data_rawtoaces_v1']),
+    ("colour.characterisation.tests.test_aces_it", "TestGenerateIlluminantsRawtoacesV1", ['test_generate_illuminants_rawtoaces_v1'], ['generate_illuminants_rawtoaces_v1']),
     ("colour.characterisation.tests.test_aces_it", "TestWhiteBalanceMultipliers", ['test_white_balance_multipliers'], ['white_balance_multipliers']),
     ("colour.characterisation.tests.test_aces_it", "TestBestIlluminant", ['test_best_illuminant'], ['best_illuminant', 'white_balance_multipliers']),
     ("colour.characterisation.tests.test_aces_it", "TestNormaliseIlluminant", ['test_normalise_illuminant'], ['normalise_illuminant']),
@@ -1191,6 +1193,19 @@ def test_matrix_idt_against_rawtoaces_and_colour():
         c.matrix_idt(c.Spectrum(sens.wavelengths, sens.values[:2]), "D55")
     with pytest.raises(ValueError, match="positive white-balance multipliers"):
         c.camera_RGB_to_ACES2065_1(big, B, [1.0, 0.0, 1.0])
+    # RAW to ACES' candidate illuminants: colour's names; its D series (but D250) and ISO 7589
+    # tungsten equal, its blackbodies 2.3e-7 apart (colour's c1 rounded to 3.741771e-16, chromata's CIE
+    # 015:2018 3.74177185e-16); the best of them for FL2 and A as colour's test has it.
+    ours, theirs = c.generate_illuminants_rawtoaces_v1(), colour.characterisation.generate_illuminants_rawtoaces_v1()
+    assert sorted(ours) == sorted(theirs.keys())
+    for name, sd in theirs.items():
+        np.testing.assert_array_equal(ours[name].wavelengths, sd.wavelengths)
+        # D250 (25013.9 K, beyond the CIE formula's 25000 K) is the D series at 25000 K here, colour's extrapolated: 2e-4.
+        rtol, atol = (3e-7, 0.0) if "Blackbody" in name else (0.0, 2.5e-4 * np.abs(sd.values).max()) if name == "D250" else (1e-12, 0.0)
+        np.testing.assert_allclose(ours[name].values, sd.values, rtol=rtol, atol=atol)
+    for light, best in (("FL2", "D40"), ("A", "3000K Blackbody")):
+        chosen = c.best_illuminant(c.white_balance_multipliers(sens, light), sens, ours)
+        assert chosen is ours[best], light
     with pytest.raises(ValueError, match="at least 3"):  # fewer patches leave B undetermined
         c.matrix_idt(sens, "D55", training_data=c.read_training_data_rawtoaces_v1()[:2])
     with pytest.raises(ValueError, match="not every value is finite"):

@@ -698,8 +698,43 @@ def read_training_data_rawtoaces_v1() -> Any:
     """
     from .spectral import Spectrum
 
-    wl, values = _core.rawtoaces_training_data()
+    wl, values = _core.rawtoaces_data("training")
     return Spectrum(wl, values, _owned=True)
+
+
+def generate_illuminants_rawtoaces_v1() -> dict[str, Any]:
+    """RAW to ACES v1's candidate illuminants by name, on 380–780 nm at 5 nm (colour-science's
+    `generate_illuminants_rawtoaces_v1`): CIE daylight "D40" … "D250" (the D series at
+    4000–25000 K in 500 K steps, each CCT × 1.4388/1.4380, named by the hundreds of that CCT;
+    D250's 25013.9 K is beyond the CIE formula's range, so it is the D series at 25000 K),
+    blackbodies "1000K Blackbody" … "3500K Blackbody", and rawtoaces' ISO 7589 studio tungsten
+    "iso7589". For `best_illuminant`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> lights = chromata.generate_illuminants_rawtoaces_v1()
+    >>> len(lights), lights["D55"].values.shape
+    (50, (81,))
+    """
+    from .colorimetry import sd_blackbody, sd_CIE_illuminant_D_series
+    from .spectral import Spectrum
+    from .temperature import CCT_to_xy_CIE_D
+
+    start, end, step = SPECTRAL_SHAPE_RAWTOACES
+    w = _core.grid(start, end, step)
+    lights: dict[str, Any] = {}
+    for t in range(4000, 25001, 500):
+        cct = t * 1.4388 / 1.4380
+        # D250's CCT, 25013.9 K, is beyond the CIE daylight formula's 4000–25000 K (rawtoaces and
+        # colour extrapolate it, colour with a warning): taken at 25000 K, the end of its domain.
+        sd = sd_CIE_illuminant_D_series(CCT_to_xy_CIE_D(min(cct, 25000.0)))
+        lights[f"D{int(cct / 100):d}"] = Spectrum(w, _on(sd, w, "illuminant"), sd.interpolation)
+    for t in range(1000, 4000, 500):
+        lights[f"{t}K Blackbody"] = sd_blackbody(float(t), SPECTRAL_SHAPE_RAWTOACES)
+    wl, values = _core.rawtoaces_data("iso7589")
+    lights["iso7589"] = Spectrum(wl, values[0], _owned=True)
+    return lights
 
 
 def white_balance_multipliers(sensitivities: Any, illuminant: Any) -> NDArray[np.float64]:
@@ -912,6 +947,7 @@ def camera_RGB_to_ACES2065_1(RGB: ArrayLike, B: ArrayLike, b: ArrayLike, k: floa
 __all__ += [
     "SPECTRAL_SHAPE_RAWTOACES",
     "read_training_data_rawtoaces_v1",
+    "generate_illuminants_rawtoaces_v1",
     "white_balance_multipliers",
     "normalise_illuminant",
     "best_illuminant",

@@ -321,10 +321,15 @@ fn idt_camera_rgb_to_aces<'py>(
     output(py, out, a.lead(), Some(3))
 }
 
-/// RAW to ACES v1's training reflectances: wavelengths and `(190, n)`.
+/// RAW to ACES v1's data tables: "training" (the 190 reflectances, `(190, n)`) or "iso7589"
+/// (its studio tungsten illuminant, `(1, n)`), with their wavelengths.
 #[pyfunction]
-fn rawtoaces_training_data<'py>(py: Python<'py>) -> PyResult<(Vec<f64>, Bound<'py, numpy::PyArrayDyn<f64>>)> {
-    let t = chromata::spectral::data::rawtoaces_training();
+fn rawtoaces_data<'py>(py: Python<'py>, which: &str) -> PyResult<(Vec<f64>, Bound<'py, numpy::PyArrayDyn<f64>>)> {
+    let t = match which {
+        "training" => chromata::spectral::data::rawtoaces_training(),
+        "iso7589" => chromata::spectral::data::rawtoaces_iso7589_tungsten(),
+        _ => return Err(PyValueError::new_err(format!("no RAW to ACES table {which:?}"))),
+    };
     let n = t.wavelengths.len();
     let mut v = Vec::with_capacity(t.names.len() * n);
     for name in &t.names {
@@ -349,6 +354,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(idt_training_xyz, m)?)?;
     m.add_function(wrap_pyfunction!(idt_rawtoaces_v1, m)?)?;
     m.add_function(wrap_pyfunction!(idt_camera_rgb_to_aces, m)?)?;
-    m.add_function(wrap_pyfunction!(rawtoaces_training_data, m)?)?;
+    m.add_function(wrap_pyfunction!(rawtoaces_data, m)?)?;
     Ok(())
 }
