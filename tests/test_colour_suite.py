@@ -407,6 +407,9 @@ ADAPTERS.update({
     "camera_RGB_to_ACES2065_1": c.camera_RGB_to_ACES2065_1,
     "read_training_data_rawtoaces_v1": lambda: c.read_training_data_rawtoaces_v1().to_colour(),
     "generate_illuminants_rawtoaces_v1": c.generate_illuminants_rawtoaces_v1,
+    "sd_to_aces_relative_exposure_values": lambda sd, illuminant=None, chromatic_adaptation_transform="CAT02": (
+        c.sd_to_aces_relative_exposure_values(_S(sd), None if illuminant is None else _S(illuminant), chromatic_adaptation_transform)
+    ),
 })
 _TF = "colour.models.rgb.transfer_functions.tests."
 DISPATCHED = [
@@ -459,6 +462,7 @@ DISPATCHED = [
 # (module, class, test method, the names it uses that are replaced).
 CASES = [
     ("colour.characterisation.tests.test_aces_it", "TestReadTrainingDataRawtoacesV1", ['test_read_training_data_rawtoaces_v1'], ['read_training_data_rawtoaces_v1']),
+    ("colour.characterisation.tests.test_aces_it", "TestSdToAcesRelativeExposureValues", ['test_sd_to_aces_relative_exposure_values'], ['sd_to_aces_relative_exposure_values']),
     ("colour.characterisation.tests.test_aces_it", "TestGenerateIlluminantsRawtoacesV1", ['test_generate_illuminants_rawtoaces_v1'], ['generate_illuminants_rawtoaces_v1']),
     ("colour.characterisation.tests.test_aces_it", "TestWhiteBalanceMultipliers", ['test_white_balance_multipliers'], ['white_balance_multipliers']),
     ("colour.characterisation.tests.test_aces_it", "TestBestIlluminant", ['test_best_illuminant'], ['best_illuminant', 'white_balance_multipliers']),
@@ -635,8 +639,7 @@ SKIPPED = {
     "TestCamera_RGB_to_ACES2065_1 / TestMatrixIdt": "their expected values come from colour's BFGS, which stops 2e-7 from "
     "the least-squares optimum that chromata's Levenberg–Marquardt reaches (a lower objective: 28.028860492676 against "
     "28.028860492725); their assertions are in test_matrix_idt_against_rawtoaces_and_colour at 1e-6, beside the "
-    "published RAW to ACES v1 (Ceres) matrix; the Jzazbz / Oklab optimisation factories and "
-    "sd_to_aces_relative_exposure_values are not provided",
+    "published RAW to ACES v1 (Ceres) matrix; the Jzazbz / Oklab optimisation factories are not provided",
     "TestApplyMatrixColourCorrectionVandermonde::test_nan_apply_matrix_colour_correction_Vandermonde": "colour skips it "
     "on Linux and macOS (\"hangs\"); it passes a (1, 3, 4) matrix (np.dstack), which chromata refuses as not (3, terms); "
     "NaN input gives NaN colours (test_colour_correction_against_colour)",
@@ -1206,6 +1209,16 @@ def test_matrix_idt_against_rawtoaces_and_colour():
     for light, best in (("FL2", "D40"), ("A", "3000K Blackbody")):
         chosen = c.best_illuminant(c.white_balance_multipliers(sens, light), sens, ours)
         assert chosen is ours[best], light
+    # The RICD's exposure values of the ColorChecker under D65 and A (colour's A as its own
+    # table: chromata's A comes from the formula beyond 780 nm, where colour extends its last value).
+    patches = colour.SDS_COLOURCHECKERS["ColorChecker N Ohta"]
+    batch = c.Spectrum.from_colour(colour.colorimetry.sds_and_msds_to_msds(list(patches.values())))
+    for light, cat in ((None, "CAT02"), (colour.SDS_ILLUMINANTS["A"], "CAT02"), (None, "Bradford"), (None, None)):
+        ours = c.sd_to_aces_relative_exposure_values(batch, None if light is None else c.Spectrum.from_colour(light), cat)
+        kw = {} if light is None else {"illuminant": light}
+        theirs = np.array([colour.sd_to_aces_relative_exposure_values(sd, chromatic_adaptation_transform=cat, **kw) for sd in patches.values()])
+        np.testing.assert_allclose(ours, theirs, rtol=0, atol=1e-10)
+    np.testing.assert_array_equal(c.MSDS_ACES_RICD.values, colour.characterisation.MSDS_ACES_RICD.values.T)
     with pytest.raises(ValueError, match="at least 3"):  # fewer patches leave B undetermined
         c.matrix_idt(sens, "D55", training_data=c.read_training_data_rawtoaces_v1()[:2])
     with pytest.raises(ValueError, match="not every value is finite"):

@@ -737,6 +737,60 @@ def generate_illuminants_rawtoaces_v1() -> dict[str, Any]:
     return lights
 
 
+def _aces_ricd() -> Any:
+    from .spectral import Spectrum
+
+    wl, values = _core.rawtoaces_data("ricd")
+    values.flags.writeable = False  # shared: `MSDS_ACES_RICD` is read-only
+    return Spectrum(wl, values, _owned=True)
+
+
+MSDS_ACES_RICD: Any = _aces_ricd()
+"""The ACES Reference Input Capture Device's spectral sensitivities r̄, ḡ, b̄ (Academy
+TB-2014-004), 360–830 nm at 1 nm, a read-only Spectrum of 3 rows (colour-science's
+`MSDS_ACES_RICD`)."""
+
+FLARE_PERCENTAGE: float = 0.005
+"""The ACES system's flare, 0.5 % (colour-science's `FLARE_PERCENTAGE`)."""
+S_FLARE_FACTOR: float = 0.18 / (0.18 + FLARE_PERCENTAGE)
+"""The flare modulation factor 0.18 / (0.18 + 0.005) (colour-science's `S_FLARE_FACTOR`)."""
+
+
+def sd_to_aces_relative_exposure_values(sd: Any, illuminant: Any = None, chromatic_adaptation_transform: str | None = "CAT02") -> NDArray[np.float64]:
+    """ACES2065-1 relative exposure values `(..., 3)` of reflectances `sd` lit by `illuminant`
+    (default D65), as the ACES Reference Input Capture Device (`MSDS_ACES_RICD`) records them
+    (Academy TB-2014-004; colour-science's `sd_to_aces_relative_exposure_values`): both spectra
+    on the RICD's 360–830 nm 1 nm grid (their own interpolation, constant beyond their ends),
+    each channel normalised by the illuminant's own exposure, the ACES flare added (0.5 %, then
+    × 0.18/0.185), then — with `chromatic_adaptation_transform` — the RICD's RGB, whose white is
+    the illuminant's (its chromaticity by ASTM E308), adapted to the ACES white. A batch of
+    reflectances gives a row each.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> grey = chromata.Spectrum([360.0, 830.0], [0.18, 0.18], "linear")
+    >>> chromata.sd_to_aces_relative_exposure_values(grey).round(6).tolist()  # an 18 % grey stays 0.18
+    [0.18, 0.18, 0.18]
+    """
+    from .colorimetry import XYZ_to_xy, sd_to_XYZ, xy_to_XYZ
+
+    ricd = MSDS_ACES_RICD
+    w = ricd.wavelengths
+    s = _grid_of(sd, "sd")
+    values = np.ascontiguousarray(_on(s, w, "sd").reshape(-1, w.size))
+    ill = _grid_of("D65" if illuminant is None else illuminant, "illuminant")
+    e = _on(ill, w, "illuminant")
+    from .spectral import Spectrum
+
+    white = xy_to_XYZ(XYZ_to_xy(sd_to_XYZ(Spectrum(w, e), method="ASTM E308"))).tolist()
+    out = _core.idt_aces_relative_exposure(values, e.tolist(), ricd.values.T.ravel().tolist(), white, chromatic_adaptation_transform)
+    return np.asarray(out).reshape(s.shape + (3,))
+
+
+sd_to_ACES2065_1 = sd_to_aces_relative_exposure_values
+
+
 def white_balance_multipliers(sensitivities: Any, illuminant: Any) -> NDArray[np.float64]:
     """The white-balance multipliers `(3,)` of camera `sensitivities` (a Spectrum of 3 rows, R, G,
     B) under `illuminant` (taken on the sensitivities' grid): 1 / Σ S·E per channel, the smallest
@@ -948,6 +1002,11 @@ __all__ += [
     "SPECTRAL_SHAPE_RAWTOACES",
     "read_training_data_rawtoaces_v1",
     "generate_illuminants_rawtoaces_v1",
+    "MSDS_ACES_RICD",
+    "FLARE_PERCENTAGE",
+    "S_FLARE_FACTOR",
+    "sd_to_aces_relative_exposure_values",
+    "sd_to_ACES2065_1",
     "white_balance_multipliers",
     "normalise_illuminant",
     "best_illuminant",

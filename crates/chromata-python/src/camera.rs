@@ -321,13 +321,38 @@ fn idt_camera_rgb_to_aces<'py>(
     output(py, out, a.lead(), Some(3))
 }
 
-/// RAW to ACES v1's data tables: "training" (the 190 reflectances, `(190, n)`) or "iso7589"
-/// (its studio tungsten illuminant, `(1, n)`), with their wavelengths.
+/// ACES2065-1 relative exposure values `(m, 3)` of reflectances `(m, n)` under an illuminant (n)
+/// through the RICD (R G B per wavelength), the illuminant's white XYZ, adapted by `transform`.
+#[pyfunction]
+#[pyo3(signature = (reflectances, illuminant, ricd, illuminant_white, transform))]
+fn idt_aces_relative_exposure<'py>(
+    py: Python<'py>,
+    reflectances: PyReadonlyArrayDyn<'py, f64>,
+    illuminant: Vec<f64>,
+    ricd: Vec<f64>,
+    illuminant_white: [f64; 3],
+    transform: Option<&str>,
+) -> Out<'py> {
+    let cat = match transform {
+        Some(name) => Some(chromata::adaptation::Cat::from_name(name).map_err(to_py_err)?),
+        None => None,
+    };
+    let r = input(&reflectances, None, "reflectances")?;
+    let ricd = triples(&ricd, "ricd")?;
+    let e = detach(py, || idt::aces_relative_exposure_values(r.data(), &illuminant, &ricd, illuminant_white, cat))
+        .map_err(to_py_err)?;
+    let m = e.len();
+    output(py, e.into_iter().flatten().collect(), &[m], Some(3))
+}
+
+/// The ACES data tables: "training" (RAW to ACES v1's 190 reflectances, `(190, n)`), "iso7589"
+/// (its studio tungsten illuminant, `(1, n)`) or "ricd" (the RICD, `(3, n)`), with their wavelengths.
 #[pyfunction]
 fn rawtoaces_data<'py>(py: Python<'py>, which: &str) -> PyResult<(Vec<f64>, Bound<'py, numpy::PyArrayDyn<f64>>)> {
     let t = match which {
         "training" => chromata::spectral::data::rawtoaces_training(),
         "iso7589" => chromata::spectral::data::rawtoaces_iso7589_tungsten(),
+        "ricd" => chromata::spectral::data::aces_ricd(),
         _ => return Err(PyValueError::new_err(format!("no RAW to ACES table {which:?}"))),
     };
     let n = t.wavelengths.len();
@@ -355,5 +380,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(idt_rawtoaces_v1, m)?)?;
     m.add_function(wrap_pyfunction!(idt_camera_rgb_to_aces, m)?)?;
     m.add_function(wrap_pyfunction!(rawtoaces_data, m)?)?;
+    m.add_function(wrap_pyfunction!(idt_aces_relative_exposure, m)?)?;
     Ok(())
 }

@@ -218,6 +218,53 @@ pub fn camera_rgb_to_aces(rgb: [f64; 3], b_matrix: &Mat3, multipliers: [f64; 3],
     b_matrix.mul_vec(balanced).map(|v| v * k)
 }
 
+/// The ACES system's flare: 0.5 % of the 18 % grey added, then scaled so that the grey stays
+/// 0.18 (SMPTE ST 2065-1 / Academy TB-2014-004).
+pub const FLARE_PERCENTAGE: f64 = 0.005;
+/// The flare modulation factor 0.18 / (0.18 + `FLARE_PERCENTAGE`).
+pub const S_FLARE_FACTOR: f64 = 0.18 / (0.18 + FLARE_PERCENTAGE);
+
+/// ACES2065-1 relative exposure values of reflectances (`reflectances`: rows of the grid's
+/// length) lit by `illuminant`, as the ACES Reference Input Capture Device (`ricd`, r̄ ḡ b̄ per
+/// wavelength) records them (Academy TB-2014-004): each channel normalised by the
+/// illuminant's own exposure, the ACES flare added, then, with `cat`, the RICD's RGB — white
+/// the illuminant's `illuminant_white` (XYZ, Y = 1) — adapted to the ACES white.
+pub fn aces_relative_exposure_values(
+    reflectances: &[f64],
+    illuminant: &[f64],
+    ricd: &[[f64; 3]],
+    illuminant_white: [f64; 3],
+    cat: Option<Cat>,
+) -> Result<Vec<[f64; 3]>> {
+    let n = ricd.len();
+    same_grid(n, illuminant.len(), "RICD", "illuminant")?;
+    rows_of(reflectances.len(), n)?;
+    finite(illuminant.iter().copied(), "the illuminant")?;
+    let k = [0, 1, 2].map(|c| 1.0 / (0..n).map(|i| illuminant[i] * ricd[i][c]).sum::<f64>());
+    if !k.iter().all(|v| v.is_finite()) {
+        return Err(invalid!("the illuminant gives the RICD no exposure in some channel"));
+    }
+    let to_aces = match cat {
+        Some(cat) => {
+            let aces = crate::rgb::color_space("ACES2065-1")?;
+            let rgb_to_xyz = crate::rgb::normalized_primary_matrix(aces.primaries, illuminant_white)?;
+            let adapt = matrix_chromatic_adaptation(illuminant_white, aces.white_xyz(), cat, (1.0, 1.0))?;
+            Some(aces.xyz_to_rgb * adapt * rgb_to_xyz)
+        }
+        None => None,
+    };
+    Ok(reflectances
+        .chunks_exact(n)
+        .map(|s| {
+            let e = [0, 1, 2].map(|c| {
+                let exposure = k[c] * (0..n).map(|i| illuminant[i] * s[i] * ricd[i][c]).sum::<f64>();
+                (exposure + FLARE_PERCENTAGE) * S_FLARE_FACTOR
+            });
+            to_aces.map_or(e, |m| m.mul_vec(e))
+        })
+        .collect())
+}
+
 fn finite(mut values: impl Iterator<Item = f64>, what: &str) -> Result<()> {
     if values.all(|v| v.is_finite()) {
         Ok(())

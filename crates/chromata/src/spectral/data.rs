@@ -75,6 +75,9 @@ table!(kinoton_lamp, "light_sources", "kinoton_75p_2nm.csv");
 // RAW to ACES v1's 190 training reflectances, 380–780 nm, 5 nm (the Academy's rawtoaces, via
 // colour-science 0.4.7; see `camera::idt`).
 table!(rawtoaces_training, "camera", "rawtoaces_190_patches_5nm.csv");
+// The ACES Reference Input Capture Device's sensitivities r̄ ḡ b̄, 360–830 nm, 1 nm (Academy
+// TB-2014-004, via colour-science 0.4.7's `MSDS_ACES_RICD`).
+table!(aces_ricd, "camera", "aces_ricd_1nm.csv");
 // rawtoaces' ISO 7589 studio tungsten illuminant, 380–780 nm, 5 nm (the same source).
 table!(rawtoaces_iso7589_tungsten, "camera", "ampas_iso_7589_tungsten_5nm.csv");
 
