@@ -774,6 +774,7 @@ def sd_to_aces_relative_exposure_values(sd: Any, illuminant: Any = None, chromat
     [0.18, 0.18, 0.18]
     """
     from .colorimetry import XYZ_to_xy, sd_to_XYZ, xy_to_XYZ
+    from .spectral import Spectrum
 
     ricd = MSDS_ACES_RICD
     w = ricd.wavelengths
@@ -781,8 +782,6 @@ def sd_to_aces_relative_exposure_values(sd: Any, illuminant: Any = None, chromat
     values = np.ascontiguousarray(_on(s, w, "sd").reshape(-1, w.size))
     ill = _grid_of("D65" if illuminant is None else illuminant, "illuminant")
     e = _on(ill, w, "illuminant")
-    from .spectral import Spectrum
-
     white = xy_to_XYZ(XYZ_to_xy(sd_to_XYZ(Spectrum(w, e), method="ASTM E308"))).tolist()
     out = _core.idt_aces_relative_exposure(values, e.tolist(), ricd.values.T.ravel().tolist(), white, chromatic_adaptation_transform)
     return np.asarray(out).reshape(s.shape + (3,))
@@ -956,25 +955,22 @@ def matrix_idt(
     >>> B.sum(axis=1).round(12).tolist()  # the neutral is kept
     [1.0, 1.0, 1.0]
     """
-    from .rgb import color_space
+    from .spectral import Spectrum
 
     if optimisation_factory is not None or optimisation_kwargs:
         raise ValueError(
             "matrix_idt fits RAW to ACES v1's objective (CIE L*a*b* least squares) only; "
             "optimisation_factory must be None and optimisation_kwargs empty (the Jzazbz and Oklab factories are not provided)"
         )
+    # The steps, every spectrum on the CMFs' grid.
     c = _cmfs_spectrum(cmfs)
-    w = c.wavelengths
-    s = _rows3(sensitivities, "sensitivities")
-    sens = _on(s, w, "sensitivities")
+    sens = Spectrum(c.wavelengths, _on(_rows3(sensitivities, "sensitivities"), c.wavelengths, "sensitivities"))
     training = read_training_data_rawtoaces_v1() if training_data is None else training_data
-    t = np.ascontiguousarray(_on(training, w, "training_data").reshape(-1, w.size))
-    e = _core.idt_normalise_illuminant(_on(illuminant, w, "illuminant").tolist(), sens.T.ravel().tolist())
-    RGB, RGB_w = _core.idt_training_rgb(t, sens.T.ravel().tolist(), e)
-    aces = color_space("ACES2065-1").white_XYZ.tolist()
-    XYZ = _core.idt_training_xyz(t, c.values.T.ravel().tolist(), e, chromatic_adaptation_transform, aces)
+    light = normalise_illuminant(illuminant, sens)
+    RGB, b = training_data_sds_to_RGB(training, sens, light)
+    XYZ = training_data_sds_to_XYZ(training, c, light, chromatic_adaptation_transform)
     m, _ = _core.idt_rawtoaces_v1(RGB, XYZ)
-    B, b = np.array(m).reshape(3, 3), np.array(RGB_w)
+    B = np.array(m).reshape(3, 3)
     return (B, b, XYZ, RGB) if additional_data else (B, b)
 
 

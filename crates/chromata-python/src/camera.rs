@@ -206,9 +206,8 @@ fn colour_correction_fit<'py>(
     root: bool,
 ) -> Out<'py> {
     let e = expansion(method, size, root)?;
-    let rows = |a: &[f64]| a.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect::<Vec<_>>();
     let (t, r) = (input(&test, Some(3), "M_T")?, input(&reference, Some(3), "M_R")?);
-    let (t, r) = (rows(t.data()), rows(r.data()));
+    let (t, r) = (triples(t.data(), "M_T")?, triples(r.data(), "M_R")?);
     let c = detach(py, || ColourCorrection::fit(&t, &r, e)).map_err(to_py_err)?;
     output(py, c.matrix, &[3], Some(e.terms()))
 }
@@ -229,6 +228,11 @@ fn colour_correction_apply<'py>(
         .map_err(to_py_err)?;
     detach(py, || chromata::parallel::for_each_chunk(a.data(), 3, &mut out, 3, |x, o| c.apply_rows(x, o)));
     output(py, out, a.lead(), Some(3))
+}
+
+/// The chromatic adaptation transform of a name, or None for none.
+fn optional_cat(transform: Option<&str>) -> PyResult<Option<chromata::adaptation::Cat>> {
+    transform.map(chromata::adaptation::Cat::from_name).transpose().map_err(to_py_err)
 }
 
 /// Rows of three from a flat list (R, G, B per wavelength).
@@ -278,10 +282,7 @@ fn idt_training_xyz<'py>(
     transform: Option<&str>,
     target_white: [f64; 3],
 ) -> Out<'py> {
-    let cat = match transform {
-        Some(name) => Some(chromata::adaptation::Cat::from_name(name).map_err(to_py_err)?),
-        None => None,
-    };
+    let cat = optional_cat(transform)?;
     let t = input(&training, None, "training data")?;
     let xyz =
         idt::training_xyz(t.data(), &triples(&cmfs, "cmfs")?, &illuminant, cat, target_white).map_err(to_py_err)?;
@@ -299,8 +300,7 @@ fn idt_rawtoaces_v1<'py>(
 ) -> PyResult<(Vec<f64>, f64)> {
     let aces = chromata::rgb::color_space("ACES2065-1").map_err(to_py_err)?;
     let (a, b) = (input(&rgb, Some(3), "RGB")?, input(&xyz, Some(3), "XYZ")?);
-    let rows = |v: &[f64]| v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect::<Vec<_>>();
-    let (a, b) = (rows(a.data()), rows(b.data()));
+    let (a, b) = (triples(a.data(), "RGB")?, triples(b.data(), "XYZ")?);
     let (m, e) =
         detach(py, || idt::rawtoaces_v1_matrix(&a, &b, aces.rgb_to_xyz, aces.white_xyz())).map_err(to_py_err)?;
     Ok((flat(&m), e))
@@ -333,10 +333,7 @@ fn idt_aces_relative_exposure<'py>(
     illuminant_white: [f64; 3],
     transform: Option<&str>,
 ) -> Out<'py> {
-    let cat = match transform {
-        Some(name) => Some(chromata::adaptation::Cat::from_name(name).map_err(to_py_err)?),
-        None => None,
-    };
+    let cat = optional_cat(transform)?;
     let r = input(&reflectances, None, "reflectances")?;
     let ricd = triples(&ricd, "ricd")?;
     let e = detach(py, || idt::aces_relative_exposure_values(r.data(), &illuminant, &ricd, illuminant_white, cat))

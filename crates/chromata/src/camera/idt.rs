@@ -138,7 +138,7 @@ pub fn rawtoaces_v1_matrix(
     };
     let sum_sq = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
     let mut x = [1.0, 0.0, 0.0, 1.0, 0.0, 0.0];
-    let (mut r, mut trial_r) = (Vec::new(), Vec::new());
+    let (mut r, mut trial_r, mut plus) = (Vec::new(), Vec::new(), Vec::new());
     residuals(&x, &mut r);
     let mut cost = sum_sq(&r);
     let mut mu = 1e-3;
@@ -150,10 +150,9 @@ pub fn rawtoaces_v1_matrix(
             let (mut xp, mut xm) = (x, x);
             xp[k] += h;
             xm[k] -= h;
-            residuals(&xp, &mut trial_r);
-            let rp = trial_r.clone();
+            residuals(&xp, &mut plus);
             residuals(&xm, &mut trial_r);
-            for (row, (p, m)) in jac.iter_mut().zip(rp.iter().zip(&trial_r)) {
+            for (row, (p, m)) in jac.iter_mut().zip(plus.iter().zip(&trial_r)) {
                 row[k] = (p - m) / (2.0 * h);
             }
         }
@@ -282,7 +281,7 @@ fn same_grid(a: usize, b: usize, what_a: &str, what_b: &str) -> Result<()> {
 }
 
 fn rows_of(len: usize, n: usize) -> Result<()> {
-    if len > 0 && len % n == 0 {
+    if len > 0 && len.is_multiple_of(n) {
         Ok(())
     } else {
         Err(invalid!("the training reflectances must be whole rows of the grid's {n} wavelengths, got {len} values"))
