@@ -422,7 +422,7 @@ def test_named_collections_are_chromatas_functions_and_colours_data():
             continue
         ours, theirs = c.SDS_ILLUMINANTS[name], colour.SDS_ILLUMINANTS[name]
         common, i, j = np.intersect1d(ours.wavelengths, theirs.wavelengths, return_indices=True)
-        assert common.size > 50, name
+        assert common.size > (20 if name.startswith("ISO 7589") else 50), name  # ISO 7589: 10 nm
         # the same CIE tables (colour's C and B carry their CIE 015 values to fewer decimals)
         np.testing.assert_allclose(ours.values[i], theirs.values[j], rtol=1e-4, atol=1e-3, err_msg=name)
     np.testing.assert_array_equal(c.MSDS_CMFS["cie_2_1931"].values, c.observer("CIE 1931 2").values)
@@ -434,7 +434,7 @@ def test_named_collections_are_chromatas_functions_and_colours_data():
             # 10° lamp values, of no stated source, are up to 1.0e-4 away)
             tol = 2e-4 if obs == "CIE 1964 10" and name.startswith("FL") else 6e-5
             np.testing.assert_allclose(c.CCS_ILLUMINANTS[obs][name], colour.CCS_ILLUMINANTS[key][name], atol=tol, err_msg=name)
-    assert "FL2" in c.SDS_ILLUMINANTS and "fl 2" in c.SDS_ILLUMINANTS and "D60" in c.SDS_ILLUMINANTS and "ISO 7589 Photoflood" not in c.SDS_ILLUMINANTS
+    assert "FL2" in c.SDS_ILLUMINANTS and "fl 2" in c.SDS_ILLUMINANTS and "D60" in c.SDS_ILLUMINANTS and "ISO 7589 Photoflood" in c.SDS_ILLUMINANTS
     with pytest.raises(KeyError, match='did you mean "D60" or "D65"'):
         c.SDS_ILLUMINANTS["D6"]
     with pytest.raises(KeyError, match="observer"):

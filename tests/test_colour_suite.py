@@ -984,6 +984,37 @@ def test_published_lamp_chromaticities_and_illuminant_tristimulus_equal_colour()
     assert "CIE 2015 2" not in c.CCS_LIGHT_SOURCES and "FL2" not in c.TVS_ILLUMINANTS["CIE 1931 2"]
 
 
+def test_iso_7589_illuminants_equal_colour_and_their_definition():
+    """ISO 7589:2002's seven sensitometric illuminants: the spectra equal colour-science's
+    `SDS_ILLUMINANTS` entries (both transcribe the standard's 10 nm tables) and resample
+    linearly as colour's do; their white points equal colour's `CCS_ILLUMINANTS` (ASTM E308 on
+    the 10 nm grid) to 1e-15 for both observers. Independently of the tables' source, the
+    standard defines each "Sensitometric" light as the light through the ISO standard lens (the
+    printer also through the ISO 7589 diffuser): rebuilt from colour's lens and diffuser data,
+    the first three equal the table to 1e-15 relative, the printer to its 2-decimal rounding."""
+    import colour
+
+    names = [k for k in colour.SDS_ILLUMINANTS if k.startswith("ISO 7589")]
+    assert len(names) == 7 and set(names) <= set(c.ILLUMINANTS)
+    for name in names:
+        ours, theirs = c.SDS_ILLUMINANTS[name], colour.SDS_ILLUMINANTS[name]
+        np.testing.assert_array_equal(ours.wavelengths, theirs.wavelengths)
+        np.testing.assert_array_equal(ours.values, theirs.values)
+        assert ours.interpolation == "Linear"
+        np.testing.assert_allclose(ours.interpolate([355.0, 684.0]).values, theirs.copy().interpolate(colour.SpectralShape(355, 685, 1))[[355.0, 684.0]], rtol=1e-14)
+        for observer in ("CIE 1931 2 Degree Standard Observer", "CIE 1964 10 Degree Standard Observer"):
+            np.testing.assert_allclose(c.CCS_ILLUMINANTS[observer][name], colour.CCS_ILLUMINANTS[observer][name], atol=1e-15)
+    lens = colour.SDS_LENSES["ISO Standard Lens"]
+    for base, lensed in (("Photographic Daylight", "daylight"), ("Studio Tungsten", "studio tungsten"), ("Photoflood", "photoflood")):
+        light = c.SDS_ILLUMINANTS["ISO 7589 " + base]
+        sensitometric = c.SDS_ILLUMINANTS["iso 7589 sensitometric " + lensed]
+        np.testing.assert_allclose(light.values * lens[light.wavelengths], sensitometric.values, rtol=1e-15, atol=1e-13)
+    printer = c.SDS_ILLUMINANTS["ISO 7589 Sensitometric Printer"]
+    diffuser = colour.characterisation.SDS_FILTERS["ISO 7589 Diffuser"]
+    tungsten = c.SDS_ILLUMINANTS["ISO 7589 Studio Tungsten"].interpolate(printer.wavelengths)
+    np.testing.assert_allclose(tungsten.values * lens[printer.wavelengths] * diffuser[printer.wavelengths], printer.values, atol=0.005 + 1e-12)
+
+
 def test_colour_method_lists_and_data_names():
     """colour-science's method lists: every name in colour's lists is taken by chromata's
     function of that list (its aliases too: "Integration" is the CIE 015 summation, "astm2015"

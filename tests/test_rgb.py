@@ -264,7 +264,8 @@ def test_gamut_mapping():
     s_ = (lim[0] - thr) / (((1 - thr) / (lim[0] - thr)) ** -p - 1) ** (1 / p)
     f = thr + (d - thr) / (1 + ((d - thr) / s_) ** p) ** (1 / p)
     np.testing.assert_allclose(c.gamut_map([[1 - d, 1.0, 1.0]], "compress")[0, 0], 1 - f, atol=1e-14)
-    assert c.out_of_gamut([[np.nan, 0.5, 0.5]]).tolist() == [False]
+    # A NaN channel is no colour of the space: out of gamut (the volume code's count agrees).
+    assert c.out_of_gamut([[np.nan, 0.5, 0.5], [0.5, 0.5, np.inf], [0.0, 1.0, 0.5]]).tolist() == [True, True, False]
 
 
 @pytest.mark.parametrize("dtype", [np.uint8, np.uint16])

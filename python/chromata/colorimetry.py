@@ -746,7 +746,9 @@ def white_point(name: str, observer: str = "CIE 1931 2") -> NDArray[np.float64]:
     1964 10° observers from CIE 015:2004 Table T.3 (e.g. D65 2° = (0.31272, 0.32903)); FL1–FL12,
     FL3.x, HP and LED for the 2° observer from CIE 015:2004/2018 (4 decimals). Where the CIE
     tabulates none (those lamps for 10°, and the CIE 2015 observers) it is computed from the
-    tabulated spectrum as the CIE computed its own: 5 nm summation over 380–780 nm.
+    tabulated spectrum as the CIE computed its own: 5 nm summation over 380–780 nm. ISO 7589's
+    sensitometric illuminants (tabulated at 10 nm over 350–690 nm, the printer to 560 nm) are
+    integrated on their own grid by ASTM E308's weights, as colour-science's `CCS_ILLUMINANTS`.
 
     Examples
     --------
@@ -755,10 +757,14 @@ def white_point(name: str, observer: str = "CIE 1931 2") -> NDArray[np.float64]:
     [0.31272, 0.32903]
     >>> chromata.white_point('D65', 'CIE 1964 10').tolist()
     [0.31382, 0.331]
+    >>> chromata.white_point('ISO 7589 Studio Tungsten').round(6).tolist()  # colour's: 0.430944089…, 0.403585442…
+    [0.430944, 0.403585]
     """
     xy = _core.tabulated_white_point(name, observer)
     if xy is not None:
         return np.array(xy)
+    if _core.canonical_illuminant(name).startswith("ISO 7589"):
+        return XYZ_to_xy(sd_to_XYZ(illuminant(name), observer, method="ASTM E308"))
     return sd_white_point(illuminant(name), observer, (380.0, 780.0, 5.0))
 
 
@@ -831,8 +837,9 @@ class _Named(Mapping[str, Any]):
 
 
 SDS_ILLUMINANTS: Mapping[str, Spectrum] = _Named(ILLUMINANTS, _tabulated_illuminant, _core.canonical_illuminant, "CIE illuminant spectra")
-"""colour-science's `SDS_ILLUMINANTS`: each CIE illuminant's spectrum (`illuminant(name)`) by name.
-chromata has no ISO 7589 entries."""
+"""colour-science's `SDS_ILLUMINANTS`: each CIE illuminant's spectrum (`illuminant(name)`) by name,
+and ISO 7589:2002's seven sensitometric illuminants ("ISO 7589 Photographic Daylight" …
+"ISO 7589 Sensitometric Printer", 10 nm, resampled linearly)."""
 
 LIGHT_SOURCES: tuple[str, ...] = tuple(_core.light_source_names())
 """The measured lamps `light_source` knows (colour-science's `SDS_LIGHT_SOURCES` keys)."""

@@ -777,7 +777,8 @@ def gamut_map(RGB: ArrayLike, method: str = "clip", space: str | ColorSpace = "s
 
 
 def out_of_gamut(RGB: ArrayLike, tolerance: float = 0.0) -> NDArray[np.bool_]:
-    """Boolean mask `(...)`: True where any channel is below −tolerance or above 1 + tolerance.
+    """Boolean mask `(...)`: True where any channel is below −tolerance, above 1 + tolerance, or
+    NaN (no colour of the space; colour-science's reachability tests count NaN as outside too).
 
     Examples
     --------
@@ -813,7 +814,7 @@ def _samples(samples: Any) -> int:
 
 
 def _in_cube(RGB: NDArray[np.float64]) -> int:
-    # colour counts min ≥ 0 and max ≤ 1: a NaN channel is outside (`out_of_gamut` calls it in).
+    # colour counts min ≥ 0 and max ≤ 1: a NaN channel is outside (as `out_of_gamut` says).
     return int(np.count_nonzero(np.all((RGB >= 0.0) & (RGB <= 1.0), axis=-1)))
 
 

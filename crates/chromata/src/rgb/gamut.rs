@@ -117,15 +117,23 @@ impl Gamut {
     }
 }
 
-/// True when any channel is below −tolerance or above 1 + tolerance (NaN is not out of gamut).
+/// True when any channel is not within [−tolerance, 1 + tolerance]: below, above, or NaN (a NaN
+/// channel is no colour of the space, as colour-science's reachability tests count it).
 #[inline]
 pub fn out_of_gamut(rgb: [f64; 3], tolerance: f64) -> bool {
-    rgb.iter().any(|&v| v < -tolerance || v > 1.0 + tolerance)
+    rgb.iter().any(|&v| !(v >= -tolerance && v <= 1.0 + tolerance))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn out_of_gamut_counts_nan_as_outside() {
+        assert!(!out_of_gamut([0.0, 0.5, 1.0], 0.0));
+        assert!(out_of_gamut([f64::NAN, 0.5, 0.5], 0.0) && out_of_gamut([0.5, 0.5, f64::INFINITY], 1.0));
+        assert!(!out_of_gamut([-0.01, 0.5, 1.01], 0.01 + 1e-12) && out_of_gamut([-0.02, 0.5, 0.5], 0.01));
+    }
 
     #[test]
     fn modes() {

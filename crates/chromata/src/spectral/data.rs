@@ -78,6 +78,11 @@ table!(rawtoaces_training, "camera", "rawtoaces_190_patches_5nm.csv");
 // The ACES Reference Input Capture Device's sensitivities r̄ ḡ b̄, 360–830 nm, 1 nm (Academy
 // TB-2014-004, via colour-science 0.4.7's `MSDS_ACES_RICD`).
 table!(aces_ricd, "camera", "aces_ricd_1nm.csv");
+// ISO 7589:2002's illuminants for photographic sensitometry (daylight, studio tungsten,
+// photoflood, and each through the ISO standard lens; the printer through lens and diffuser),
+// 350–690 nm (the printer 350–560 nm), 10 nm.
+table!(iso_7589_illuminants, "iso_7589_illuminants_10nm.csv");
+table!(iso_7589_sensitometric_printer, "iso_7589_sensitometric_printer_10nm.csv");
 // rawtoaces' ISO 7589 studio tungsten illuminant, 380–780 nm, 5 nm (the same source).
 table!(rawtoaces_iso7589_tungsten, "camera", "ampas_iso_7589_tungsten_5nm.csv");
 

@@ -1,12 +1,14 @@
 //! CIE standard and tabulated illuminants (CIE 015:2018, CIE S 014-2), the indoor daylight
 //! illuminants ID65 and ID50 (CIE 184:2009), the CIE daylight (D series) model built from S0,
 //! S1, S2 (and D60 from it, which the CIE does not tabulate), illuminant A from its defining
-//! formula, and the CIE-tabulated white points.
+//! formula, the CIE-tabulated white points, and ISO 7589:2002's illuminants for photographic
+//! sensitometry.
 //!
 //! Interpolation: the D series (D50…D75, D60, ID65, ID50 and `daylight`) is resampled linearly — the CIE's 1 nm
 //! D65 table was made that way from the 5 nm one, and Sprague on the jagged 5 nm data moves
-//! saturated colours by up to 0.02 ΔE2000; every other illuminant (smooth or measured data) by
-//! Sprague (CIE 167:2005).
+//! saturated colours by up to 0.02 ΔE2000; ISO 7589:2002's sensitometric illuminants (10 nm,
+//! as jagged) linearly too, as colour-science; every other illuminant (smooth or measured
+//! data) by Sprague (CIE 167:2005).
 
 use crate::error::Result;
 use crate::spectral::csv::SpectralTable;
@@ -87,6 +89,14 @@ const SOURCES: &[(&str, Source)] = &[
     ("LED-RGB1", Table(data::illuminants_led)),
     ("LED-V1", Table(data::illuminants_led)),
     ("LED-V2", Table(data::illuminants_led)),
+    // ISO 7589:2002, photographic sensitometry (10 nm; resampled linearly, as colour-science).
+    ("ISO 7589 Photographic Daylight", Table(data::iso_7589_illuminants)),
+    ("ISO 7589 Sensitometric Daylight", Table(data::iso_7589_illuminants)),
+    ("ISO 7589 Studio Tungsten", Table(data::iso_7589_illuminants)),
+    ("ISO 7589 Sensitometric Studio Tungsten", Table(data::iso_7589_illuminants)),
+    ("ISO 7589 Photoflood", Table(data::iso_7589_illuminants)),
+    ("ISO 7589 Sensitometric Photoflood", Table(data::iso_7589_illuminants)),
+    ("ISO 7589 Sensitometric Printer", Table(data::iso_7589_sensitometric_printer)),
 ];
 
 /// The names `illuminant` accepts, in the CIE's order.
@@ -124,7 +134,11 @@ pub fn illuminant(name: &str) -> Result<Spectrum> {
             Spectrum::single(t.wavelengths.clone(), values)?
         }
     };
-    Ok(if is_daylight(name) { spectrum.with_interpolation(Interpolation::Linear) } else { spectrum })
+    Ok(if is_daylight(name) || name.starts_with("ISO 7589") {
+        spectrum.with_interpolation(Interpolation::Linear)
+    } else {
+        spectrum
+    })
 }
 
 /// A named illuminant on the given wavelengths: A from its defining formula, the others
