@@ -1186,6 +1186,32 @@ def test_rgb_colourspace_volume_and_coverage_against_colour():
         c.sample_RGB_colourspace_volume_MonteCarlo("sRGB", 10, limits=[[0, 1]])
 
 
+def test_camera_sensitivities_equal_colour_and_give_its_idts():
+    """`MSDS_CAMERA_SENSITIVITIES`: the two NPL-measured cameras (Darrodi et al. 2015) equal
+    colour-science's data on the same grids and resample as colour's (Sprague); their IDTs under
+    D55 equal colour's `matrix_idt` (B to 1e-6, the multipliers to 1e-14) with no higher
+    objective. Unknown names are KeyErrors naming the closest."""
+    import colour
+    from colour.characterisation.aces_it import optimisation_factory_rawtoaces_v1
+
+    assert list(c.MSDS_CAMERA_SENSITIVITIES) == list(colour.MSDS_CAMERA_SENSITIVITIES) == ["Nikon 5100 (NPL)", "Sigma SDMerill (NPL)"]
+    _, objective, to_lab, _ = optimisation_factory_rawtoaces_v1()
+    for name in c.MSDS_CAMERA_SENSITIVITIES:
+        ours, theirs = c.MSDS_CAMERA_SENSITIVITIES[name.lower()], colour.MSDS_CAMERA_SENSITIVITIES[name]
+        np.testing.assert_array_equal(ours.wavelengths, theirs.wavelengths)
+        np.testing.assert_array_equal(ours.values, theirs.values.T)
+        np.testing.assert_allclose(
+            ours.interpolate(np.arange(400.0, 681.0, 1.0)).values, theirs.copy().align(colour.SpectralShape(400, 680, 1)).values.T, atol=1e-15
+        )
+        B, b = c.matrix_idt(ours, c.illuminant("D55"))
+        Bc, bc, XYZc, RGBc = colour.matrix_idt(theirs, colour.SDS_ILLUMINANTS["D55"], additional_data=True)
+        np.testing.assert_allclose(B, Bc, atol=1e-6)
+        np.testing.assert_allclose(b, bc, atol=1e-14)
+        assert objective(B[:, :2].ravel(), RGBc, to_lab(XYZc)) <= objective(Bc[:, :2].ravel(), RGBc, to_lab(XYZc))
+    with pytest.raises(KeyError, match='did you mean "Nikon 5100 \\(NPL\\)"'):
+        c.MSDS_CAMERA_SENSITIVITIES["Nikon 510"]
+
+
 def test_matrix_idt_against_rawtoaces_and_colour():
     """The IDT of the Canon EOS 5D Mark II under D55 (rawtoaces' sensitivity file, as colour
     ships it): within 1e-4 of the RAW to ACES v1 matrix the Academy's rawtoaces fits with Ceres

@@ -698,7 +698,7 @@ def read_training_data_rawtoaces_v1() -> Any:
     """
     from .spectral import Spectrum
 
-    wl, values = _core.rawtoaces_data("training")
+    wl, values = _core.camera_data("training")
     return Spectrum(wl, values, _owned=True)
 
 
@@ -732,7 +732,7 @@ def generate_illuminants_rawtoaces_v1() -> dict[str, Any]:
         lights[f"D{int(cct / 100):d}"] = Spectrum(w, _on(sd, w, "illuminant"), sd.interpolation)
     for t in range(1000, 4000, 500):
         lights[f"{t}K Blackbody"] = sd_blackbody(float(t), SPECTRAL_SHAPE_RAWTOACES)
-    wl, values = _core.rawtoaces_data("iso7589")
+    wl, values = _core.camera_data("iso7589")
     lights["iso7589"] = Spectrum(wl, values[0], _owned=True)
     return lights
 
@@ -740,7 +740,7 @@ def generate_illuminants_rawtoaces_v1() -> dict[str, Any]:
 def _aces_ricd() -> Any:
     from .spectral import Spectrum
 
-    wl, values = _core.rawtoaces_data("ricd")
+    wl, values = _core.camera_data("ricd")
     values.flags.writeable = False  # shared: `MSDS_ACES_RICD` is read-only
     return Spectrum(wl, values, _owned=True)
 
@@ -749,6 +749,37 @@ MSDS_ACES_RICD: Any = _aces_ricd()
 """The ACES Reference Input Capture Device's spectral sensitivities r̄, ḡ, b̄ (Academy
 TB-2014-004), 360–830 nm at 1 nm, a read-only Spectrum of 3 rows (colour-science's
 `MSDS_ACES_RICD`)."""
+
+def _camera_sensitivities(name: str) -> Any:
+    from .spectral import Spectrum
+
+    wl, values = _core.camera_data(name)
+    return Spectrum(wl, values, _owned=True)
+
+
+def _camera_sensitivities_mapping() -> Any:
+    from ._util import resolve_name
+    from .colorimetry import _Named
+
+    names = tuple(_core.camera_sensitivity_names())
+    return _Named(names, _camera_sensitivities, lambda key: resolve_name(key, names, "camera"), "measured camera sensitivities")
+
+
+MSDS_CAMERA_SENSITIVITIES: Any = _camera_sensitivities_mapping()
+"""colour-science's `MSDS_CAMERA_SENSITIVITIES`: measured spectral sensitivities r̄, ḡ, b̄ of
+two cameras by Darrodi, Finlayson, Goodman & Mackiewicz (2015, JOSA A 32(3), measured at NPL),
+each a Spectrum of 3 rows (resampled by Sprague, as colour's): "Nikon 5100 (NPL)" (the Nikon D5100, 380–780 nm
+at 5 nm) and "Sigma SDMerill (NPL)" (the Sigma SD1 Merrill, 400–680 nm at 10 nm). Any of them
+is a `sensitivities` for `matrix_idt`.
+
+Examples
+--------
+>>> import chromata
+>>> list(chromata.MSDS_CAMERA_SENSITIVITIES)
+['Nikon 5100 (NPL)', 'Sigma SDMerill (NPL)']
+>>> chromata.MSDS_CAMERA_SENSITIVITIES["nikon 5100 (npl)"].values.shape
+(3, 81)
+"""
 
 FLARE_PERCENTAGE: float = 0.005
 """The ACES system's flare, 0.5 % (colour-science's `FLARE_PERCENTAGE`)."""
@@ -999,6 +1030,7 @@ __all__ += [
     "read_training_data_rawtoaces_v1",
     "generate_illuminants_rawtoaces_v1",
     "MSDS_ACES_RICD",
+    "MSDS_CAMERA_SENSITIVITIES",
     "FLARE_PERCENTAGE",
     "S_FLARE_FACTOR",
     "sd_to_aces_relative_exposure_values",

@@ -342,15 +342,20 @@ fn idt_aces_relative_exposure<'py>(
     output(py, e.into_iter().flatten().collect(), &[m], Some(3))
 }
 
-/// The ACES data tables: "training" (RAW to ACES v1's 190 reflectances, `(190, n)`), "iso7589"
-/// (its studio tungsten illuminant, `(1, n)`) or "ricd" (the RICD, `(3, n)`), with their wavelengths.
+/// The camera data tables: "training" (RAW to ACES v1's 190 reflectances, `(190, n)`),
+/// "iso7589" (its studio tungsten illuminant, `(1, n)`), "ricd" (the RICD, `(3, n)`) or a
+/// measured camera's sensitivities by its name in `CAMERA_SENSITIVITIES` (`(3, n)`), with their
+/// wavelengths.
 #[pyfunction]
-fn rawtoaces_data<'py>(py: Python<'py>, which: &str) -> PyResult<(Vec<f64>, Bound<'py, numpy::PyArrayDyn<f64>>)> {
-    let t = match which {
-        "training" => chromata::spectral::data::rawtoaces_training(),
-        "iso7589" => chromata::spectral::data::rawtoaces_iso7589_tungsten(),
-        "ricd" => chromata::spectral::data::aces_ricd(),
-        _ => return Err(PyValueError::new_err(format!("no RAW to ACES table {which:?}"))),
+fn camera_data<'py>(py: Python<'py>, which: &str) -> PyResult<(Vec<f64>, Bound<'py, numpy::PyArrayDyn<f64>>)> {
+    use chromata::spectral::data;
+    let camera = data::CAMERA_SENSITIVITIES.iter().find(|(n, _)| *n == which);
+    let t = match (which, camera) {
+        (_, Some((_, table))) => table(),
+        ("training", _) => data::rawtoaces_training(),
+        ("iso7589", _) => data::rawtoaces_iso7589_tungsten(),
+        ("ricd", _) => data::aces_ricd(),
+        _ => return Err(PyValueError::new_err(format!("no camera table {which:?}"))),
     };
     let n = t.wavelengths.len();
     let mut v = Vec::with_capacity(t.names.len() * n);
@@ -358,6 +363,12 @@ fn rawtoaces_data<'py>(py: Python<'py>, which: &str) -> PyResult<(Vec<f64>, Boun
         v.extend_from_slice(t.column(name).ok_or_else(|| PyValueError::new_err("the training table lost a column"))?);
     }
     Ok((t.wavelengths.clone(), output(py, v, &[t.names.len()], Some(n))?))
+}
+
+/// The measured cameras whose sensitivities are compiled in (colour-science's names).
+#[pyfunction]
+fn camera_sensitivity_names() -> Vec<&'static str> {
+    chromata::spectral::data::CAMERA_SENSITIVITIES.iter().map(|(n, _)| *n).collect()
 }
 
 /// Adds this domain's functions to the module.
@@ -376,7 +387,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(idt_training_xyz, m)?)?;
     m.add_function(wrap_pyfunction!(idt_rawtoaces_v1, m)?)?;
     m.add_function(wrap_pyfunction!(idt_camera_rgb_to_aces, m)?)?;
-    m.add_function(wrap_pyfunction!(rawtoaces_data, m)?)?;
+    m.add_function(wrap_pyfunction!(camera_data, m)?)?;
+    m.add_function(wrap_pyfunction!(camera_sensitivity_names, m)?)?;
     m.add_function(wrap_pyfunction!(idt_aces_relative_exposure, m)?)?;
     Ok(())
 }

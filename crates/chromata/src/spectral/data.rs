@@ -67,6 +67,11 @@ table!(judd_1951_lef, "cvrl", "judd_1951_photopic_lef_10nm.csv");
 table!(judd_vos_1978_lef, "cvrl", "judd_vos_1978_photopic_lef_1nm.csv");
 table!(cie2008_2_lef, "cvrl", "cie2008_2deg_lef_1nm.csv");
 table!(cie2008_10_lef, "cvrl", "cie2008_10deg_lef_1nm.csv");
+// ISO 7589:2002's illuminants for photographic sensitometry (daylight, studio tungsten,
+// photoflood, and each through the ISO standard lens; the printer through lens and diffuser),
+// 350–690 nm (the printer 350–560 nm), 10 nm.
+table!(iso_7589_illuminants, "iso_7589_illuminants_10nm.csv");
+table!(iso_7589_sensitometric_printer, "iso_7589_sensitometric_printer_10nm.csv");
 // Measured lamps (see `light_sources`): the NIST CQS 7.4 spreadsheet's, RIT's (Pointer's data),
 // the Kinoton 75P projector lamp; via colour-science 0.4.7 (BSD-3).
 table!(nist_cqs_lamps, "light_sources", "nist_cqs_7.4_lamps_5nm.csv");
@@ -78,13 +83,20 @@ table!(rawtoaces_training, "camera", "rawtoaces_190_patches_5nm.csv");
 // The ACES Reference Input Capture Device's sensitivities r̄ ḡ b̄, 360–830 nm, 1 nm (Academy
 // TB-2014-004, via colour-science 0.4.7's `MSDS_ACES_RICD`).
 table!(aces_ricd, "camera", "aces_ricd_1nm.csv");
-// ISO 7589:2002's illuminants for photographic sensitometry (daylight, studio tungsten,
-// photoflood, and each through the ISO standard lens; the printer through lens and diffuser),
-// 350–690 nm (the printer 350–560 nm), 10 nm.
-table!(iso_7589_illuminants, "iso_7589_illuminants_10nm.csv");
-table!(iso_7589_sensitometric_printer, "iso_7589_sensitometric_printer_10nm.csv");
-// rawtoaces' ISO 7589 studio tungsten illuminant, 380–780 nm, 5 nm (the same source).
+// rawtoaces' ISO 7589 studio tungsten illuminant, 380–780 nm, 5 nm (the Academy's rawtoaces,
+// via colour-science 0.4.7).
 table!(rawtoaces_iso7589_tungsten, "camera", "ampas_iso_7589_tungsten_5nm.csv");
+// Two cameras' measured spectral sensitivities (Darrodi, Finlayson, Goodman & Mackiewicz 2015,
+// measured at the UK's National Physical Laboratory): the Nikon D5100, 380–780 nm at 5 nm, and
+// the Sigma SD1 Merrill, 400–680 nm at 10 nm; via colour-science 0.4.7's
+// `MSDS_CAMERA_SENSITIVITIES` ("Nikon 5100 (NPL)", "Sigma SDMerill (NPL)").
+table!(npl_nikon_5100, "camera", "npl_nikon_5100_sensitivities_5nm.csv");
+table!(npl_sigma_sd_merrill, "camera", "npl_sigma_sdmerill_sensitivities_10nm.csv");
+
+/// The measured camera sensitivities compiled in (colour-science's names), each a table of
+/// red, green, blue columns.
+pub const CAMERA_SENSITIVITIES: [(&str, fn() -> &'static SpectralTable); 2] =
+    [("Nikon 5100 (NPL)", npl_nikon_5100), ("Sigma SDMerill (NPL)", npl_sigma_sd_merrill)];
 
 #[cfg(test)]
 mod tests {
