@@ -603,6 +603,8 @@ def bench_models(n: int = 100_000) -> None:
 
     pair("XYZ_to_Lab 10⁵", lambda: ch.XYZ_to_Lab(XYZ, white=white), lambda: colour.XYZ_to_Lab(XYZ, white))
     pair("XYZ_to_Luv 10⁵", lambda: ch.XYZ_to_Luv(XYZ, white=white), lambda: colour.XYZ_to_Luv(XYZ, white))
+    pair("XYZ_to_Jzazbz 10⁵", lambda: ch.XYZ_to_Jzazbz(XYZ * 100), lambda: colour.XYZ_to_Jzazbz(XYZ * 100), atol=1e-12)
+    pair("XYZ_to_Oklab 10⁵", lambda: ch.XYZ_to_Oklab(XYZ), lambda: colour.XYZ_to_Oklab(XYZ), atol=1e-13)
     Luv = colour.XYZ_to_Luv(XYZ, white)
     pair("Luv_to_XYZ 10⁵", lambda: ch.Luv_to_XYZ(Luv, white=white), lambda: colour.Luv_to_XYZ(Luv, white))
     XYZ100 = XYZ * 100  # colour's scale, made before timing
@@ -783,6 +785,11 @@ def bench_models(n: int = 100_000) -> None:
     canon_ch, d55_ch = ch.Spectrum.from_colour(canon), ch.illuminant("D55")
     pair("matrix_idt (RAW to ACES v1), 190 patches", lambda: ch.matrix_idt(canon_ch, d55_ch)[0],
          lambda: colour.matrix_idt(canon, colour.SDS_ILLUMINANTS["D55"])[0], atol=1e-6, note="chromata converges; colour's BFGS stops 2e-7 away")
+    from colour.characterisation import aces_it
+    for factory, tol in (("optimisation_factory_Jzazbz", 1e-6), ("optimisation_factory_Oklab_15", 1e-5)):
+        pair(f"matrix_idt {factory[21:]}, 190 patches", lambda f=factory: ch.matrix_idt(canon_ch, d55_ch, optimisation_factory=getattr(ch, f))[0],
+             lambda f=factory: colour.matrix_idt(canon, colour.SDS_ILLUMINANTS["D55"], optimisation_factory=getattr(aces_it, f))[0], atol=tol,
+             note="chromata's objective the lower")
 
 
 def main() -> None:

@@ -51,6 +51,28 @@ def test_luv_uvw_lch_xyy(rng):
     np.testing.assert_allclose(c.xy_to_z(xyY[:, :2]), 1 - xyY[:, 0] - xyY[:, 1], atol=0)
 
 
+def test_jzazbz_and_oklab(rng):
+    """Jzazbz (XYZ as absolute cd/m², here 0–1000) and Oklab (white Y = 1) both ways, with some
+    negative values (sign-preserving powers in both); colour takes the cube root as x^(1/3),
+    chromata by cbrt, and the ST 2084 powers differ in their last bits — Jzazbz's exponent
+    m₂ = 134 multiplies a last-bit difference 134 times and az, bz are differences of such
+    powers, hence 2e-13 there (J up to ~0.2)."""
+    XYZ = _xyz(rng)
+    for scale in (1.0, 100.0, 1000.0):
+        np.testing.assert_allclose(c.XYZ_to_Jzazbz(XYZ * scale), colour.XYZ_to_Jzazbz(XYZ * scale), rtol=1e-12, atol=2e-13)
+    Jab = colour.XYZ_to_Jzazbz(XYZ * 100)
+    # The inverse is ill-conditioned where a cone signal is small (the powers 1/m₂ and 1/m₁):
+    # both agree to 5e-8 on XYZ up to 109; round trips XYZ → Jzazbz → XYZ here lose at worst
+    # 8e-6 relative in chromata and 2.8e-4 in colour (on components near 0), 5e-14 typically.
+    np.testing.assert_allclose(c.Jzazbz_to_XYZ(Jab), colour.Jzazbz_to_XYZ(Jab), rtol=1e-10, atol=5e-8)
+    rt_ours, rt_colour = c.Jzazbz_to_XYZ(c.XYZ_to_Jzazbz(XYZ * 100)), colour.Jzazbz_to_XYZ(Jab)
+    assert np.abs(rt_ours - XYZ * 100).max() <= np.abs(rt_colour - XYZ * 100).max()
+    mixed = XYZ - 0.05  # some negative tristimulus values (out of the spectral locus)
+    np.testing.assert_allclose(c.XYZ_to_Oklab(mixed), colour.XYZ_to_Oklab(mixed), rtol=0, atol=1e-14)
+    Lab = colour.XYZ_to_Oklab(mixed)
+    np.testing.assert_allclose(c.Oklab_to_XYZ(Lab), colour.Oklab_to_XYZ(Lab), rtol=0, atol=1e-14)
+
+
 def test_dominant_wavelength_and_purity(rng):
     # Chromaticities inside the spectral locus (a random mix of locus points and the white), seen
     # from D65 and from a random white.

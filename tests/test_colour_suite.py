@@ -399,11 +399,21 @@ ADAPTERS.update({
         _S(t), _S(cmfs), _S(illuminant), chromatic_adaptation_transform
     ),
     "whitepoint_preserving_matrix": c.whitepoint_preserving_matrix,
+    # colour's factories are passed on (chromata takes them by name); its optimisation_kwargs are
+    # options for scipy's minimiser, which chromata does not use (it converges with its own), so
+    # the adapter drops them and colour's expected values are asserted as colour wrote them.
     "matrix_idt": lambda sensitivities, illuminant, training_data=None, cmfs=None, optimisation_factory=None, optimisation_kwargs=None,
     chromatic_adaptation_transform="CAT02", additional_data=False: c.matrix_idt(
         _S(sensitivities), _S(illuminant), None if training_data is None else _S(training_data), None if cmfs is None else _S(cmfs),
-        None, optimisation_kwargs, chromatic_adaptation_transform, additional_data,
+        optimisation_factory, None, chromatic_adaptation_transform, additional_data,
     ),
+    "optimisation_factory_rawtoaces_v1": c.optimisation_factory_rawtoaces_v1,
+    "optimisation_factory_Jzazbz": c.optimisation_factory_Jzazbz,
+    "optimisation_factory_Oklab_15": c.optimisation_factory_Oklab_15,
+    "XYZ_to_Jzazbz": c.XYZ_to_Jzazbz,
+    "Jzazbz_to_XYZ": c.Jzazbz_to_XYZ,
+    "XYZ_to_Oklab": c.XYZ_to_Oklab,
+    "Oklab_to_XYZ": c.Oklab_to_XYZ,
     "camera_RGB_to_ACES2065_1": c.camera_RGB_to_ACES2065_1,
     "read_training_data_rawtoaces_v1": lambda: c.read_training_data_rawtoaces_v1().to_colour(),
     "generate_illuminants_rawtoaces_v1": c.generate_illuminants_rawtoaces_v1,
@@ -470,6 +480,13 @@ CASES = [
     ("colour.characterisation.tests.test_aces_it", "TestTrainingDataSdsToRGB", ['test_training_data_sds_to_RGB'], ['training_data_sds_to_RGB']),
     ("colour.characterisation.tests.test_aces_it", "TestTrainingDataSdsToXYZ", ['test_training_data_sds_to_XYZ'], ['training_data_sds_to_XYZ']),
     ("colour.characterisation.tests.test_aces_it", "TestWhitepointPreservingMatrix", ['test_whitepoint_preserving_matrix'], ['whitepoint_preserving_matrix']),
+    ("colour.characterisation.tests.test_aces_it", "TestOptimizationFactoryRawtoacesV1", ['test_optimisation_factory_rawtoaces_v1'], ['optimisation_factory_rawtoaces_v1']),
+    ("colour.characterisation.tests.test_aces_it", "TestOptimizationFactoryJzazbz", ['test_optimisation_factory_Jzazbz'], ['optimisation_factory_Jzazbz']),
+    ("colour.characterisation.tests.test_aces_it", "TestOptimizationFactoryOklab18", ['test_optimisation_factory_Oklab_18'], ['optimisation_factory_Oklab_15']),
+    ("colour.models.tests.test_jzazbz", "TestXYZ_to_Jzazbz", ["test_XYZ_to_Jzazbz", "test_n_dimensional_XYZ_to_Jzazbz", "test_nan_XYZ_to_Jzazbz"], ["XYZ_to_Jzazbz"]),
+    ("colour.models.tests.test_jzazbz", "TestJzazbz_to_XYZ", ["test_Jzazbz_to_XYZ", "test_n_dimensional_Jzazbz_to_XYZ", "test_nan_Jzazbz_to_XYZ"], ["Jzazbz_to_XYZ"]),
+    ("colour.models.tests.test_oklab", "TestXYZ_to_Oklab", ["test_XYZ_to_Oklab", "test_n_dimensional_XYZ_to_Oklab", "test_nan_XYZ_to_Oklab"], ["XYZ_to_Oklab"]),
+    ("colour.models.tests.test_oklab", "TestOklab_to_XYZ", ["test_Oklab_to_XYZ", "test_n_dimensional_Oklab_to_XYZ", "test_nan_Oklab_to_XYZ"], ["Oklab_to_XYZ"]),
     ("colour.characterisation.tests.test_correction", "TestMatrixAugmentedCheung2004", ['test_matrix_augmented_Cheung2004', 'test_raise_exception_matrix_augmented_Cheung2004', 'test_nan_matrix_augmented_Cheung2004'], ['matrix_augmented_Cheung2004']),
     ("colour.characterisation.tests.test_correction", "TestPolynomialExpansionFinlayson2015", ['test_polynomial_expansion_Finlayson2015', 'test_raise_exception_polynomial_expansion_Finlayson2015', 'test_nan_polynomial_expansion_Finlayson2015'], ['polynomial_expansion_Finlayson2015']),
     ("colour.characterisation.tests.test_correction", "TestPolynomialExpansionVandermonde", ['test_polynomial_expansion_Vandermonde', 'test_nan_polynomial_expansion_Vandermonde'], ['polynomial_expansion_Vandermonde']),
@@ -636,10 +653,13 @@ CASES = [
 ]
 
 SKIPPED = {
-    "TestCamera_RGB_to_ACES2065_1 / TestMatrixIdt": "their expected values come from colour's BFGS, which stops 2e-7 from "
+    "TestCamera_RGB_to_ACES2065_1": "its expected values (at 1e-7) come from colour's BFGS, which stops 2e-7 from "
     "the least-squares optimum that chromata's Levenberg–Marquardt reaches (a lower objective: 28.028860492676 against "
-    "28.028860492725); their assertions are in test_matrix_idt_against_rawtoaces_and_colour at 1e-6, beside the "
-    "published RAW to ACES v1 (Ceres) matrix; the Jzazbz / Oklab optimisation factories are not provided",
+    "28.028860492725); its assertions are in test_matrix_idt_against_rawtoaces_and_colour at 1e-6, beside the "
+    "published RAW to ACES v1 (Ceres) matrix",
+    "TestMatrixIdt": "one of its cases expects where scipy's Nelder-Mead stops (optimisation_kwargs={'method': "
+    "'Nelder-Mead'}: 0.05 from the optimum that BFGS and chromata reach); its other cases, each objective included, "
+    "are asserted at its 1e-4 in test_matrix_idt_colour_expectations",
     "TestApplyMatrixColourCorrectionVandermonde::test_nan_apply_matrix_colour_correction_Vandermonde": "colour skips it "
     "on Linux and macOS (\"hangs\"); it passes a (1, 3, 4) matrix (np.dstack), which chromata refuses as not (3, terms); "
     "NaN input gives NaN colours (test_colour_correction_against_colour)",
@@ -1186,6 +1206,57 @@ def test_rgb_colourspace_volume_and_coverage_against_colour():
         c.sample_RGB_colourspace_volume_MonteCarlo("sRGB", 10, limits=[[0, 1]])
 
 
+def test_matrix_idt_colour_expectations():
+    """colour-science's own `TestMatrixIdt` expectations (colour/characterisation/tests/
+    test_aces_it.py, at its atol 1e-4) but its Nelder-Mead case (SKIPPED): the Canon 5D Mark II
+    under D55 with each of the three objectives (the Oklab one 3×6), under rawtoaces' ISO 7589
+    tungsten (the Ceres matrix of RAW to ACES v1 in colour's comment, 0.888492 −0.077505 …, is
+    within 1e-5 of it), with Bradford; the Nikon D5100 (reshaped to 400–700 nm at 10 nm) trained on the
+    BabelColor average ColorChecker. With colour's factories themselves as well as chromata's;
+    any other factory and any optimisation_kwargs are refused."""
+    import colour
+    from colour.characterisation import aces_it as A
+    from colour.characterisation.tests.test_aces_it import MSDS_CANON_EOS_5DMARK_II, SD_AMPAS_ISO7589_STUDIO_TUNGSTEN
+
+    canon, d55 = _S(MSDS_CANON_EOS_5DMARK_II), c.illuminant("D55")
+    tungsten = _S(SD_AMPAS_ISO7589_STUDIO_TUNGSTEN)
+    expected = {
+        "rawtoaces": [[0.86498930, -0.02627499, 0.16128570], [0.05654629, 1.12305999, -0.17960629], [0.02369089, -0.20253026, 1.17883937]],
+        "Jzazbz": [[0.85154529, -0.00930079, 0.15775549], [0.05413281, 1.12208831, -0.17622112], [0.02327675, -0.22372411, 1.20044737]],
+        "Oklab": [[0.64535942, -0.61130888, 0.10668827, 0.73619966, 0.39808135, -0.27501982],
+                  [-0.15942100, 0.72812052, -0.09069782, 0.65082426, 0.01006055, -0.13888651],
+                  [-0.17183392, -0.40291315, 1.39402532, 0.51025076, -0.29541153, -0.03411748]],
+    }
+    wb = [2.34141541, 1.00000000, 1.51633759]
+    for factories in ((None, c.optimisation_factory_Jzazbz, c.optimisation_factory_Oklab_15), (A.optimisation_factory_rawtoaces_v1, A.optimisation_factory_Jzazbz, A.optimisation_factory_Oklab_15)):
+        for factory, key in zip(factories, ("rawtoaces", "Jzazbz", "Oklab")):
+            M, RGB_w = c.matrix_idt(canon, d55, optimisation_factory=factory)
+            np.testing.assert_allclose(M, expected[key], atol=1e-4, err_msg=key)
+            np.testing.assert_allclose(RGB_w, wb, atol=1e-4)
+            np.testing.assert_allclose(M.sum(axis=1), 1.0, atol=1e-14)
+    np.testing.assert_allclose(
+        c.matrix_idt(canon, tungsten)[0],
+        [[0.88849143, -0.07750529, 0.18901385], [0.02180460, 1.06661379, -0.08841839], [-0.01971799, -0.20666347, 1.22638146]],
+        atol=1e-4,
+    )
+    babel = colour.colorimetry.sds_and_msds_to_msds(colour.SDS_COLOURCHECKERS["BabelColor Average"].values())
+    nikon = colour.colorimetry.reshape_msds(colour.MSDS_CAMERA_SENSITIVITIES["Nikon 5100 (NPL)"], colour.SpectralShape(400, 700, 10))
+    np.testing.assert_allclose(
+        c.matrix_idt(_S(nikon), tungsten, training_data=_S(babel))[0],
+        [[0.75804117, 0.10318202, 0.13877681], [-0.00117867, 1.09993170, -0.09875304], [0.06964389, -0.31098445, 1.24134056]],
+        atol=1e-4,
+    )
+    np.testing.assert_allclose(
+        c.matrix_idt(canon, d55, chromatic_adaptation_transform="Bradford")[0],
+        [[0.86507763, -0.02407809, 0.15900045], [0.05633306, 1.12612394, -0.18245700], [0.02450723, -0.20931423, 1.18480700]],
+        atol=1e-4,
+    )
+    with pytest.raises(ValueError, match="three objectives only"):
+        c.matrix_idt(canon, d55, optimisation_factory=lambda: None)
+    with pytest.raises(ValueError, match="optimisation_kwargs"):
+        c.matrix_idt(canon, d55, optimisation_kwargs={"method": "Nelder-Mead"})
+
+
 def test_camera_sensitivities_equal_colour_and_give_its_idts():
     """`MSDS_CAMERA_SENSITIVITIES`: the two NPL-measured cameras (Darrodi et al. 2015) equal
     colour-science's data on the same grids and resample as colour's (Sprague); their IDTs under
@@ -1247,8 +1318,8 @@ def test_matrix_idt_against_rawtoaces_and_colour():
     np.testing.assert_allclose(c.camera_RGB_to_ACES2065_1([1.0, 1.0, 1.0], B, b, 1, True), [1.0, 1.0, 1.0], atol=1e-14)
     big = np.random.default_rng(3).uniform(0, 1.2, (1000, 3))
     np.testing.assert_allclose(c.camera_RGB_to_ACES2065_1(big, B, b, 0.8, True), colour.camera_RGB_to_ACES2065_1(big, B, b, 0.8, True), atol=1e-14)
-    with pytest.raises(ValueError, match="RAW to ACES v1's objective"):
-        c.matrix_idt(sens, "D55", optimisation_factory=optimisation_factory_rawtoaces_v1)
+    # colour's default factory is its objective: the same matrix.
+    np.testing.assert_array_equal(c.matrix_idt(sens, "D55", optimisation_factory=optimisation_factory_rawtoaces_v1)[0], B)
     with pytest.raises(ValueError, match="3 rows"):
         c.matrix_idt(c.Spectrum(sens.wavelengths, sens.values[:2]), "D55")
     with pytest.raises(ValueError, match="positive white-balance multipliers"):

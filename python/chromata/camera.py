@@ -955,6 +955,123 @@ def whitepoint_preserving_matrix(M: ArrayLike, RGB_w: ArrayLike = (1, 1, 1)) -> 
     return m
 
 
+# colour-science's IDT optimisation factories: each gives (x_0, objective_function(M, RGB, target),
+# XYZ_to_optimization_colour_model(XYZ), finaliser_function(M)) as colour's do, so that a matrix
+# can be scored as colour scores it; `matrix_idt` fits each objective in the core.
+
+
+def _aces_rgb_to_xyz() -> NDArray[np.float64]:
+    from .rgb import color_space
+
+    return color_space("ACES2065-1").matrix_RGB_to_XYZ
+
+
+def _idt_finaliser(columns: int) -> Any:
+    def finaliser_function(M: ArrayLike) -> NDArray[np.float64]:
+        """B from its free entries: `columns − 1` a row, the last making each row sum to 1."""
+        free = np.reshape(as_float64(M, "M"), (3, columns - 1))
+        return np.hstack([free, 1.0 - free.sum(axis=1, keepdims=True)])
+
+    return finaliser_function
+
+
+def _idt_factory(columns: int, to_model: Any, sum_of_distances: bool) -> tuple[NDArray[np.float64], Any, Any, Any]:
+    finaliser_function = _idt_finaliser(columns)
+    x_0 = np.array([1.0 if c == r else 0.0 for r in range(3) for c in range(columns - 1)])
+
+    def objective_function(M: ArrayLike, RGB: ArrayLike, target: ArrayLike) -> float:
+        """The objective at free entries `M` for white-balanced camera `RGB` `(n, 3)` and the
+        training colours `target` in the objective's colour model."""
+        B = finaliser_function(M)
+        rgb = as_float64(RGB, "RGB")
+        terms = rgb if columns == 3 else polynomial_expansion_Finlayson2015(rgb, 2, True)
+        XYZ = terms @ B.T @ _aces_rgb_to_xyz().T
+        d = to_model(XYZ) - as_float64(target, "target")
+        return float(np.sum(np.linalg.norm(d, axis=-1))) if sum_of_distances else float(np.linalg.norm(d))
+
+    return x_0, objective_function, to_model, finaliser_function
+
+
+def optimisation_factory_rawtoaces_v1() -> tuple[NDArray[np.float64], Any, Any, Any]:
+    """colour-science's RAW to ACES v1 IDT objective, `matrix_idt`'s default: x_0 (the six free
+    entries of the identity), the objective (the root of the summed squared ΔE*ab between the
+    fitted and the training colours, CIELAB against the ACES white), XYZ → that CIELAB, and the
+    finaliser (the 3×3 B whose rows sum to 1).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> x_0, objective, to_Lab, finaliser = chromata.optimisation_factory_rawtoaces_v1()
+    >>> finaliser(x_0).tolist()
+    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    """
+    from .colorimetry import XYZ_to_Lab
+    from .rgb import color_space
+
+    white = color_space("ACES2065-1").white
+
+    def XYZ_to_optimization_colour_model(XYZ: ArrayLike) -> NDArray[np.float64]:
+        return XYZ_to_Lab(XYZ, white)
+
+    return _idt_factory(3, XYZ_to_optimization_colour_model, False)
+
+
+def optimisation_factory_Jzazbz() -> tuple[NDArray[np.float64], Any, Any, Any]:
+    """colour-science's Jzazbz IDT objective: the sum of the training patches' Jzazbz distances
+    (Safdar et al. 2017, the XYZ taken as absolute as colour takes them), B 3×3 with rows
+    summing to 1; (x_0, objective, XYZ → Jzazbz, finaliser) as colour's.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> x_0, objective, to_Jzazbz, finaliser = chromata.optimisation_factory_Jzazbz()
+    >>> x_0.tolist()
+    [1.0, 0.0, 0.0, 1.0, 0.0, 0.0]
+    """
+    from .colorimetry import XYZ_to_Jzazbz
+
+    return _idt_factory(3, XYZ_to_Jzazbz, True)
+
+
+def optimisation_factory_Oklab_15() -> tuple[NDArray[np.float64], Any, Any, Any]:
+    """colour-science's Oklab IDT objective: the sum of the training patches' Oklab distances
+    (Ottosson 2020), B 3×6 on Finlayson et al. 2015's root-polynomial terms of degree 2 (R, G,
+    B, √RG, √GB, √RB), its rows summing to 1 (fifteen free entries); (x_0, objective,
+    XYZ → Oklab, finaliser) as colour's.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> x_0, objective, to_Oklab, finaliser = chromata.optimisation_factory_Oklab_15()
+    >>> finaliser(x_0).shape
+    (3, 6)
+    """
+    from .colorimetry import XYZ_to_Oklab
+
+    return _idt_factory(6, XYZ_to_Oklab, True)
+
+
+_IDT_OBJECTIVES = {
+    "optimisation_factory_rawtoaces_v1": "rawtoaces v1",
+    "optimisation_factory_Jzazbz": "Jzazbz",
+    "optimisation_factory_Oklab_15": "Oklab 15",
+}
+
+
+def _idt_objective(factory: Any) -> str:
+    """The core's objective for `factory`: None or one of the three factories (chromata's, or
+    colour-science's of the same name); anything else is a ValueError."""
+    if factory is None:
+        return "rawtoaces v1"
+    name, module = getattr(factory, "__name__", None), getattr(factory, "__module__", "") or ""
+    if name in _IDT_OBJECTIVES and module.split(".")[0] in ("chromata", "colour"):
+        return _IDT_OBJECTIVES[name]
+    raise ValueError(
+        f"matrix_idt fits colour-science's three objectives only (optimisation_factory_rawtoaces_v1, "
+        f"optimisation_factory_Jzazbz, optimisation_factory_Oklab_15, chromata's or colour's), not {factory!r}"
+    )
+
+
 def matrix_idt(
     sensitivities: Any,
     illuminant: Any,
@@ -975,7 +1092,11 @@ def matrix_idt(
     CIE 1931 2° observer on 380–780 nm at 5 nm) adapted to the ACES white by
     `chromatic_adaptation_transform`. Every spectrum is taken on the CMFs' grid. The fit is
     Levenberg–Marquardt to convergence (rawtoaces: Ceres; colour: BFGS); only this objective is
-    built in: `optimisation_factory` must be None and `optimisation_kwargs` empty.
+    `optimisation_factory` chooses the objective: None or `optimisation_factory_rawtoaces_v1`
+    (the above), `optimisation_factory_Jzazbz` or `optimisation_factory_Oklab_15` (chromata's or
+    colour-science's; B is then 3×6 on root-polynomial terms); the sums of distances are fitted
+    by damped Newton steps to convergence (colour: BFGS). `optimisation_kwargs` (colour's
+    options for scipy's minimiser) must be empty.
 
     Examples
     --------
@@ -988,11 +1109,9 @@ def matrix_idt(
     """
     from .spectral import Spectrum
 
-    if optimisation_factory is not None or optimisation_kwargs:
-        raise ValueError(
-            "matrix_idt fits RAW to ACES v1's objective (CIE L*a*b* least squares) only; "
-            "optimisation_factory must be None and optimisation_kwargs empty (the Jzazbz and Oklab factories are not provided)"
-        )
+    objective = _idt_objective(optimisation_factory)
+    if optimisation_kwargs:
+        raise ValueError(f"optimisation_kwargs (options for colour's scipy minimiser) must be empty, got {optimisation_kwargs!r}")
     # The steps, every spectrum on the CMFs' grid.
     c = _cmfs_spectrum(cmfs)
     sens = Spectrum(c.wavelengths, _on(_rows3(sensitivities, "sensitivities"), c.wavelengths, "sensitivities"))
@@ -1000,8 +1119,8 @@ def matrix_idt(
     light = normalise_illuminant(illuminant, sens)
     RGB, b = training_data_sds_to_RGB(training, sens, light)
     XYZ = training_data_sds_to_XYZ(training, c, light, chromatic_adaptation_transform)
-    m, _ = _core.idt_rawtoaces_v1(RGB, XYZ)
-    B = np.array(m).reshape(3, 3)
+    m, _ = _core.idt_matrix(RGB, XYZ, objective)
+    B = np.array(m).reshape(3, -1)
     return (B, b, XYZ, RGB) if additional_data else (B, b)
 
 
@@ -1031,6 +1150,9 @@ __all__ += [
     "generate_illuminants_rawtoaces_v1",
     "MSDS_ACES_RICD",
     "MSDS_CAMERA_SENSITIVITIES",
+    "optimisation_factory_rawtoaces_v1",
+    "optimisation_factory_Jzazbz",
+    "optimisation_factory_Oklab_15",
     "FLARE_PERCENTAGE",
     "S_FLARE_FACTOR",
     "sd_to_aces_relative_exposure_values",

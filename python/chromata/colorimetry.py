@@ -107,6 +107,10 @@ __all__ = [
     "Lab_to_LCHab",
     "LCHab_to_Lab",
     "XYZ_to_Luv",
+    "XYZ_to_Jzazbz",
+    "Jzazbz_to_XYZ",
+    "XYZ_to_Oklab",
+    "Oklab_to_XYZ",
     "Luv_to_XYZ",
     "Luv_to_uv",
     "uv_to_Luv",
@@ -1459,6 +1463,60 @@ def Luv_to_XYZ(Luv: ArrayLike, white: ArrayLike | str | None = None) -> NDArray[
     [0.20654, 0.121972, 0.05137]
     """
     return _core.luv_to_xyz(as_float64(Luv, "Luv"), _white_XYZ(white))
+
+
+def XYZ_to_Jzazbz(XYZ_D65: ArrayLike) -> NDArray[np.float64]:
+    """CIE XYZ (D65, absolute: cd/m²) → Jzazbz (Safdar, Cui, Kim & Luo 2017), colour-science's
+    `XYZ_to_Jzazbz`: the cone signals by the SMPTE ST 2084 inverse EOTF with the paper's
+    m₂ = 1.7·2523/32, then the opponent matrix and J's compression. Negative values continue
+    by sign-preserving powers.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_Jzazbz([0.20654008, 0.12197225, 0.05136952]).round(8).tolist()  # colour's: 0.0053504…, 0.0092430…, 0.0052600…
+    [0.00535048, 0.00924302, 0.00526007]
+    """
+    return _core.uniform_space(as_float64(XYZ_D65, "XYZ"), "XYZ to Jzazbz")
+
+
+def Jzazbz_to_XYZ(Jzazbz: ArrayLike) -> NDArray[np.float64]:
+    """Jzazbz → CIE XYZ (D65, absolute), the inverse of `XYZ_to_Jzazbz` (a negative cone signal
+    is clamped to 0, as the ST 2084 EOTF does).
+
+    Examples
+    --------
+    >>> import chromata
+    >>> xyz = chromata.Jzazbz_to_XYZ(chromata.XYZ_to_Jzazbz([0.20654008, 0.12197225, 0.05136952]))
+    >>> xyz.round(8).tolist()
+    [0.20654008, 0.12197225, 0.05136952]
+    """
+    return _core.uniform_space(as_float64(Jzazbz, "Jzazbz"), "Jzazbz to XYZ")
+
+
+def XYZ_to_Oklab(XYZ: ArrayLike) -> NDArray[np.float64]:
+    """CIE XYZ (D65, white Y = 1) → Oklab (Ottosson 2020), colour-science's `XYZ_to_Oklab`:
+    M₁, the (sign-preserving) cube root, M₂.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.XYZ_to_Oklab([0.20654008, 0.12197225, 0.05136952]).round(7).tolist()  # colour's: 0.5163401…, 0.154695…, 0.0628957…
+    [0.5163402, 0.154695, 0.0628958]
+    """
+    return _core.uniform_space(as_float64(XYZ, "XYZ"), "XYZ to Oklab")
+
+
+def Oklab_to_XYZ(Lab: ArrayLike) -> NDArray[np.float64]:
+    """Oklab → CIE XYZ (D65, white Y = 1), the inverse of `XYZ_to_Oklab`.
+
+    Examples
+    --------
+    >>> import chromata
+    >>> chromata.Oklab_to_XYZ([0.51634019, 0.154695, 0.06289579]).round(7).tolist()  # colour's: 0.20654008, 0.12197225, 0.05136952 (rounded input)
+    [0.2065401, 0.1219722, 0.0513695]
+    """
+    return _core.uniform_space(as_float64(Lab, "Lab"), "Oklab to XYZ")
 
 
 def Luv_to_uv(Luv: ArrayLike, white: ArrayLike | str | None = None) -> NDArray[np.float64]:

@@ -290,20 +290,21 @@ fn idt_training_xyz<'py>(
     output(py, xyz.into_iter().flatten().collect(), &[m], Some(3))
 }
 
-/// The RAW to ACES v1 IDT matrix of white-balanced camera RGB `(m, 3)` and adapted XYZ `(m, 3)`:
-/// (B as 9 values, root of the summed squared ΔE*ab).
+/// The IDT matrix of white-balanced camera RGB `(m, 3)` and adapted XYZ `(m, 3)` fitted by
+/// `objective` ("rawtoaces v1", "Jzazbz", "Oklab 15"): (B row-major, 3 × 3 or 3 × 6 values, the
+/// objective's value).
 #[pyfunction]
-fn idt_rawtoaces_v1<'py>(
+fn idt_matrix<'py>(
     py: Python<'py>,
     rgb: PyReadonlyArrayDyn<'py, f64>,
     xyz: PyReadonlyArrayDyn<'py, f64>,
+    objective: &str,
 ) -> PyResult<(Vec<f64>, f64)> {
+    let objective = idt::IdtObjective::from_name(objective).map_err(to_py_err)?;
     let aces = chromata::rgb::color_space("ACES2065-1").map_err(to_py_err)?;
     let (a, b) = (input(&rgb, Some(3), "RGB")?, input(&xyz, Some(3), "XYZ")?);
     let (a, b) = (triples(a.data(), "RGB")?, triples(b.data(), "XYZ")?);
-    let (m, e) =
-        detach(py, || idt::rawtoaces_v1_matrix(&a, &b, aces.rgb_to_xyz, aces.white_xyz())).map_err(to_py_err)?;
-    Ok((flat(&m), e))
+    detach(py, || idt::idt_matrix(&a, &b, aces.rgb_to_xyz, aces.white_xyz(), objective)).map_err(to_py_err)
 }
 
 /// Camera RGB `(..., 3)` → ACES2065-1 by P-2013-001 with IDT matrix B (9 values), multipliers b.
@@ -385,7 +386,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(idt_normalise_illuminant, m)?)?;
     m.add_function(wrap_pyfunction!(idt_training_rgb, m)?)?;
     m.add_function(wrap_pyfunction!(idt_training_xyz, m)?)?;
-    m.add_function(wrap_pyfunction!(idt_rawtoaces_v1, m)?)?;
+    m.add_function(wrap_pyfunction!(idt_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(idt_camera_rgb_to_aces, m)?)?;
     m.add_function(wrap_pyfunction!(camera_data, m)?)?;
     m.add_function(wrap_pyfunction!(camera_sensitivity_names, m)?)?;

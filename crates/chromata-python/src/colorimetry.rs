@@ -107,6 +107,23 @@ against_white!(upvp_l_to_luv, "u'v'L", 3, upvp_l_to_luv_row);
 rows_against_white!(xyz_to_uvw, "XYZ", 3, uvw::xyz_to_uvw_rows);
 against_white!(uvw_to_xyz, "UVW", 3, uvw::uvw_to_xyz);
 
+/// A uniform colour space conversion `(..., 3)` → `(..., 3)` by name: "XYZ to Jzazbz",
+/// "Jzazbz to XYZ", "XYZ to Oklab", "Oklab to XYZ".
+#[pyfunction]
+fn uniform_space<'py>(py: Python<'py>, a: PyReadonlyArrayDyn<'py, f64>, which: &str) -> Out<'py> {
+    use chromata::colorimetry::uniform as u;
+    let (f, label): (fn([f64; 3]) -> [f64; 3], &str) = match which {
+        "XYZ to Jzazbz" => (u::xyz_to_jzazbz, "XYZ"),
+        "Jzazbz to XYZ" => (u::jzazbz_to_xyz, "Jzazbz"),
+        "XYZ to Oklab" => (u::xyz_to_oklab, "XYZ"),
+        "Oklab to XYZ" => (u::oklab_to_xyz, "Oklab"),
+        _ => return Err(pyo3::exceptions::PyValueError::new_err(format!("unknown conversion {which:?}"))),
+    };
+    let a = input(&a, Some(3), label)?;
+    let out = detach(py, || map_rows::<3, 3, _>(a.data(), f));
+    output(py, out, a.lead(), Some(3))
+}
+
 fn upvp_l_to_luv_row([u, v, l]: [f64; 3], white: [f64; 3]) -> [f64; 3] {
     luv::upvp_to_luv([u, v], l, white)
 }
@@ -627,6 +644,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(lab_to_lch, m)?)?;
     m.add_function(wrap_pyfunction!(lch_to_lab, m)?)?;
     m.add_function(wrap_pyfunction!(xyz_to_luv, m)?)?;
+    m.add_function(wrap_pyfunction!(uniform_space, m)?)?;
     m.add_function(wrap_pyfunction!(luv_to_xyz, m)?)?;
     m.add_function(wrap_pyfunction!(luv_to_upvp, m)?)?;
     m.add_function(wrap_pyfunction!(upvp_l_to_luv, m)?)?;

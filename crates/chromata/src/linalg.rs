@@ -163,6 +163,146 @@ pub fn levenberg_marquardt<const N: usize>(
     (c, err)
 }
 
+/// What `minimise_by_differences` lowers over the residual vector r(x).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Loss {
+    /// Σ rₖ² (least squares).
+    SumOfSquares,
+    /// Σᵢ ‖rᵢ‖ over consecutive groups of this many residuals (a sum of distances, e.g. one
+    /// colour difference per patch).
+    SumOfNorms(usize),
+}
+
+/// Minimises `loss` over r(x) (`residuals(x, r)` fills r) from `start`, by damped Gauss–Newton
+/// steps with a central-difference Jacobian J (the residuals must be smooth). Least squares:
+/// Levenberg–Marquardt on JᵀJ. A sum of norms: the Newton model of the norms,
+/// Σ Jᵢᵀ(I − r̂ᵢr̂ᵢᵀ)Jᵢ/‖rᵢ‖, damped by the diagonal of Σ JᵢᵀJᵢ/‖rᵢ‖ (the majoriser iteratively
+/// reweighted least squares steps on, so a large damping is a safe step). A step is taken when
+/// it lowers the loss (the damping × 0.3), else the damping rises tenfold (up to 12 times); the
+/// fit ends when a step moves no parameter by more than 1e-12 of itself or lowers the loss by
+/// no more than 1e-15 of it, when no step helps, or after `iterations`. Returns x and the loss there.
+pub fn minimise_by_differences(
+    start: &[f64],
+    residuals: impl Fn(&[f64], &mut Vec<f64>),
+    loss: Loss,
+    iterations: usize,
+) -> (Vec<f64>, f64) {
+    let p = start.len();
+    let value = |r: &[f64]| match loss {
+        Loss::SumOfSquares => r.iter().map(|v| v * v).sum::<f64>(),
+        Loss::SumOfNorms(g) => r.chunks(g).map(|c| c.iter().map(|v| v * v).sum::<f64>().sqrt()).sum(),
+    };
+    let mut x = start.to_vec();
+    let (mut r, mut trial_r, mut plus) = (Vec::new(), Vec::new(), Vec::new());
+    residuals(&x, &mut r);
+    let mut cost = value(&r);
+    let mut mu = 1e-3;
+    // The Jacobian, one row per residual, p columns.
+    let mut jac = vec![0.0; r.len() * p];
+    let (mut xp, mut xm) = (x.clone(), x.clone());
+    let group = match loss {
+        Loss::SumOfSquares => 1,
+        Loss::SumOfNorms(g) => g,
+    };
+    let (mut model, mut damp, mut grad, mut jr) = (vec![0.0; p * p], vec![0.0; p], vec![0.0; p], vec![0.0; p]);
+    for _ in 0..iterations {
+        for k in 0..p {
+            let h = 1e-7 * x[k].abs().max(1.0);
+            xp.copy_from_slice(&x);
+            xm.copy_from_slice(&x);
+            xp[k] += h;
+            xm[k] -= h;
+            residuals(&xp, &mut plus);
+            residuals(&xm, &mut trial_r);
+            for (i, (a, b)) in plus.iter().zip(&trial_r).enumerate() {
+                jac[i * p + k] = (a - b) / (2.0 * h);
+            }
+        }
+        // model: the Hessian the step solves with; damp: the diagonal the damping scales.
+        model.fill(0.0);
+        damp.fill(0.0);
+        grad.fill(0.0);
+        for (gi, rg) in r.chunks(group).enumerate() {
+            let rows = &jac[gi * group * p..(gi * group + rg.len()) * p];
+            let weight = match loss {
+                Loss::SumOfSquares => 1.0,
+                Loss::SumOfNorms(_) => {
+                    let n = rg.iter().map(|v| v * v).sum::<f64>().sqrt();
+                    if n < 1e-150 {
+                        // A group fitted exactly (a black patch): its norm has no gradient to
+                        // follow there and no curvature to model; it adds to the loss only
+                        // where a step moves it.
+                        continue;
+                    }
+                    1.0 / n
+                }
+            };
+            // Jᵢᵀrᵢ, and w·JᵢᵀJᵢ into the upper triangle.
+            jr.fill(0.0);
+            for (row, rv) in rows.chunks_exact(p).zip(rg) {
+                for a in 0..p {
+                    jr[a] += row[a] * rv;
+                    let wa = weight * row[a];
+                    damp[a] += wa * row[a];
+                    for b in a..p {
+                        model[a * p + b] += wa * row[b];
+                    }
+                }
+            }
+            for a in 0..p {
+                grad[a] += weight * jr[a];
+                if let Loss::SumOfNorms(_) = loss {
+                    // The norm's curvature: −(Jᵢᵀr̂ᵢ)(Jᵢᵀr̂ᵢ)ᵀ/‖rᵢ‖ = −w³·(Jᵢᵀrᵢ)(Jᵢᵀrᵢ)ᵀ.
+                    let wa = weight * weight * weight * jr[a];
+                    for b in a..p {
+                        model[a * p + b] -= wa * jr[b];
+                    }
+                }
+            }
+        }
+        // (damp: the diagonal of Σ w·JᵢᵀJᵢ, before the curvature.) The lower triangle.
+        for a in 0..p {
+            for b in 0..a {
+                model[a * p + b] = model[b * p + a];
+            }
+        }
+        let mut stepped = false;
+        for _ in 0..12 {
+            let mut a = model.clone();
+            for k in 0..p {
+                a[k * p + k] += mu * damp[k].max(1e-12);
+            }
+            let Some(d) = solve(a, grad.clone(), p) else {
+                mu *= 10.0;
+                continue;
+            };
+            let trial: Vec<f64> = x.iter().zip(&d).map(|(xk, dk)| xk - dk).collect();
+            residuals(&trial, &mut trial_r);
+            let trial_cost = value(&trial_r);
+            if trial_cost.is_finite() && trial_cost <= cost {
+                // Converged: the step is below 1e-12 of the parameters, or the loss fell by no
+                // more than its rounding (the last steps then only trade rounding errors).
+                let small = d.iter().zip(&x).all(|(dk, xk)| dk.abs() <= 1e-12 * xk.abs().max(1.0))
+                    || cost - trial_cost <= 1e-15 * cost;
+                x = trial;
+                std::mem::swap(&mut r, &mut trial_r);
+                cost = trial_cost;
+                mu = (mu * 0.3).max(1e-12);
+                stepped = true;
+                if small {
+                    return (x, cost);
+                }
+                break;
+            }
+            mu *= 10.0;
+        }
+        if !stepped {
+            break;
+        }
+    }
+    (x, cost)
+}
+
 #[cfg(test)]
 mod tests {
     /// Least squares by the pseudo-inverse against independent constructions: an exactly
@@ -191,6 +331,40 @@ mod tests {
         let got = super::least_squares_pinv(&[1.0, 1.0, 1.0, 1.0], &[2.0, 2.0], 2, 2, 1, 1e-15).unwrap();
         assert!((got[0] - 1.0).abs() < 1e-14 && (got[1] - 1.0).abs() < 1e-14, "{got:?}");
         assert!(super::least_squares_pinv(&[f64::NAN, 1.0], &[1.0], 1, 2, 1, 1e-15).is_none());
+    }
+
+    /// `minimise_by_differences` against independent constructions: the geometric median (the
+    /// point of least summed distance) of the corners of a convex quadrilateral is where its
+    /// diagonals cross (a classical property: any other point is farther from each pair of
+    /// opposite corners, by the triangle inequality); least squares on a line through exact
+    /// points recovers the line.
+    #[test]
+    fn minimises_sums_of_norms_and_squares() {
+        use super::{minimise_by_differences, Loss};
+        let corners = [[0.0, 0.0], [4.0, 0.5], [5.0, 3.0], [0.5, 4.0]];
+        let residuals = |x: &[f64], out: &mut Vec<f64>| {
+            out.clear();
+            for c in corners {
+                out.extend([x[0] - c[0], x[1] - c[1]]);
+            }
+        };
+        // The diagonals (0,0)–(5,3) and (4,0.5)–(0.5,4): t·(5,3) = (4,0.5) + s·(−3.5,3.5).
+        let (a, b) = ([5.0, 3.0], [4.0, 0.5]);
+        let d = [-3.5, 3.5];
+        let t = (b[0] * d[1] - b[1] * d[0]) / (a[0] * d[1] - a[1] * d[0]);
+        let crossing = [t * a[0], t * a[1]];
+        let (x, _) = minimise_by_differences(&[1.0, 1.0], residuals, Loss::SumOfNorms(2), 500);
+        // Within ~√ε of a smooth minimum the loss is flat to its rounding, so steps can be
+        // judged no closer than that: 1e-8 here (measured 2e-9).
+        assert!((x[0] - crossing[0]).abs() < 1e-8 && (x[1] - crossing[1]).abs() < 1e-8, "{x:?} {crossing:?}");
+        // y = 0.25 + 1.5·x through five points, fitted from (0, 0).
+        let points: Vec<[f64; 2]> = (0..5).map(|i| [i as f64, 0.25 + 1.5 * i as f64]).collect();
+        let line = |x: &[f64], out: &mut Vec<f64>| {
+            out.clear();
+            out.extend(points.iter().map(|p| x[0] + x[1] * p[0] - p[1]));
+        };
+        let (x, cost) = minimise_by_differences(&[0.0, 0.0], line, Loss::SumOfSquares, 100);
+        assert!((x[0] - 0.25).abs() < 1e-10 && (x[1] - 1.5).abs() < 1e-10 && cost < 1e-18, "{x:?} {cost}");
     }
 
     #[test]

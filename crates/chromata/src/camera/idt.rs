@@ -12,7 +12,10 @@
 //!    the CIELAB differences (white: the ACES white), under the constraint that each row sums
 //!    to 1 so that the neutral stays neutral (six free entries; `whitepoint_preserving`).
 //!    rawtoaces minimises the same sum of squares with Ceres; here Levenberg–Marquardt from the
-//!    identity with a central-difference Jacobian, to a relative step of 1e-12.
+//!    identity with a central-difference Jacobian, to a relative step of 1e-12. colour-science's
+//!    two other objectives (`IdtObjective`): the sum of the Jzazbz distances (3×3), and the sum
+//!    of the Oklab distances with B 3×6 on root-polynomial terms; both by damped Newton steps
+//!    on the sum of norms (`linalg::minimise_by_differences`).
 //!
 //! Every spectrum is sampled on one wavelength grid; the sums are plain sums over it.
 
@@ -20,6 +23,7 @@ use crate::adaptation::{matrix_chromatic_adaptation, Cat};
 use crate::colorimetry::lab::xyz_to_lab;
 use crate::error::Result;
 use crate::invalid;
+use crate::linalg::{minimise_by_differences, Loss};
 use crate::math::Mat3;
 
 /// The white-balance multipliers of camera `sensitivities` (R, G, B per wavelength) under
@@ -104,20 +108,69 @@ pub fn whitepoint_preserving(m: [[f64; 3]; 3], rgb_w: [f64; 3]) -> Mat3 {
     Mat3(std::array::from_fn(|r| [m[r][0], m[r][1], rgb_w[r] - m[r][0] - m[r][1]]))
 }
 
-/// The rawtoaces v1 IDT matrix B `(3 × 3)`: white-balanced camera `rgb` → ACES2065-1, fitted to
-/// the training `xyz` (adapted to the ACES white) by least squares on their CIELAB differences,
-/// rows summing to 1; `rgb_to_xyz` and `white` are ACES2065-1's matrix and white (Y = 1).
-/// Returns B and the root of the sum of squared ΔE*ab (colour-science's objective value).
-pub fn rawtoaces_v1_matrix(
+/// The objective an IDT matrix is fitted to (colour-science's optimisation factories). Each
+/// fits B from white-balanced camera RGB (or its expansion) to ACES2065-1, each row of B summing
+/// to 1 so that the neutral stays neutral, starting from the identity.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IdtObjective {
+    /// RAW to ACES v1 (`optimisation_factory_rawtoaces_v1`): least squares on the CIELAB
+    /// differences, the ACES white as CIELAB's; B is 3×3. Its value: √(Σ ΔE*ab²).
+    RawtoacesV1,
+    /// `optimisation_factory_Jzazbz`: the sum of the patches' Jzazbz distances (Safdar et al.
+    /// 2017, the XYZ taken as absolute); B is 3×3.
+    Jzazbz,
+    /// `optimisation_factory_Oklab_15`: the sum of the patches' Oklab distances (Ottosson
+    /// 2020), B 3×6 on Finlayson et al. 2015's root-polynomial terms of degree 2 (R, G, B,
+    /// √RG, √GB, √RB), fifteen free entries.
+    Oklab15,
+}
+
+impl IdtObjective {
+    /// By name: "rawtoaces v1", "Jzazbz", "Oklab 15" (colour's factory names also:
+    /// "optimisation_factory_Jzazbz", …).
+    pub fn from_name(name: &str) -> Result<Self> {
+        use IdtObjective::*;
+        let entries = [
+            ("rawtoaces v1", RawtoacesV1),
+            ("optimisation_factory_rawtoaces_v1", RawtoacesV1),
+            ("Jzazbz", Jzazbz),
+            ("optimisation_factory_Jzazbz", Jzazbz),
+            ("Oklab 15", Oklab15),
+            ("optimisation_factory_Oklab_15", Oklab15),
+        ];
+        crate::names::lookup("IDT objective", name, &entries, &["rawtoaces v1", "Jzazbz", "Oklab 15"])
+    }
+
+    /// The camera-side terms B applies to: 3, or 6 for `Oklab15`.
+    pub fn terms(self) -> usize {
+        if self == IdtObjective::Oklab15 {
+            6
+        } else {
+            3
+        }
+    }
+}
+
+/// The IDT matrix B `(3 × terms)`, row-major, fitted by `objective`: white-balanced camera
+/// `rgb` → ACES2065-1, fitted to the training `xyz` (adapted to the ACES white); `rgb_to_xyz`
+/// and `white` are ACES2065-1's matrix and white (Y = 1). Returns B and the objective's value
+/// there (colour-science's objective function's value).
+pub fn idt_matrix(
     rgb: &[[f64; 3]],
     xyz: &[[f64; 3]],
     rgb_to_xyz: Mat3,
     white: [f64; 3],
-) -> Result<(Mat3, f64)> {
-    // Three patches give nine residuals for the six free entries; fewer leave B undetermined.
-    if rgb.len() != xyz.len() || rgb.len() < 3 {
+    objective: IdtObjective,
+) -> Result<(Vec<f64>, f64)> {
+    use crate::colorimetry::uniform::{xyz_to_jzazbz, xyz_to_oklab};
+    let terms = objective.terms();
+    let free = 3 * (terms - 1);
+    // Three patches give nine residuals for the six free entries of a 3×3 B (two would fit any
+    // B exactly); a 3×6 B needs six for its fifteen.
+    let needed = free / 3 + 1;
+    if rgb.len() != xyz.len() || rgb.len() < needed {
         return Err(invalid!(
-            "the camera RGB and XYZ must be the same patches, at least 3 (B has six free entries), got {} and {}",
+            "the camera RGB and XYZ must be the same patches, at least {needed} (B has {free} free entries), got {} and {}",
             rgb.len(),
             xyz.len()
         ));
@@ -125,79 +178,56 @@ pub fn rawtoaces_v1_matrix(
     if !rgb.iter().chain(xyz).flatten().all(|v| v.is_finite()) {
         return Err(invalid!("the training colours are not all finite"));
     }
-    let target: Vec<[f64; 3]> = xyz.iter().map(|x| xyz_to_lab(*x, white)).collect();
-    let matrix =
-        |x: &[f64; 6]| whitepoint_preserving([[x[0], x[1], 0.0], [x[2], x[3], 0.0], [x[4], x[5], 0.0]], [1.0; 3]);
-    let residuals = |x: &[f64; 6], out: &mut Vec<f64>| {
+    let to_model = |x: [f64; 3]| match objective {
+        IdtObjective::RawtoacesV1 => xyz_to_lab(x, white),
+        IdtObjective::Jzazbz => xyz_to_jzazbz(x),
+        IdtObjective::Oklab15 => xyz_to_oklab(x),
+    };
+    let target: Vec<[f64; 3]> = xyz.iter().map(|x| to_model(*x)).collect();
+    let expansion = super::correction::Expansion::Finlayson2015 { degree: 2, root: true };
+    // Each patch's terms, padded with zeros to six (fixed-length products in the loop below).
+    let camera: Vec<[f64; 6]> = rgb
+        .iter()
+        .map(|c| {
+            let mut t = [0.0; 6];
+            if terms == 3 {
+                t[..3].copy_from_slice(c);
+            } else {
+                expansion.expand(*c, &mut t);
+            }
+            t
+        })
+        .collect();
+    // B from the free entries: each row's last entry makes the row sum to 1.
+    let matrix = |x: &[f64]| -> Vec<f64> {
+        let mut m = Vec::with_capacity(3 * terms);
+        for row in x.chunks_exact(terms - 1) {
+            m.extend_from_slice(row);
+            m.push(1.0 - row.iter().sum::<f64>());
+        }
+        m
+    };
+    let residuals = |x: &[f64], out: &mut Vec<f64>| {
         out.clear();
-        let m = rgb_to_xyz * matrix(x);
-        for (c, t) in rgb.iter().zip(&target) {
-            let lab = xyz_to_lab(m.mul_vec(*c), white);
-            out.extend([lab[0] - t[0], lab[1] - t[1], lab[2] - t[2]]);
+        // ACES2065-1 → XYZ folded into B once: XYZ = (A·B)·terms.
+        let b = matrix(x);
+        let mut m = [[0.0; 6]; 3];
+        for (r, row) in m.iter_mut().enumerate() {
+            for (c, v) in row[..terms].iter_mut().enumerate() {
+                *v = (0..3).map(|k| rgb_to_xyz.0[r][k] * b[k * terms + c]).sum();
+            }
+        }
+        for (c, t) in camera.iter().zip(&target) {
+            let xyz: [f64; 3] = std::array::from_fn(|r| (0..6).map(|k| m[r][k] * c[k]).sum());
+            let v = to_model(xyz);
+            out.extend([v[0] - t[0], v[1] - t[1], v[2] - t[2]]);
         }
     };
-    let sum_sq = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
-    let mut x = [1.0, 0.0, 0.0, 1.0, 0.0, 0.0];
-    let (mut r, mut trial_r, mut plus) = (Vec::new(), Vec::new(), Vec::new());
-    residuals(&x, &mut r);
-    let mut cost = sum_sq(&r);
-    let mut mu = 1e-3;
-    let mut jac = vec![[0.0; 6]; r.len()];
-    for _ in 0..200 {
-        // Central differences: the residuals are smooth (CIELAB's cube root away from zero).
-        for k in 0..6 {
-            let h = 1e-7 * x[k].abs().max(1.0);
-            let (mut xp, mut xm) = (x, x);
-            xp[k] += h;
-            xm[k] -= h;
-            residuals(&xp, &mut plus);
-            residuals(&xm, &mut trial_r);
-            for (row, (p, m)) in jac.iter_mut().zip(plus.iter().zip(&trial_r)) {
-                row[k] = (p - m) / (2.0 * h);
-            }
-        }
-        let mut jtj = vec![0.0; 36];
-        let mut g = vec![0.0; 6];
-        for (row, ri) in jac.iter().zip(&r) {
-            for a in 0..6 {
-                g[a] += row[a] * ri;
-                for b in 0..6 {
-                    jtj[a * 6 + b] += row[a] * row[b];
-                }
-            }
-        }
-        let mut stepped = false;
-        for _ in 0..12 {
-            let mut a = jtj.clone();
-            for k in 0..6 {
-                a[k * 6 + k] += mu * jtj[k * 6 + k].max(1e-12);
-            }
-            let Some(d) = crate::linalg::solve(a, g.clone(), 6) else {
-                mu *= 10.0;
-                continue;
-            };
-            let trial: [f64; 6] = std::array::from_fn(|k| x[k] - d[k]);
-            residuals(&trial, &mut trial_r);
-            let trial_cost = sum_sq(&trial_r);
-            if trial_cost.is_finite() && trial_cost <= cost {
-                let small = d.iter().zip(&x).all(|(dk, xk)| dk.abs() <= 1e-12 * xk.abs().max(1.0));
-                x = trial;
-                std::mem::swap(&mut r, &mut trial_r);
-                cost = trial_cost;
-                mu = (mu * 0.3).max(1e-12);
-                stepped = true;
-                if small {
-                    return Ok((matrix(&x), cost.sqrt()));
-                }
-                break;
-            }
-            mu *= 10.0;
-        }
-        if !stepped {
-            break;
-        }
-    }
-    Ok((matrix(&x), cost.sqrt()))
+    let start: Vec<f64> = (0..3).flat_map(|r| (0..terms - 1).map(move |c| if r == c { 1.0 } else { 0.0 })).collect();
+    let loss = if objective == IdtObjective::RawtoacesV1 { Loss::SumOfSquares } else { Loss::SumOfNorms(3) };
+    let (x, cost) = minimise_by_differences(&start, residuals, loss, 500);
+    let value = if loss == Loss::SumOfSquares { cost.sqrt() } else { cost };
+    Ok((matrix(&x), value))
 }
 
 /// Camera RGB → ACES2065-1 relative exposure values by P-2013-001: k·B·(b ⊙ RGB / min b), the
@@ -294,9 +324,10 @@ mod tests {
     use crate::adaptation::CAT02;
 
     /// An independent construction: a camera whose sensitivities are an exact linear mix of the
-    /// CMFs (a Luther camera) has an exact IDT: the fit finds the matrix that maps its
-    /// white-balanced RGB back to the adapted XYZ in ACES RGB, with ΔE ≈ 0. (The returned error
-    /// is the root of the sum of squared ΔE*ab over the patches.)
+    /// CMFs (a Luther camera) has an exact IDT: each objective's fit finds the matrix that maps
+    /// its white-balanced RGB back to the adapted XYZ in ACES RGB, with a difference ≈ 0 (the
+    /// RAW to ACES value is the root of the summed squared ΔE*ab, the others sums of distances;
+    /// Oklab's 3×6 B has the 3×3 one in its first columns and zeros on the root terms).
     #[test]
     fn a_luther_camera_is_fitted_exactly() {
         let obs = crate::spectral::observer::Observer::Cie1931_2.cmfs();
@@ -316,12 +347,26 @@ mod tests {
         let aces = crate::rgb::color_space("ACES2065-1").unwrap();
         let white = aces.white_xyz();
         let xyz = training_xyz(&training, &cmfs, &ill, Some(Cat::Matrix(CAT02)), white).unwrap();
-        let (b, error) = rawtoaces_v1_matrix(&rgb, &xyz, aces.rgb_to_xyz, white).unwrap();
-        assert!(error < 1e-6, "ΔE {error} {b:?}");
-        for row in b.0 {
+        let (exact, error) = idt_matrix(&rgb, &xyz, aces.rgb_to_xyz, white, IdtObjective::RawtoacesV1).unwrap();
+        assert!(error < 1e-6, "ΔE {error} {exact:?}");
+        for objective in [IdtObjective::Jzazbz, IdtObjective::Oklab15] {
+            let (b, value) = idt_matrix(&rgb, &xyz, aces.rgb_to_xyz, white, objective).unwrap();
+            let k = objective.terms();
+            assert!(value < 1e-7, "{objective:?} {value} {b:?}");
+            for r in 0..3 {
+                assert!((b[r * k..(r + 1) * k].iter().sum::<f64>() - 1.0).abs() < 1e-12);
+                for c in 0..k {
+                    let expected = if c < 3 { exact[r * 3 + c] } else { 0.0 };
+                    assert!((b[r * k + c] - expected).abs() < 1e-5, "{objective:?} {b:?} {exact:?}");
+                }
+            }
+        }
+        for row in exact.chunks(3) {
             assert!((row.iter().sum::<f64>() - 1.0).abs() < 1e-12);
         }
-        assert!(rawtoaces_v1_matrix(&rgb[..3], &xyz, aces.rgb_to_xyz, white).is_err());
+        assert!(idt_matrix(&rgb[..2], &xyz[..2], aces.rgb_to_xyz, white, IdtObjective::RawtoacesV1).is_err());
+        assert!(idt_matrix(&rgb[..5], &xyz[..5], aces.rgb_to_xyz, white, IdtObjective::Oklab15).is_err());
+        assert!(IdtObjective::from_name("optimisation_factory_Oklab_15").unwrap() == IdtObjective::Oklab15);
         assert_eq!(whitepoint_preserving([[0.5, 0.25, 9.0]; 3], [1.0; 3]).0[0], [0.5, 0.25, 0.25]);
         assert_eq!(camera_rgb_to_aces([0.5, 2.0, 0.1], &Mat3::IDENTITY, [2.0, 1.0, 1.0], 1.0, true), [1.0, 1.0, 0.1]);
     }

@@ -7,7 +7,8 @@
 //! U*V*W* (`uvw`), dominant wavelength and purity (`dominant`), and the photometry of lights
 //! (`photometry`: flux, efficiency, efficacy, mesopic functions of CIE 191:2010), and the CIE
 //! observers from the experiments' RGB functions and the cone fundamentals
-//! (`cmf_transformations`), whiteness and yellowness indices (`whiteness`).
+//! (`cmf_transformations`), whiteness and yellowness indices (`whiteness`), and the uniform
+//! colour spaces Jzazbz (Safdar et al. 2017) and Oklab (Ottosson 2020) (`uniform`).
 //! Standards: CIE 015:2018.
 //!
 //! Tristimulus values from spectra by summation (CIE 015:2018 §7): X = k Σ φ(λ) x̄(λ) Δλ.
@@ -38,6 +39,7 @@ pub mod lightness;
 pub mod luv;
 pub mod photometry;
 pub mod solid;
+pub mod uniform;
 pub mod uvw;
 pub mod whiteness;
 
