@@ -122,6 +122,8 @@ def resolve_name(name: Any, known: Sequence[str], kind: str) -> str:
     ValueError naming the closest entry."""
     canon = _canon
     if isinstance(name, str):
+        if name in known:  # spelled as listed: the common case, without canonicalising
+            return name
         wanted = canon(name)
         for entry in known:
             if canon(entry) == wanted:

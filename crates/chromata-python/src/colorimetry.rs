@@ -120,7 +120,13 @@ fn uniform_space<'py>(py: Python<'py>, a: PyReadonlyArrayDyn<'py, f64>, which: &
         _ => return Err(pyo3::exceptions::PyValueError::new_err(format!("unknown conversion {which:?}"))),
     };
     let a = input(&a, Some(3), label)?;
-    let out = detach(py, || map_rows::<3, 3, _>(a.data(), f));
+    let out = match which {
+        // Jzazbz both ways and Oklab forward by their row kernels (the powers vectorised).
+        "XYZ to Jzazbz" => detach(py, || map_chunks(a.data(), 3, 3, u::xyz_to_jzazbz_rows)),
+        "XYZ to Oklab" => detach(py, || map_chunks(a.data(), 3, 3, u::xyz_to_oklab_rows)),
+        "Jzazbz to XYZ" => detach(py, || map_chunks(a.data(), 3, 3, u::jzazbz_to_xyz_rows)),
+        _ => detach(py, || map_rows::<3, 3, _>(a.data(), f)),
+    };
     output(py, out, a.lead(), Some(3))
 }
 

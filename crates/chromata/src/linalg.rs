@@ -34,6 +34,71 @@ pub fn solve(mut a: Vec<f64>, mut b: Vec<f64>, n: usize) -> Option<Vec<f64>> {
     Some(b)
 }
 
+/// The least-squares solution of A·X = B (shapes as `least_squares_pinv`) by Householder QR
+/// with column pivoting (Businger & Golub 1965), when A has at least as many rows as columns
+/// and its pivoted R is far from rank deficient: every |r_jj| above 1e-7 of |r_00|. Then A has
+/// full column rank with σ_min far above any pseudo-inverse cut-off, so A⁺·B is this unique
+/// least-squares solution and the SVD is not needed (a tenth of its cost on a chart's 24 × 10);
+/// otherwise None, and the caller takes the SVD.
+fn well_conditioned_least_squares(a: &[f64], b: &[f64], n: usize, t: usize, m: usize) -> Option<Vec<f64>> {
+    if n < t || t == 0 {
+        return None;
+    }
+    // Columns, each contiguous (the reflections run down columns): A's, then B's.
+    let mut cols: Vec<Vec<f64>> = (0..t).map(|j| (0..n).map(|i| a[i * t + j]).collect()).collect();
+    let mut rhs: Vec<Vec<f64>> = (0..m).map(|j| (0..n).map(|i| b[i * m + j]).collect()).collect();
+    let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
+    let mut perm: Vec<usize> = (0..t).collect();
+    let mut diag = vec![0.0; t];
+    let mut v = vec![0.0; n];
+    for k in 0..t {
+        // The pivot: the remaining column of largest norm below row k.
+        let (p, best) =
+            (k..t)
+                .map(|j| (j, dot(&cols[j][k..], &cols[j][k..])))
+                .fold((k, -1.0), |acc, x| if x.1 > acc.1 { x } else { acc });
+        cols.swap(k, p);
+        perm.swap(k, p);
+        let norm = best.sqrt();
+        if !(norm > 0.0) {
+            return None;
+        }
+        // The reflection I − 2vvᵀ/vᵀv taking column k below the diagonal to (α, 0, …).
+        let alpha = if cols[k][k] > 0.0 { -norm } else { norm };
+        let v = &mut v[k..];
+        v.copy_from_slice(&cols[k][k..]);
+        v[0] -= alpha;
+        let vv = dot(v, v);
+        diag[k] = alpha;
+        if diag[k].abs() <= 1e-7 * diag[0].abs() {
+            return None;
+        }
+        if vv > 0.0 {
+            for col in cols[k + 1..].iter_mut().chain(rhs.iter_mut()) {
+                let x = &mut col[k..];
+                let f = 2.0 * dot(v, x) / vv;
+                for (xi, vi) in x.iter_mut().zip(v.iter()) {
+                    *xi -= f * vi;
+                }
+            }
+        }
+    }
+    // R·Y = (QᵀB) on the first t rows (R's row r, column c is cols[c][r]), back to A's column
+    // order: X[perm[j]] = Y[j].
+    let mut x = vec![0.0; t * m];
+    let mut y = vec![0.0; t];
+    for (j, q) in rhs.iter().enumerate() {
+        for row in (0..t).rev() {
+            let s: f64 = (row + 1..t).map(|c| cols[c][row] * y[c]).sum();
+            y[row] = (q[row] - s) / diag[row];
+        }
+        for (jj, &col) in perm.iter().enumerate() {
+            x[col * m + j] = y[jj];
+        }
+    }
+    Some(x)
+}
+
 /// The minimal-norm least-squares solution X (`t × m`, row-major) of A·X = B for A `n × t` and
 /// B `n × m` (row-major): X = A⁺·B with A⁺ the Moore–Penrose pseudo-inverse, singular values at
 /// or below `rcond`·σ_max dropped (numpy's `pinv` drops those ≤ 1e-15·σ_max). The SVD is
@@ -44,6 +109,9 @@ pub fn least_squares_pinv(a: &[f64], b: &[f64], n: usize, t: usize, m: usize, rc
     assert!(a.len() == n * t && b.len() == n * m, "least_squares_pinv: A is n × t and B n × m");
     if !a.iter().chain(b).all(|v| v.is_finite()) {
         return None;
+    }
+    if let Some(x) = well_conditioned_least_squares(a, b, n, t, m) {
+        return Some(x);
     }
     // Columns of A (to be rotated into U·Σ) and of V, each contiguous.
     let mut u: Vec<Vec<f64>> = (0..t).map(|j| (0..n).map(|i| a[i * t + j]).collect()).collect();
@@ -365,6 +433,31 @@ mod tests {
         };
         let (x, cost) = minimise_by_differences(&[0.0, 0.0], line, Loss::SumOfSquares, 100);
         assert!((x[0] - 0.25).abs() < 1e-10 && (x[1] - 1.5).abs() < 1e-10 && cost < 1e-18, "{x:?} {cost}");
+    }
+
+    /// The QR path against an independent construction, the normal equations AᵀA·x = Aᵀb solved
+    /// by elimination, on a well-conditioned overdetermined system whose b is not in A's range;
+    /// and a nearly rank-deficient A (a column within 1e-9 of another) goes to the SVD instead.
+    #[test]
+    fn qr_least_squares_agrees_with_the_normal_equations() {
+        let (n, t) = (24, 7);
+        let a: Vec<f64> = (0..n * t)
+            .map(|k| (((k * 37 + 11) % 101) as f64 / 50.0 - 1.0) + if k % (t + 1) == 0 { 2.0 } else { 0.0 })
+            .collect();
+        let b: Vec<f64> = (0..n).map(|i| ((i * 13 % 17) as f64).sin()).collect();
+        let x = super::well_conditioned_least_squares(&a, &b, n, t, 1).expect("well conditioned");
+        let ata: Vec<f64> = (0..t * t).map(|k| (0..n).map(|i| a[i * t + k / t] * a[i * t + k % t]).sum()).collect();
+        let atb: Vec<f64> = (0..t).map(|j| (0..n).map(|i| a[i * t + j] * b[i]).sum()).collect();
+        let y = super::solve(ata, atb, t).unwrap();
+        for (p, q) in x.iter().zip(&y) {
+            assert!((p - q).abs() < 1e-12, "{x:?} {y:?}");
+        }
+        let mut near = a.clone();
+        for i in 0..n {
+            near[i * t + 1] = near[i * t] * (1.0 + 1e-9);
+        }
+        assert!(super::well_conditioned_least_squares(&near, &b, n, t, 1).is_none());
+        assert!(super::least_squares_pinv(&near, &b, n, t, 1, 1e-15).is_some());
     }
 
     #[test]

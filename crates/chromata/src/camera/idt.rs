@@ -207,8 +207,12 @@ pub fn idt_matrix(
         }
         m
     };
+    let to_model_rows = |xyz: &[f64], out: &mut [f64]| match objective {
+        IdtObjective::RawtoacesV1 => crate::colorimetry::lab::xyz_to_lab_rows(xyz, white, out),
+        IdtObjective::Jzazbz => crate::colorimetry::uniform::xyz_to_jzazbz_rows(xyz, out),
+        IdtObjective::Oklab15 => crate::colorimetry::uniform::xyz_to_oklab_rows(xyz, out),
+    };
     let residuals = |x: &[f64], out: &mut Vec<f64>| {
-        out.clear();
         // ACES2065-1 → XYZ folded into B once: XYZ = (A·B)·terms.
         let b = matrix(x);
         let mut m = [[0.0; 6]; 3];
@@ -217,10 +221,13 @@ pub fn idt_matrix(
                 *v = (0..3).map(|k| rgb_to_xyz.0[r][k] * b[k * terms + c]).sum();
             }
         }
-        for (c, t) in camera.iter().zip(&target) {
-            let xyz: [f64; 3] = std::array::from_fn(|r| (0..6).map(|k| m[r][k] * c[k]).sum());
-            let v = to_model(xyz);
-            out.extend([v[0] - t[0], v[1] - t[1], v[2] - t[2]]);
+        let xyz: Vec<f64> =
+            camera.iter().flat_map(|c| (0..3).map(move |r| (0..6).map(|k| m[r][k] * c[k]).sum::<f64>())).collect();
+        out.clear();
+        out.resize(xyz.len(), 0.0);
+        to_model_rows(&xyz, out);
+        for (v, t) in out.iter_mut().zip(target.iter().flatten()) {
+            *v -= t;
         }
     };
     let start: Vec<f64> = (0..3).flat_map(|r| (0..terms - 1).map(move |c| if r == c { 1.0 } else { 0.0 })).collect();

@@ -15,6 +15,7 @@
 
 use crate::fastmath;
 use crate::math::{Mat3, Vec3};
+use std::sync::OnceLock;
 
 /// sign(x)·|x|^p (powers of negative values keep the sign).
 #[inline]
@@ -56,18 +57,81 @@ pub fn xyz_to_jzazbz([x, y, z]: Vec3) -> Vec3 {
     [(1.0 + JZ_D) * i / (1.0 + JZ_D * i) - JZ_D0, a, b]
 }
 
+/// `xyz_to_jzazbz` over rows of XYZ (3 values each) into `out` (the same length), the powers
+/// vectorised (`fastmath::powf_in_place`): the same bits as the per-colour function.
+pub fn xyz_to_jzazbz_rows(xyz: &[f64], out: &mut [f64]) {
+    debug_assert_eq!(xyz.len(), out.len());
+    for (x, o) in xyz.chunks_exact(3).zip(out.chunks_exact_mut(3)) {
+        let xp = JZ_B * x[0] - (JZ_B - 1.0) * x[2];
+        let yp = JZ_G * x[1] - (JZ_G - 1.0) * x[0];
+        o.copy_from_slice(&JZ_XYZ_TO_LMS.mul_vec([xp, yp, x[2]]));
+    }
+    // spow(c / peak, m₁), then spow of the rational function to m₂: |·| through the slice
+    // power, the sign put back (as `spow`).
+    let mut negative: Vec<bool> = out.iter().map(|&c| c < 0.0).collect();
+    for c in out.iter_mut() {
+        *c = c.abs() / PQ_PEAK;
+    }
+    fastmath::powf_in_place(out, PQ_M1);
+    for (c, &neg) in out.iter_mut().zip(&negative) {
+        let yp = if neg { -*c } else { *c };
+        *c = (PQ_C1 + PQ_C2 * yp) / (PQ_C3 * yp + 1.0);
+    }
+    for (c, neg) in out.iter_mut().zip(negative.iter_mut()) {
+        *neg = *c < 0.0;
+        *c = c.abs();
+    }
+    fastmath::powf_in_place(out, JZ_M2);
+    for (o, neg) in out.chunks_exact_mut(3).zip(negative.chunks_exact(3)) {
+        let lms_p: [f64; 3] = std::array::from_fn(|k| if neg[k] { -o[k] } else { o[k] });
+        let [i, a, b] = JZ_LMS_P_TO_IZAZBZ.mul_vec(lms_p);
+        o.copy_from_slice(&[(1.0 + JZ_D) * i / (1.0 + JZ_D * i) - JZ_D0, a, b]);
+    }
+}
+
 /// Jz, az, bz → XYZ (D65, absolute), the inverse of `xyz_to_jzazbz`.
 pub fn jzazbz_to_xyz([j, a, b]: Vec3) -> Vec3 {
     let jd = j + JZ_D0;
     let i = jd / (1.0 + JZ_D - JZ_D * jd);
-    let to_lms_p = JZ_LMS_P_TO_IZAZBZ.inverse().expect("the published matrix is invertible");
+    let [to_lms_p, to_xyz] = *inverses(&JZ_INVERSES, [JZ_LMS_P_TO_IZAZBZ, JZ_XYZ_TO_LMS]);
     let lms = to_lms_p.mul_vec([i, a, b]).map(|n| {
         let vp = spow(n, 1.0 / JZ_M2);
         PQ_PEAK * spow((vp - PQ_C1).max(0.0) / (PQ_C2 - PQ_C3 * vp), 1.0 / PQ_M1)
     });
-    let [xp, yp, z] = JZ_XYZ_TO_LMS.inverse().expect("the published matrix is invertible").mul_vec(lms);
+    let [xp, yp, z] = to_xyz.mul_vec(lms);
     let x = (xp + (JZ_B - 1.0) * z) / JZ_B;
     [x, (yp + (JZ_G - 1.0) * x) / JZ_G, z]
+}
+
+/// `jzazbz_to_xyz` over rows (3 values each) into `out`, the powers vectorised: the same bits as
+/// the per-colour function.
+pub fn jzazbz_to_xyz_rows(jab: &[f64], out: &mut [f64]) {
+    debug_assert_eq!(jab.len(), out.len());
+    let [to_lms_p, to_xyz] = *inverses(&JZ_INVERSES, [JZ_LMS_P_TO_IZAZBZ, JZ_XYZ_TO_LMS]);
+    for (v, o) in jab.chunks_exact(3).zip(out.chunks_exact_mut(3)) {
+        let jd = v[0] + JZ_D0;
+        let i = jd / (1.0 + JZ_D - JZ_D * jd);
+        o.copy_from_slice(&to_lms_p.mul_vec([i, v[1], v[2]]));
+    }
+    // spow(n, 1/m₂), the PQ ratio clamped at 0, spow(·, 1/m₁)·peak; signs as `spow`.
+    let mut negative: Vec<bool> = out.iter().map(|&c| c < 0.0).collect();
+    for c in out.iter_mut() {
+        *c = c.abs();
+    }
+    fastmath::powf_in_place(out, 1.0 / JZ_M2);
+    for (c, neg) in out.iter_mut().zip(negative.iter_mut()) {
+        let vp = if *neg { -*c } else { *c };
+        let ratio = (vp - PQ_C1).max(0.0) / (PQ_C2 - PQ_C3 * vp);
+        *neg = ratio < 0.0;
+        *c = ratio.abs();
+    }
+    fastmath::powf_in_place(out, 1.0 / PQ_M1);
+    for (o, neg) in out.chunks_exact_mut(3).zip(negative.chunks_exact(3)) {
+        let lms: [f64; 3] = std::array::from_fn(|k| PQ_PEAK * if neg[k] { -o[k] } else { o[k] });
+        let [xp, yp, z] = to_xyz.mul_vec(lms);
+        let x = (xp + (JZ_B - 1.0) * z) / JZ_B;
+        o.copy_from_slice(&[x, (yp + (JZ_G - 1.0) * x) / JZ_G, z]);
+    }
 }
 
 // Ottosson 2020: M₁ (XYZ → LMS) and M₂ (LMS′ → Lab) as published.
@@ -87,10 +151,33 @@ pub fn xyz_to_oklab(xyz: Vec3) -> Vec3 {
     OK_LMS_TO_LAB.mul_vec(OK_XYZ_TO_LMS.mul_vec(xyz).map(fastmath::cbrt))
 }
 
+/// `xyz_to_oklab` over rows of XYZ (3 values each) into `out`, the cube roots vectorised
+/// (`fastmath::cbrt_in_place`): the same bits as the per-colour function.
+pub fn xyz_to_oklab_rows(xyz: &[f64], out: &mut [f64]) {
+    debug_assert_eq!(xyz.len(), out.len());
+    for (x, o) in xyz.chunks_exact(3).zip(out.chunks_exact_mut(3)) {
+        o.copy_from_slice(&OK_XYZ_TO_LMS.mul_vec([x[0], x[1], x[2]]));
+    }
+    fastmath::cbrt_in_place(out);
+    for o in out.chunks_exact_mut(3) {
+        let lab = OK_LMS_TO_LAB.mul_vec([o[0], o[1], o[2]]);
+        o.copy_from_slice(&lab);
+    }
+}
+
 /// Oklab L, a, b → XYZ (D65, white Y = 1), the inverse of `xyz_to_oklab`.
 pub fn oklab_to_xyz(lab: Vec3) -> Vec3 {
-    let lms = OK_LMS_TO_LAB.inverse().expect("the published matrix is invertible").mul_vec(lab).map(|c| c * c * c);
-    OK_XYZ_TO_LMS.inverse().expect("the published matrix is invertible").mul_vec(lms)
+    let [to_lms, to_xyz] = *inverses(&OK_INVERSES, [OK_LMS_TO_LAB, OK_XYZ_TO_LMS]);
+    to_xyz.mul_vec(to_lms.mul_vec(lab).map(|c| c * c * c))
+}
+
+static JZ_INVERSES: OnceLock<[Mat3; 2]> = OnceLock::new();
+static OK_INVERSES: OnceLock<[Mat3; 2]> = OnceLock::new();
+
+/// The inverses of a space's two published matrices, computed once (as colour-science takes
+/// them: the inverse of the forward matrix).
+fn inverses(cell: &'static OnceLock<[Mat3; 2]>, forward: [Mat3; 2]) -> &'static [Mat3; 2] {
+    cell.get_or_init(|| forward.map(|m| m.inverse().expect("the published matrices are invertible")))
 }
 
 #[cfg(test)]
@@ -109,6 +196,33 @@ mod tests {
         let r = xyz_to_oklab([1.0, 0.0, 0.0]);
         for (g, e) in r.iter().zip([0.450, 1.236, -0.019]) {
             assert!((g - e).abs() < 5e-4, "{r:?}");
+        }
+        // The row kernels: the same bits as the per-colour functions, negative values included.
+        let rows: Vec<f64> =
+            (0..300).map(|k| ((k * 37 % 101) as f64 / 40.0 - 0.3) * if k % 7 == 0 { 100.0 } else { 1.0 }).collect();
+        let (mut jz, mut ok, mut back) = (vec![0.0; 300], vec![0.0; 300], vec![0.0; 300]);
+        xyz_to_jzazbz_rows(&rows, &mut jz);
+        xyz_to_oklab_rows(&rows, &mut ok);
+        jzazbz_to_xyz_rows(&jz, &mut back);
+        for (k, x) in rows.chunks_exact(3).enumerate() {
+            let x = [x[0], x[1], x[2]];
+            assert_eq!(
+                jz[3 * k..3 * k + 3].iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                xyz_to_jzazbz(x).map(f64::to_bits).to_vec(),
+                "{x:?}"
+            );
+            assert_eq!(
+                ok[3 * k..3 * k + 3].iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                xyz_to_oklab(x).map(f64::to_bits).to_vec(),
+                "{x:?}"
+            );
+            let j = [jz[3 * k], jz[3 * k + 1], jz[3 * k + 2]];
+            let b = &back[3 * k..3 * k + 3];
+            let e = jzazbz_to_xyz(j);
+            assert!(
+                b.iter().zip(e).all(|(p, q)| p.to_bits() == q.to_bits() || (p.is_nan() && q.is_nan())),
+                "{j:?} {b:?} {e:?}"
+            );
         }
         let black = xyz_to_jzazbz([0.0; 3]);
         assert!(black.iter().all(|v| v.abs() < 1e-9), "{black:?}");
