@@ -605,6 +605,10 @@ def bench_models(n: int = 100_000) -> None:
     pair("XYZ_to_Luv 10⁵", lambda: ch.XYZ_to_Luv(XYZ, white=white), lambda: colour.XYZ_to_Luv(XYZ, white))
     pair("XYZ_to_Jzazbz 10⁵", lambda: ch.XYZ_to_Jzazbz(XYZ * 100), lambda: colour.XYZ_to_Jzazbz(XYZ * 100), atol=1e-12)
     pair("XYZ_to_Oklab 10⁵", lambda: ch.XYZ_to_Oklab(XYZ), lambda: colour.XYZ_to_Oklab(XYZ), atol=1e-13)
+    Jab, Okl = colour.XYZ_to_Jzazbz(XYZ * 100), colour.XYZ_to_Oklab(XYZ)
+    pair("Jzazbz_to_XYZ 10⁵", lambda: ch.Jzazbz_to_XYZ(Jab), lambda: colour.Jzazbz_to_XYZ(Jab), rtol=1e-6, atol=1e-6,
+         note="the inverse is ill-conditioned near 0: tests/test_colour_parity.py")
+    pair("Oklab_to_XYZ 10⁵", lambda: ch.Oklab_to_XYZ(Okl), lambda: colour.Oklab_to_XYZ(Okl), atol=1e-13)
     Luv = colour.XYZ_to_Luv(XYZ, white)
     pair("Luv_to_XYZ 10⁵", lambda: ch.Luv_to_XYZ(Luv, white=white), lambda: colour.Luv_to_XYZ(Luv, white))
     XYZ100 = XYZ * 100  # colour's scale, made before timing
