@@ -1469,7 +1469,9 @@ def XYZ_to_Jzazbz(XYZ_D65: ArrayLike) -> NDArray[np.float64]:
     """CIE XYZ (D65, absolute: cd/m²) → Jzazbz (Safdar, Cui, Kim & Luo 2017), colour-science's
     `XYZ_to_Jzazbz`: the cone signals by the SMPTE ST 2084 inverse EOTF with the paper's
     m₂ = 1.7·2523/32, then the opponent matrix and J's compression. Negative values continue
-    by sign-preserving powers.
+    by sign-preserving powers. The model is made for luminances up to PQ's 10 000 cd/m²: far
+    beyond (~10⁶ cd/m²) its lightness compression passes its pole and J turns negative, as in
+    colour's; NaN and infinite values give NaN.
 
     Examples
     --------
