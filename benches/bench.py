@@ -605,6 +605,11 @@ def bench_models(n: int = 100_000) -> None:
     pair("XYZ_to_Luv 10⁵", lambda: ch.XYZ_to_Luv(XYZ, white=white), lambda: colour.XYZ_to_Luv(XYZ, white))
     pair("XYZ_to_Jzazbz 10⁵", lambda: ch.XYZ_to_Jzazbz(XYZ * 100), lambda: colour.XYZ_to_Jzazbz(XYZ * 100), atol=1e-12)
     pair("XYZ_to_Oklab 10⁵", lambda: ch.XYZ_to_Oklab(XYZ), lambda: colour.XYZ_to_Oklab(XYZ), atol=1e-13)
+    sphere = np.random.default_rng(9).normal(size=(576, 3))
+    sphere /= np.linalg.norm(sphere, axis=1)[:, None]
+    pts = np.random.default_rng(10).uniform(-1.1, 1.1, (n, 3))
+    pair("is_within_mesh_volume 576-point mesh, 10⁵", lambda: ch.is_within_mesh_volume(pts, sphere), lambda: colour.volume.is_within_mesh_volume(pts, sphere),
+         note="the same decisions")
     Jab, Okl = colour.XYZ_to_Jzazbz(XYZ * 100), colour.XYZ_to_Oklab(XYZ)
     pair("Jzazbz_to_XYZ 10⁵", lambda: ch.Jzazbz_to_XYZ(Jab), lambda: colour.Jzazbz_to_XYZ(Jab), rtol=1e-6, atol=1e-6,
          note="the inverse is ill-conditioned near 0: tests/test_colour_parity.py")

@@ -525,3 +525,35 @@ def test_dispatchers_refuse_what_they_do_not_have():
     assert c.eotf_inverse(0.18, "DCDM", out_int=True) == 462  # colour's test_dcdm value
     assert c.eotf_inverse(130.0662, "DICOM GSDF", out_int=True) == 512  # colour's test_dicom_gsdf
     assert abs(c.eotf(512, "DICOM GSDF", in_int=True) - 130.0662) < 1e-3  # DICOM PS3.14 Annex B
+
+
+def test_is_within_mesh_volume(rng):
+    """`is_within_mesh_volume` (a quickhull in the core) against colour's (scipy's Delaunay of
+    the same points) on 200 random meshes of 4–300 points — in a cube, on a sphere, on a 4³
+    grid (many coplanar and repeated points), flattened to 1e-6 and scaled by 10⁻²⁰…10²⁰ —
+    with 500 points each around them: the same decisions. (Slabs 1e-9 thick differ at their
+    faces, where the two tolerances, chromata's relative to the mesh's extent and colour's
+    barycentric, are wider than the slab: 3 of 250 000 points in such a run.) A flat mesh
+    is a ValueError (scipy's qhull raises too)."""
+    from colour.volume import is_within_mesh_volume
+
+    for trial in range(200):
+        kind, n = trial % 5, int(rng.integers(4, 300))
+        if kind == 0:
+            mesh = rng.random((n, 3))
+        elif kind == 1:
+            v = rng.normal(size=(n, 3))
+            mesh = v / np.linalg.norm(v, axis=1)[:, None]
+        elif kind == 2:
+            mesh = np.round(rng.random((n, 3)) * 3) / 3
+        elif kind == 3:
+            mesh = rng.random((n, 3)) * [1.0, 1.0, 1e-6]
+        else:
+            mesh = rng.random((n, 3)) * 10.0 ** rng.integers(-20, 20)
+        pts = (rng.random((500, 3)) * 1.4 - 0.2) * (mesh.max(0) - mesh.min(0)) + mesh.min(0)
+        np.testing.assert_array_equal(c.is_within_mesh_volume(pts, mesh), is_within_mesh_volume(pts, mesh), err_msg=f"kind {kind}, {n} points")
+    with pytest.raises(ValueError, match="span no volume"):
+        c.is_within_mesh_volume([0.1, 0.1, 0.0], np.c_[rng.random((20, 2)), np.zeros(20)])
+    with pytest.raises(ValueError, match="not finite"):
+        c.is_within_mesh_volume([0.1, 0.1, 0.0], [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, np.nan]])
+    assert c.is_within_mesh_volume([[np.nan, 0.1, 0.1]], rng.random((10, 3))).tolist() == [False]

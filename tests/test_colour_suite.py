@@ -212,6 +212,7 @@ ADAPTERS = {
     "is_within_visible_spectrum": lambda XYZ, cmfs=None, illuminant=None, tolerance=None, **kw: (
         c.is_within_visible_spectrum(XYZ, _observer(cmfs), None if illuminant is None else c.Spectrum.from_colour(illuminant), tolerance)
     ),
+    "is_within_mesh_volume": lambda points, mesh, tolerance=None: c.is_within_mesh_volume(points, mesh, tolerance),
     "is_within_macadam_limits": lambda xyY, illuminant="D65", tolerance=None: c.is_within_macadam_limits(xyY, illuminant, tolerance),
     "is_within_pointer_gamut": lambda XYZ, tolerance=None: c.is_within_pointer_gamut(XYZ, tolerance),
     "log_encoding_ACEScc": c.log_encoding_ACEScc,
@@ -550,6 +551,7 @@ CASES = [
     ("colour.colorimetry.tests.test_tristimulus_values", "TestTristimulusWeightingFactorsASTME2022", ["test_tristimulus_weighting_factors_ASTME2022"], ["tristimulus_weighting_factors_ASTME2022"]),
     ("colour.volume.tests.test_spectrum", "TestIsWithinVisibleSpectrum", ["test_is_within_visible_spectrum", "test_n_dimensional_is_within_visible_spectrum", "test_nan_is_within_visible_spectrum"], ["is_within_visible_spectrum"]),
     ("colour.volume.tests.test_macadam_limits", "TestIsWithinMacadamLimits", ["test_is_within_macadam_limits", "test_n_dimensional_is_within_macadam_limits", "test_nan_is_within_macadam_limits"], ["is_within_macadam_limits"]),
+    ("colour.volume.tests.test_mesh", "TestIsWithinMeshVolume", ["test_is_within_mesh_volume", "test_n_dimensional_is_within_mesh_volume", "test_nan_is_within_mesh_volume"], ["is_within_mesh_volume"]),
     ("colour.volume.tests.test_pointer_gamut", "TestIsWithinPointerGamut", ["test_is_within_pointer_gamut", "test_n_dimensional_is_within_pointer_gamut", "test_nan_is_within_pointer_gamut"], ["is_within_pointer_gamut"]),
     ("colour.models.rgb.transfer_functions.tests.test_aces", "TestLogEncoding_ACESproxy", ['test_log_encoding_ACESproxy', 'test_n_dimensional_log_encoding_ACESproxy', 'test_nan_log_encoding_ACESproxy'], ["log_encoding_ACESproxy"]),
     ("colour.models.rgb.transfer_functions.tests.test_aces", "TestLogDecoding_ACESproxy", ['test_log_decoding_ACESproxy', 'test_n_dimensional_log_decoding_ACESproxy', 'test_nan_log_decoding_ACESproxy'], ["log_decoding_ACESproxy"]),

@@ -182,6 +182,7 @@ __all__ = [
     "solid_RoschMacAdam",
     "generate_pulse_waves",
     "is_within_macadam_limits",
+    "is_within_mesh_volume",
     "is_within_pointer_gamut",
 ]
 
@@ -2473,6 +2474,28 @@ OPTIMAL_COLOUR_STIMULI_ILLUMINANTS: Mapping[str, NDArray[np.float64]] = _Named(
 """colour-science's `OPTIMAL_COLOUR_STIMULI_ILLUMINANTS`: the tabulated optimal colour stimuli
 (MacAdam 1935 and later tabulations) under A (220), C (197) and D65 (240), xyY `(n, 3)` with Y
 in percent; `is_within_macadam_limits` tests their convex hull."""
+
+
+def is_within_mesh_volume(points: ArrayLike, mesh: ArrayLike, tolerance: float | None = None) -> NDArray[np.bool_]:
+    """Whether `points` `(..., 3)` lie within the volume of `mesh` `(m, 3)`: the convex hull of
+    its points (colour-science's `is_within_mesh_volume`, whose Delaunay triangulation covers
+    that hull), built by quickhull in the core, `tolerance` (default 100·ε) allowed outside a
+    facet relative to the mesh's largest extent (colour's is barycentric: relative to its
+    simplices' size). A mesh that spans no volume (fewer than 4 points, or flat) or has
+    non-finite points is a ValueError; a NaN point is outside.
+
+    Examples
+    --------
+    >>> import numpy as np, chromata
+    >>> mesh = np.array([[-1.0, -1.0, 1.0], [1.0, -1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, -1.0, -1.0], [0.0, 1.0, 0.0]])
+    >>> chromata.is_within_mesh_volume([[0.0005, 0.0031, 0.0010], [0.3205, 0.4131, 0.5100]], mesh).tolist()  # colour's example
+    [True, False]
+    """
+    m = np.asarray(as_float64(mesh, "mesh"))
+    if m.ndim != 2 or m.shape[1] != 3:
+        raise ValueError(f"mesh must be an (m, 3) array of points, got shape {m.shape}")
+    tol = _EPS100 if tolerance is None else float(tolerance)
+    return _core.within_mesh(as_float64(points, "points"), m, tol)
 
 
 def is_within_macadam_limits(xyY: ArrayLike, illuminant: str = "D65", tolerance: float | None = None) -> NDArray[np.bool_]:

@@ -392,6 +392,24 @@ fn within<'py>(
     output(py, out, a.lead(), None)
 }
 
+/// Whether points `(..., 3)` lie within the convex hull of `mesh` `(m, 3)` (colour's
+/// `is_within_mesh_volume`), allowing `tolerance` (relative to the mesh's extent) outside a
+/// facet; `(...)` booleans.
+#[pyfunction]
+fn within_mesh<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArrayDyn<'py, f64>,
+    mesh: PyReadonlyArrayDyn<'py, f64>,
+    tolerance: f64,
+) -> PyResult<Bound<'py, numpy::PyArrayDyn<bool>>> {
+    let (a, m) = (input(&points, Some(3), "points")?, input(&mesh, Some(3), "mesh")?);
+    let vertices: Vec<[f64; 3]> = m.data().chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+    let hull = detach(py, || chromata::colorimetry::solid::MeshVolume::new(&vertices)).map_err(to_py_err)?;
+    let mut out = vec![false; a.data().len() / 3];
+    detach(py, || for_each_row(a.data(), 3, &mut out, 1, |p, o| o[0] = hull.contains([p[0], p[1], p[2]], tolerance)));
+    output(py, out, a.lead(), None)
+}
+
 /// The object colour solid's surface points `(m, 3)` (colour's `XYZ_outer_surface`).
 #[pyfunction]
 fn outer_surface<'py>(
@@ -651,6 +669,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(lch_to_lab, m)?)?;
     m.add_function(wrap_pyfunction!(xyz_to_luv, m)?)?;
     m.add_function(wrap_pyfunction!(uniform_space, m)?)?;
+    m.add_function(wrap_pyfunction!(within_mesh, m)?)?;
     m.add_function(wrap_pyfunction!(luv_to_xyz, m)?)?;
     m.add_function(wrap_pyfunction!(luv_to_upvp, m)?)?;
     m.add_function(wrap_pyfunction!(upvp_l_to_luv, m)?)?;

@@ -8,7 +8,8 @@
 //! (`photometry`: flux, efficiency, efficacy, mesopic functions of CIE 191:2010), and the CIE
 //! observers from the experiments' RGB functions and the cone fundamentals
 //! (`cmf_transformations`), whiteness and yellowness indices (`whiteness`), and the uniform
-//! colour spaces Jzazbz (Safdar et al. 2017) and Oklab (Ottosson 2020) (`uniform`).
+//! colour spaces Jzazbz (Safdar et al. 2017) and Oklab (Ottosson 2020) (`uniform`); the convex
+//! hull of a point set, for membership in a mesh's volume (`hull`).
 //! Standards: CIE 015:2018.
 //!
 //! Tristimulus values from spectra by summation (CIE 015:2018 §7): X = k Σ φ(λ) x̄(λ) Δλ.
@@ -34,6 +35,7 @@ pub mod astm;
 pub mod chromaticity;
 pub mod cmf_transformations;
 pub mod dominant;
+pub mod hull;
 pub mod lab;
 pub mod lightness;
 pub mod luv;

@@ -35,11 +35,49 @@ impl ConvexPolytope {
         ConvexPolytope { planes: crate::spectral::csv::embedded_rows::<4>(text) }
     }
 
+    /// The convex hull of `points` (`hull::convex_hull_planes`: an error for non-finite points
+    /// or points that span no volume).
+    pub fn hull_of(points: &[[f64; 3]]) -> Result<Self> {
+        Ok(ConvexPolytope { planes: super::hull::convex_hull_planes(points)? })
+    }
+
     /// Whether `p` lies within the polytope, allowing `tol` (in the units of p) outside a facet.
     /// NaN is outside.
     #[inline]
     pub fn contains(&self, p: [f64; 3], tol: f64) -> bool {
         self.planes.iter().all(|n| n[0] * p[0] + n[1] * p[1] + n[2] * p[2] <= n[3] + tol)
+    }
+}
+
+/// The volume of a mesh of points (colour-science's `is_within_mesh_volume`): their convex hull,
+/// with a tolerance relative to the mesh's size, as colour's barycentric tolerance is relative
+/// to its simplices'.
+#[derive(Debug, Clone)]
+pub struct MeshVolume {
+    hull: ConvexPolytope,
+    extent: f64,
+}
+
+impl MeshVolume {
+    /// The volume of `mesh` (an error for non-finite points or points that span no volume).
+    pub fn new(mesh: &[[f64; 3]]) -> Result<Self> {
+        let hull = ConvexPolytope::hull_of(mesh)?;
+        let extent = (0..3)
+            .map(|k| {
+                let (lo, hi) =
+                    mesh.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| (l.min(p[k]), h.max(p[k])));
+                hi / 2.0 - lo / 2.0
+            })
+            .fold(0.0, f64::max)
+            * 2.0;
+        Ok(MeshVolume { hull, extent })
+    }
+
+    /// Whether `p` lies within the volume, allowing `tolerance` × the mesh's largest extent
+    /// outside a facet. NaN is outside.
+    #[inline]
+    pub fn contains(&self, p: [f64; 3], tolerance: f64) -> bool {
+        self.hull.contains(p, tolerance * self.extent)
     }
 }
 
