@@ -16,7 +16,8 @@
 //! fork-safe thread pool, feature `parallel`), `names` (name matching), `files` (regular-file
 //! checks, atomic writes with feature `fs`), `error`. Plain functions over plain data; no Python
 //! in here. Features: `parallel`, `fs`, `image`, `lp` (the Mallett 2019 basis), all on by
-//! default; with none the crate depends on one small crate only (strsim, for name suggestions).
+//! default; with none the crate depends on two small crates only (strsim, for name suggestions,
+//! and robust, exact geometric predicates for convex hulls).
 
 #![warn(missing_docs)]
 

@@ -51,33 +51,53 @@ impl ConvexPolytope {
 
 /// The volume of a mesh of points (colour-science's `is_within_mesh_volume`): their convex hull,
 /// with a tolerance relative to the mesh's size, as colour's barycentric tolerance is relative
-/// to its simplices'.
+/// to its simplices'. Two shortcuts before the facets: a point outside the points' bounding box
+/// is outside, and one inside the largest ball about the points' mean that the facets leave
+/// room for is inside.
 #[derive(Debug, Clone)]
 pub struct MeshVolume {
     hull: ConvexPolytope,
     extent: f64,
+    lo: [f64; 3],
+    hi: [f64; 3],
+    centre: [f64; 3],
+    inner_squared: f64,
 }
 
 impl MeshVolume {
     /// The volume of `mesh` (an error for non-finite points or points that span no volume).
     pub fn new(mesh: &[[f64; 3]]) -> Result<Self> {
         let hull = ConvexPolytope::hull_of(mesh)?;
-        let extent = (0..3)
-            .map(|k| {
-                let (lo, hi) =
-                    mesh.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| (l.min(p[k]), h.max(p[k])));
-                hi / 2.0 - lo / 2.0
-            })
-            .fold(0.0, f64::max)
-            * 2.0;
-        Ok(MeshVolume { hull, extent })
+        let (mut lo, mut hi, mut centre) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3], [0.0; 3]);
+        for p in mesh {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+                centre[k] += p[k] / mesh.len() as f64;
+            }
+        }
+        let extent = (0..3).map(|k| hi[k] / 2.0 - lo[k] / 2.0).fold(0.0, f64::max) * 2.0;
+        // The mean of the points is inside their hull; its distance to the nearest facet, less
+        // a margin for rounding, is a ball inside.
+        let inner = hull
+            .planes
+            .iter()
+            .map(|n| n[3] - (n[0] * centre[0] + n[1] * centre[1] + n[2] * centre[2]))
+            .fold(f64::INFINITY, f64::min);
+        let inner = (inner - 1e-9 * extent).max(0.0);
+        Ok(MeshVolume { hull, extent, lo, hi, centre, inner_squared: inner * inner })
     }
 
     /// Whether `p` lies within the volume, allowing `tolerance` × the mesh's largest extent
     /// outside a facet. NaN is outside.
     #[inline]
     pub fn contains(&self, p: [f64; 3], tolerance: f64) -> bool {
-        self.hull.contains(p, tolerance * self.extent)
+        let t = tolerance * self.extent;
+        if !(0..3).all(|k| p[k] >= self.lo[k] - t && p[k] <= self.hi[k] + t) {
+            return false;
+        }
+        let r2: f64 = (0..3).map(|k| (p[k] - self.centre[k]) * (p[k] - self.centre[k])).sum();
+        r2 < self.inner_squared || self.hull.contains(p, t)
     }
 }
 
