@@ -477,6 +477,17 @@ pub fn powf(a: f64, p: f64) -> f64 {
     exp(p * ln(a))
 }
 
+/// sign(a)·|a|^p (`powf` of |a|, the sign kept: colour-science's `spow`, the continuation of a
+/// power law below zero that the lightness models and uniform colour spaces use).
+#[inline]
+pub fn spow(a: f64, p: f64) -> f64 {
+    if a < 0.0 {
+        -powf(-a, p)
+    } else {
+        powf(a, p)
+    }
+}
+
 /// Whether p is finite and not an integer: a negative base has no real power then.
 #[inline]
 fn not_an_integer(p: f64) -> bool {

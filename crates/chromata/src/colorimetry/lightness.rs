@@ -22,15 +22,7 @@
 
 use crate::fastmath;
 
-/// sign(x)·|x|^p.
-#[inline]
-fn spow(x: f64, p: f64) -> f64 {
-    if x < 0.0 {
-        -fastmath::powf(-x, p)
-    } else {
-        fastmath::powf(x, p)
-    }
-}
+use fastmath::spow;
 
 /// The signed real cube root.
 #[inline]

@@ -17,15 +17,7 @@ use crate::fastmath;
 use crate::math::{Mat3, Vec3};
 use std::sync::OnceLock;
 
-/// sign(x)·|x|^p (powers of negative values keep the sign).
-#[inline]
-fn spow(x: f64, p: f64) -> f64 {
-    if x < 0.0 {
-        -fastmath::powf(-x, p)
-    } else {
-        fastmath::powf(x, p)
-    }
-}
+use fastmath::spow;
 
 // Safdar et al. 2017, eqs. 1–9 (the constants as published).
 const JZ_B: f64 = 1.15;
