@@ -20,7 +20,6 @@
 //! Every spectrum is sampled on one wavelength grid; the sums are plain sums over it.
 
 use crate::adaptation::{matrix_chromatic_adaptation, Cat};
-use crate::colorimetry::lab::xyz_to_lab;
 use crate::error::Result;
 use crate::invalid;
 use crate::linalg::{minimise_by_differences, Loss};
@@ -162,7 +161,6 @@ pub fn idt_matrix(
     white: [f64; 3],
     objective: IdtObjective,
 ) -> Result<(Vec<f64>, f64)> {
-    use crate::colorimetry::uniform::{xyz_to_jzazbz, xyz_to_oklab};
     let terms = objective.terms();
     let free = 3 * (terms - 1);
     // Three patches give nine residuals for the six free entries of a 3×3 B (two would fit any
@@ -178,12 +176,13 @@ pub fn idt_matrix(
     if !rgb.iter().chain(xyz).flatten().all(|v| v.is_finite()) {
         return Err(invalid!("the training colours are not all finite"));
     }
-    let to_model = |x: [f64; 3]| match objective {
-        IdtObjective::RawtoacesV1 => xyz_to_lab(x, white),
-        IdtObjective::Jzazbz => xyz_to_jzazbz(x),
-        IdtObjective::Oklab15 => xyz_to_oklab(x),
+    let to_model_rows = |xyz: &[f64], out: &mut [f64]| match objective {
+        IdtObjective::RawtoacesV1 => crate::colorimetry::lab::xyz_to_lab_rows(xyz, white, out),
+        IdtObjective::Jzazbz => crate::colorimetry::uniform::xyz_to_jzazbz_rows(xyz, out),
+        IdtObjective::Oklab15 => crate::colorimetry::uniform::xyz_to_oklab_rows(xyz, out),
     };
-    let target: Vec<[f64; 3]> = xyz.iter().map(|x| to_model(*x)).collect();
+    let mut target = vec![0.0; 3 * xyz.len()];
+    to_model_rows(xyz.as_flattened(), &mut target);
     let expansion = super::correction::Expansion::Finlayson2015 { degree: 2, root: true };
     // Each patch's terms, padded with zeros to six (fixed-length products in the loop below).
     let camera: Vec<[f64; 6]> = rgb
@@ -207,11 +206,6 @@ pub fn idt_matrix(
         }
         m
     };
-    let to_model_rows = |xyz: &[f64], out: &mut [f64]| match objective {
-        IdtObjective::RawtoacesV1 => crate::colorimetry::lab::xyz_to_lab_rows(xyz, white, out),
-        IdtObjective::Jzazbz => crate::colorimetry::uniform::xyz_to_jzazbz_rows(xyz, out),
-        IdtObjective::Oklab15 => crate::colorimetry::uniform::xyz_to_oklab_rows(xyz, out),
-    };
     let residuals = |x: &[f64], out: &mut Vec<f64>| {
         // ACES2065-1 → XYZ folded into B once: XYZ = (A·B)·terms.
         let b = matrix(x);
@@ -226,7 +220,7 @@ pub fn idt_matrix(
         out.clear();
         out.resize(xyz.len(), 0.0);
         to_model_rows(&xyz, out);
-        for (v, t) in out.iter_mut().zip(target.iter().flatten()) {
+        for (v, t) in out.iter_mut().zip(&target) {
             *v -= t;
         }
     };

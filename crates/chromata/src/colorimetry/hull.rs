@@ -55,17 +55,9 @@ pub fn convex_hull_planes(points: &[P3]) -> Result<Vec<[f64; 4]>> {
     // The hull is built on the points moved into the unit box (so that products neither
     // overflow nor underflow at any scale), its planes moved back: n·(x − lo)/s ≤ d is
     // n·x ≤ d·s + n·lo.
-    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
-    for p in points {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    // (The extent halved before the subtraction: hi − lo may overflow where each is finite.)
-    let scale = (0..3).map(|k| hi[k] / 2.0 - lo[k] / 2.0).fold(0.0, f64::max) * 2.0;
+    let (lo, _, scale) = bounds(points);
     if !(scale > 0.0 && scale.is_finite()) {
-        return Err(invalid!("the mesh's points span no volume (they lie on a plane, a line or a point)"));
+        return Err(no_volume());
     }
     let unit: Vec<P3> =
         points.iter().map(|p| std::array::from_fn(|k| (p[k] / 2.0 - lo[k] / 2.0) / (scale / 2.0))).collect();
@@ -73,8 +65,9 @@ pub fn convex_hull_planes(points: &[P3]) -> Result<Vec<[f64; 4]>> {
     Ok(planes.into_iter().map(|[a, b, c, d]| [a, b, c, d * scale + a * lo[0] + b * lo[1] + c * lo[2]]).collect())
 }
 
-/// `convex_hull_planes` of points in the unit box.
-fn unit_hull_planes(points: &[P3]) -> Result<Vec<[f64; 4]>> {
+/// The bounding box (lo, hi) of points and its largest side (each half taken before the
+/// subtraction: hi − lo may overflow where both are finite).
+pub fn bounds(points: &[P3]) -> (P3, P3, f64) {
     let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
     for p in points {
         for k in 0..3 {
@@ -82,9 +75,19 @@ fn unit_hull_planes(points: &[P3]) -> Result<Vec<[f64; 4]>> {
             hi[k] = hi[k].max(p[k]);
         }
     }
-    let extent = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
-    let eps = 1e-12 * extent.max(f64::MIN_POSITIVE);
-    let flat = || invalid!("the mesh's points span no volume (they lie on a plane, a line or a point)");
+    let side = (0..3).map(|k| hi[k] / 2.0 - lo[k] / 2.0).fold(0.0, f64::max) * 2.0;
+    (lo, hi, side)
+}
+
+fn no_volume() -> crate::error::Error {
+    invalid!("the mesh's points span no volume (they lie on a plane, a line or a point)")
+}
+
+/// `convex_hull_planes` of points in the unit box (its largest side exactly 1, so the
+/// tolerance is 1e-12 as it stands).
+fn unit_hull_planes(points: &[P3]) -> Result<Vec<[f64; 4]>> {
+    let eps = 1e-12;
+    let flat = no_volume;
     // The initial tetrahedron: the farthest pair of the axis extremes, the point farthest from
     // their line, then the point farthest from their plane.
     let mut extremes = Vec::with_capacity(6);

@@ -68,15 +68,8 @@ impl MeshVolume {
     /// The volume of `mesh` (an error for non-finite points or points that span no volume).
     pub fn new(mesh: &[[f64; 3]]) -> Result<Self> {
         let hull = ConvexPolytope::hull_of(mesh)?;
-        let (mut lo, mut hi, mut centre) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3], [0.0; 3]);
-        for p in mesh {
-            for k in 0..3 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-                centre[k] += p[k] / mesh.len() as f64;
-            }
-        }
-        let extent = (0..3).map(|k| hi[k] / 2.0 - lo[k] / 2.0).fold(0.0, f64::max) * 2.0;
+        let (lo, hi, extent) = super::hull::bounds(mesh);
+        let centre: [f64; 3] = std::array::from_fn(|k| mesh.iter().map(|p| p[k] / mesh.len() as f64).sum());
         // The mean of the points is inside their hull; its distance to the nearest facet, less
         // a margin for rounding, is a ball inside.
         let inner = hull
