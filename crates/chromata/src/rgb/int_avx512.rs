@@ -1,18 +1,23 @@
 //! The 8/16-bit RGB kernel of `Pipeline::apply_int` on CPUs with AVX-512: decode → 3×3 matrix →
 //! encode → dither → quantise, sixteen values an instruction, with the transfer curves
-//! computed, not looked up.
+//! computed, not looked up (8-bit codes excepted: their decoding is looked up in registers).
 //!
 //! Why arithmetic: on an AVX-512 CPU (measured on Zen 5) a table lookup costs 0.2–0.4 ns a
 //! value whether by scalar loads or by gathers, and the table kernel makes two a value; a
 //! float32 power on sixteen lanes (exponent and mantissa by `vgetexpps`/`vgetmantps`, log₂ of
-//! the mantissa and 2^fraction by polynomials, `vscalefps`) costs less, and four of them
-//! interleaved keep the FMA pipes busy despite the polynomials' dependency chains.
+//! the mantissa by a sixteen-entry table in a register and a short polynomial, 2^fraction by a
+//! polynomial, `vscalefps`) costs less, and four of them interleaved keep the FMA pipes busy
+//! despite the polynomials' dependency chains. The 256 decoded values of 8-bit codes fit in
+//! sixteen registers as byte planes, looked up by byte permutes (`decode_bytes`, AVX-512 VBMI).
 //!
-//! Accuracy: the polynomials are least-squares fits on Chebyshev nodes (log₂(1 + f)/f of degree
-//! 7 on [√½ − 1, √2 − 1], max error 2.9e-7; 2^t of degree 5 on [−½, ½], 7.7e-8), so a power is
-//! within ~5e-7 relative of the exact one, about 0.03 of a 16-bit code after the encoding: the
-//! result is within ½ LSB + 0.05 of the exact float64 pipeline before the dither, on every code
-//! of every channel (tested for sRGB, Rec.709, Rec.2020, Display P3, Adobe RGB and ProPhoto).
+//! Accuracy: the polynomials are least-squares fits on Chebyshev nodes (log₂(1 + r)/r of degree
+//! 3 on the table's reduced interval, max error 9.3e-10; 2^t of degree 6 on [−½, ½], 1.8e-8),
+//! so a 16-bit power is within ~1e-7 relative of the exact one, under 0.01 of a 16-bit code
+//! after the encoding (tested on 2²² points for each exponent); 8-bit codes take polynomials
+//! of degree 1 and 4 (~1.5e-5, under 0.01 of an 8-bit code, tested likewise) and the exact
+//! decoding table. The result is within ½ LSB + 0.02 of the exact float64 pipeline before the
+//! dither, on every code of every channel (tested for sRGB, Rec.709, Rec.2020, Display P3,
+//! Adobe RGB and ProPhoto; saturated colours ½ LSB + 0.1, float32's rounding of the matrix).
 //! The curves are the `ToePower` form (a linear toe and a shifted power); the others, gamut
 //! mapping and pixel counts that are not a multiple of 64 keep the table path. The results
 //! differ from the table path's (AVX2 or scalar) by at most a code where either rounds the
@@ -22,23 +27,55 @@ use super::pipeline::{HighlightBlend, IntSample};
 use super::transfer::ToePower;
 use std::arch::x86_64::*;
 
-/// log₂(1 + f)/f on [√½ − 1, √2 − 1], ascending powers of f (degree 8, max error 4.4e-8).
-/// (Fitted coefficients, as float32 rounds them: the first is near log₂ e, not it.)
+/// log₂ of the mantissa m ∈ [1, 2) by sixteen intervals (Tang's table method): m's top four
+/// fraction bits pick c ≈ 1/m at the interval's centre and −log₂ c, r = m·c − 1 ∈ [−0.0304,
+/// 0.0303] (one rounding, by a fused multiply-add), and log₂ m = −log₂ c + r·q(r). Each c was
+/// chosen among the float32 values near the centre's reciprocal for the one whose −log₂ c is
+/// nearest a float32 (within 1.2e-11 of it: the table adds no error of its own).
 #[allow(clippy::approx_constant, clippy::excessive_precision)]
-const LOG2: [f32; 9] = [
-    1.442_695,
-    -0.721_347_33,
-    0.480_910_6,
-    -0.360_704_84,
-    0.287_918_33,
-    -0.238_920_35,
-    0.215_669_86,
-    -0.207_421_03,
-    0.126_148_46,
+const LOG2_C: [f32; 16] = [
+    0.96969086, 0.9141801, 0.8646962, 0.820501, 0.78045154, 0.74418026, 0.71124357, 0.68084514, 0.6530516, 0.62748593,
+    0.603628, 0.5819738, 0.5615789, 0.5423538, 0.52444273, 0.5080143,
 ];
-/// 2^t on [−½, ½], ascending powers of t (degree 6, max error 1.9e-9).
+/// −log₂ of each `LOG2_C`, less 1 from the eighth interval on (m ≥ 1.4375, where `LOG2_E`
+/// adds the 1 to the exponent): |log₂ m| stays ≤ 0.49 + 0.044, so that p·log₂ m rounds as finely
+/// as the old √2 split made it.
+#[allow(clippy::approx_constant, clippy::excessive_precision)]
+const LOG2_MINUS_LOG_C: [f32; 16] = [
+    0.04440321,
+    0.12944968,
+    0.20973474,
+    0.28542295,
+    0.35761905,
+    0.42627597,
+    0.4915844,
+    -0.4453986,
+    -0.38526893,
+    -0.32765502,
+    -0.2717316,
+    -0.21902609,
+    -0.16756071,
+    -0.11730622,
+    -0.06885715,
+    -0.022941073,
+];
+/// What each interval adds to the exponent (see `LOG2_MINUS_LOG_C`).
+const LOG2_E: [f32; 16] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
+/// log₂(1 + r)/r on [−0.0304, 0.0303], ascending powers of r (degree 3: a least-squares fit on
+/// Chebyshev nodes, max error of r·q(r) against log₂(1 + r) 9.3e-10 after float32 rounding).
+/// (The first is near log₂ e, not it.)
+#[allow(clippy::approx_constant, clippy::excessive_precision)]
+const LOG2: [f32; 4] = [1.442695, -0.72134745, 0.48116347, -0.36095724];
+/// The same of degree 1 for 8-bit codes (max error 6.8e-6: with `EXP2_COARSE`, a power within
+/// ~1.5e-5 relative, 0.004 of an 8-bit code).
+#[allow(clippy::approx_constant, clippy::excessive_precision)]
+const LOG2_COARSE: [f32; 2] = [1.4429159, -0.7216021];
+/// 2^t on [−½, ½], ascending powers of t (degree 6, max relative error 1.8e-8 with float32 coefficients).
 #[allow(clippy::approx_constant, clippy::excessive_precision)]
 const EXP2: [f32; 7] = [1.0, 0.693_147_2, 0.240_226_5, 0.055_503_272, 0.009_618_025, 0.001_340_043_3, 0.000_154_697_32];
+/// The same of degree 4 for 8-bit codes (max relative error 3.7e-6).
+#[allow(clippy::approx_constant, clippy::excessive_precision)]
+const EXP2_COARSE: [f32; 5] = [1.0000001, 0.693121, 0.24022107, 0.055922035, 0.009676037];
 
 /// Values per step: four vectors, interleaved so that their dependency chains overlap.
 pub const STEP: usize = 64;
@@ -70,7 +107,7 @@ impl Curve {
     }
 }
 
-/// Whether this kernel runs: the CPU has AVX-512 F, BW, DQ and VL, and the eight-lane kernels
+/// Whether this kernel runs: the CPU has AVX-512 F, BW, DQ and VL (and POPCNT), and the eight-lane kernels
 /// are on (`fastmath::wide::available`: `CHROMATA_AVX512=0` turns both off, the table path
 /// runs). Read once.
 pub fn available() -> bool {
@@ -80,49 +117,61 @@ pub fn available() -> bool {
             && std::arch::is_x86_feature_detected!("avx512bw")
             && std::arch::is_x86_feature_detected!("avx512dq")
             && std::arch::is_x86_feature_detected!("avx512vl")
+            // For the clip count's `count_ones` (else a dozen scalar instructions a 16 pixels).
+            && std::arch::is_x86_feature_detected!("popcnt")
     })
 }
 
-/// x^p for four vectors of positive, finite, normal x.
+/// x^p for four vectors of positive, finite, normal x: within ~1e-7 relative (`FINE`, for
+/// 16-bit codes) or ~1.5e-5 (8-bit codes, by polynomials of lower degree).
 #[inline]
-#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl")]
-fn pow4(x: [__m512; 4], p: f32) -> [__m512; 4] {
-    let (half, one, sqrt2, p) =
-        (_mm512_set1_ps(0.5), _mm512_set1_ps(1.0), _mm512_set1_ps(std::f32::consts::SQRT_2), _mm512_set1_ps(p));
-    // x = m·2^e with m ∈ [1, 2), then m ∈ [√½, √2) so that f = m − 1 is small either side.
-    let mut e = x.map(|x| _mm512_getexp_ps(x));
-    let mut f = x.map(|x| _mm512_getmant_ps::<_MM_MANT_NORM_1_2, _MM_MANT_SIGN_ZERO>(x));
-    for k in 0..4 {
-        let big = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(f[k], sqrt2);
-        f[k] = _mm512_sub_ps(_mm512_mask_mul_ps(f[k], big, f[k], half), one);
-        e[k] = _mm512_mask_add_ps(e[k], big, e[k], one);
-    }
-    // The polynomials by Estrin's scheme (pairs, then pairs of pairs): dependency chains of
-    // 3–4 multiply-adds, not Horner's 8 and 6, so that the out-of-order core overlaps vectors.
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
+fn pow4<const FINE: bool>(x: [__m512; 4], p: f32) -> [__m512; 4] {
+    let (one, p) = (_mm512_set1_ps(1.0), _mm512_set1_ps(p));
+    let table = |t: &[f32; 16]| {
+        // SAFETY: 16 floats.
+        unsafe { _mm512_loadu_ps(t.as_ptr()) }
+    };
+    let (ctab, ltab, etab) = (table(&LOG2_C), table(&LOG2_MINUS_LOG_C), table(&LOG2_E));
     let c = |v: f32| _mm512_set1_ps(v);
-    let mut r = f;
+    let mut r = x;
     for k in 0..4 {
-        let (f1, f2) = (f[k], _mm512_mul_ps(f[k], f[k]));
-        let f4 = _mm512_mul_ps(f2, f2);
-        let p01 = _mm512_fmadd_ps(c(LOG2[1]), f1, c(LOG2[0]));
-        let p23 = _mm512_fmadd_ps(c(LOG2[3]), f1, c(LOG2[2]));
-        let p45 = _mm512_fmadd_ps(c(LOG2[5]), f1, c(LOG2[4]));
-        let p67 = _mm512_fmadd_ps(c(LOG2[7]), f1, c(LOG2[6]));
-        let high = _mm512_fmadd_ps(c(LOG2[8]), f4, _mm512_fmadd_ps(p67, f2, p45));
-        let q = _mm512_fmadd_ps(high, f4, _mm512_fmadd_ps(p23, f2, p01));
-        // p·log₂ x = p·e + p·f·q = n + t, n an integer and |t| ≤ ½, with t from p·e − n by
+        // x = m·2^e with m ∈ [1, 2); `vpermps` reads the index's low four bits, here m's top
+        // four fraction bits (bits 19–22 of x).
+        let i = _mm512_srli_epi32::<19>(_mm512_castps_si512(x[k]));
+        let e = _mm512_add_ps(_mm512_getexp_ps(x[k]), _mm512_permutexvar_ps(i, etab));
+        let m = _mm512_getmant_ps::<_MM_MANT_NORM_1_2, _MM_MANT_SIGN_ZERO>(x[k]);
+        let (ci, li) = (_mm512_permutexvar_ps(i, ctab), _mm512_permutexvar_ps(i, ltab));
+        let f = _mm512_fmsub_ps(m, ci, one);
+        // The polynomial by Estrin's scheme: a chain of two multiply-adds.
+        let q = if FINE {
+            _mm512_fmadd_ps(
+                _mm512_fmadd_ps(c(LOG2[3]), f, c(LOG2[2])),
+                _mm512_mul_ps(f, f),
+                _mm512_fmadd_ps(c(LOG2[1]), f, c(LOG2[0])),
+            )
+        } else {
+            _mm512_fmadd_ps(c(LOG2_COARSE[1]), f, c(LOG2_COARSE[0]))
+        };
+        let log_m = _mm512_fmadd_ps(f, q, li);
+        // p·log₂ x = p·e + p·log₂ m = n + t, n an integer and |t| ≤ ½, with t from p·e − n by
         // one rounding (a fused multiply-add) rather than from the rounded p·log₂ x, whose
         // error grows with |e|; x^p = 2^t·2^n.
-        let pfq = _mm512_mul_ps(p, _mm512_mul_ps(f1, q));
-        let n =
-            _mm512_roundscale_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(_mm512_fmadd_ps(p, e[k], pfq));
-        let t = _mm512_add_ps(_mm512_fmsub_ps(p, e[k], n), pfq);
+        let pfq = _mm512_mul_ps(p, log_m);
+        let n = _mm512_roundscale_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(_mm512_fmadd_ps(p, e, pfq));
+        let t = _mm512_add_ps(_mm512_fmsub_ps(p, e, n), pfq);
         let t2 = _mm512_mul_ps(t, t);
-        let p01 = _mm512_fmadd_ps(c(EXP2[1]), t, c(EXP2[0]));
-        let p23 = _mm512_fmadd_ps(c(EXP2[3]), t, c(EXP2[2]));
-        let p45 = _mm512_fmadd_ps(c(EXP2[5]), t, c(EXP2[4]));
-        let high = _mm512_fmadd_ps(c(EXP2[6]), t2, p45);
-        let q = _mm512_fmadd_ps(_mm512_fmadd_ps(high, t2, p23), t2, p01);
+        let q = if FINE {
+            let p01 = _mm512_fmadd_ps(c(EXP2[1]), t, c(EXP2[0]));
+            let p23 = _mm512_fmadd_ps(c(EXP2[3]), t, c(EXP2[2]));
+            let p45 = _mm512_fmadd_ps(c(EXP2[5]), t, c(EXP2[4]));
+            let high = _mm512_fmadd_ps(c(EXP2[6]), t2, p45);
+            _mm512_fmadd_ps(_mm512_fmadd_ps(high, t2, p23), t2, p01)
+        } else {
+            let p01 = _mm512_fmadd_ps(c(EXP2_COARSE[1]), t, c(EXP2_COARSE[0]));
+            let p23 = _mm512_fmadd_ps(c(EXP2_COARSE[3]), t, c(EXP2_COARSE[2]));
+            _mm512_fmadd_ps(_mm512_fmadd_ps(c(EXP2_COARSE[4]), t2, p23), t2, p01)
+        };
         r[k] = _mm512_scalef_ps(q, n);
     }
     r
@@ -133,7 +182,7 @@ fn pow4(x: [__m512; 4], p: f32) -> [__m512; 4] {
 /// # Safety
 /// `p` is valid for 16 reads.
 #[inline]
-#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl")]
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
 unsafe fn load<T: IntSample>(p: *const T) -> __m512i {
     // SAFETY: the caller's promise; one byte per u8 code, two per u16 code.
     unsafe {
@@ -150,7 +199,7 @@ unsafe fn load<T: IntSample>(p: *const T) -> __m512i {
 /// # Safety
 /// `p` is valid for 16 writes.
 #[inline]
-#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl")]
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
 unsafe fn store<T: IntSample>(p: *mut T, v: __m512i) {
     // SAFETY: the caller's promise.
     unsafe {
@@ -163,13 +212,22 @@ unsafe fn store<T: IntSample>(p: *mut T, v: __m512i) {
 }
 
 /// Decodes the codes (`codes.len()` a multiple of `STEP`) into `lin`: code/max, then the
-/// curve's decoding (None: linear codes), the code's scaling folded into the curve's.
+/// curve's decoding (None: linear codes), the code's scaling folded into the curve's. 8-bit
+/// codes through a curve are looked up in `table`, the exact decoding of each code (256
+/// values), on CPUs with AVX-512 VBMI (see `decode_bytes`); else the curve is computed.
 ///
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`); `lin.len() ≥ codes.len()`.
-#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl")]
-pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<Curve>) {
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
+pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<Curve>, table: &[f32]) {
     assert!(codes.len().is_multiple_of(STEP) && lin.len() >= codes.len());
+    if T::MAX == 255 && curve.is_some() && vbmi() {
+        let table: &[f32; 256] = table.try_into().expect("the decoding of the 256 codes");
+        // SAFETY: T is u8 (the sealed IntSample with MAX 255); the CPU has VBMI (checked).
+        let bytes = unsafe { std::slice::from_raw_parts(codes.as_ptr() as *const u8, codes.len()) };
+        unsafe { decode_bytes(bytes, lin, table) };
+        return;
+    }
     let max = T::MAX as f32;
     for j in (0..codes.len()).step_by(STEP) {
         // SAFETY: j + 16k + 16 ≤ codes.len() (a multiple of STEP).
@@ -183,7 +241,7 @@ pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<C
                 let (scale, offset) = (_mm512_set1_ps(1.0 / (max * c.a)), _mm512_set1_ps((c.a - 1.0) / c.a));
                 let u =
                     code.map(|v| _mm512_max_ps(_mm512_fmadd_ps(v, scale, offset), _mm512_set1_ps(f32::MIN_POSITIVE)));
-                let mut x = pow4(u, 1.0 / c.p);
+                let mut x = if T::MAX == 255 { pow4::<false>(u, 1.0 / c.p) } else { pow4::<true>(u, 1.0 / c.p) };
                 let (toe, slope) = (_mm512_set1_ps(c.toe_decoded * max), _mm512_set1_ps(1.0 / (max * c.slope)));
                 for k in 0..4 {
                     let below = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(code[k], toe);
@@ -199,6 +257,84 @@ pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<C
     }
 }
 
+/// Whether the CPU also has AVX-512 VBMI (byte permutes), for `decode_bytes`. Read once.
+fn vbmi() -> bool {
+    static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *ON.get_or_init(|| std::arch::is_x86_feature_detected!("avx512vbmi"))
+}
+
+/// 8-bit codes (`codes.len()` a multiple of 64) decoded by a 256-entry table of float32, 64
+/// codes at a time, without gathers (which cost more than computing the curve on Zen 5): the
+/// table's four byte planes sit in sixteen registers, each plane is looked up by two 128-byte
+/// permutes (`vpermi2b`, the code's low seven bits) and a blend on its top bit, and the planes
+/// are interleaved back into floats by unpacking. The unpacks work within 128-bit lanes, so the
+/// codes are first permuted into the order that makes their output come out in place. The
+/// values are the table's exactly.
+///
+/// # Safety
+/// The CPU has AVX-512 F, BW, DQ, VL and VBMI; `lin.len() ≥ codes.len()`.
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,avx512vbmi")]
+unsafe fn decode_bytes(codes: &[u8], lin: &mut [f32], table: &[f32; 256]) {
+    assert!(codes.len().is_multiple_of(64) && lin.len() >= codes.len());
+    // plane[b][q]: byte b of the floats 64q … 64q + 63 (each float's bits shifted, then
+    // truncated to a byte by `vpmovdb`, sixteen at a time).
+    let mut plane = [[_mm512_setzero_si512(); 4]; 4];
+    for q in 0..4 {
+        // SAFETY: 64q + 16i + 16 ≤ 256.
+        let v: [__m512i; 4] =
+            std::array::from_fn(|i| unsafe { _mm512_loadu_si512(table.as_ptr().add(64 * q + 16 * i) as *const _) });
+        for (b, shift) in [0, 8, 16, 24].into_iter().enumerate() {
+            let byte = |v: __m512i| _mm512_cvtepi32_epi8(_mm512_srlv_epi32(v, _mm512_set1_epi32(shift)));
+            let low = _mm512_inserti32x4::<1>(_mm512_castsi128_si512(byte(v[0])), byte(v[1]));
+            plane[b][q] = _mm512_inserti32x4::<3>(_mm512_inserti32x4::<2>(low, byte(v[2])), byte(v[3]));
+        }
+    }
+    // After the unpacks, output vector k holds in its 128-bit lane L the inputs at 16L + 4k + j
+    // (j < 4); it must hold codes 16k + 4L + j, so the input at 16L + 4k + j is code 16k + 4L + j.
+    let order: [u8; 64] = std::array::from_fn(|i| {
+        let (lane, k, j) = (i / 16, (i % 16) / 4, i % 4);
+        (16 * k + 4 * lane + j) as u8
+    });
+    // SAFETY: 64 bytes.
+    let order = unsafe { _mm512_loadu_si512(order.as_ptr() as *const _) };
+    for (chunk, out) in codes.chunks_exact(64).zip(lin.chunks_exact_mut(64)) {
+        // SAFETY: 64 bytes in the chunk.
+        let c = _mm512_permutexvar_epi8(order, unsafe { _mm512_loadu_si512(chunk.as_ptr() as *const _) });
+        let high = _mm512_movepi8_mask(c);
+        // (Written out: a closure here was not inlined.)
+        let (l0, h0) = (
+            _mm512_permutex2var_epi8(plane[0][0], c, plane[0][1]),
+            _mm512_permutex2var_epi8(plane[0][2], c, plane[0][3]),
+        );
+        let (l1, h1) = (
+            _mm512_permutex2var_epi8(plane[1][0], c, plane[1][1]),
+            _mm512_permutex2var_epi8(plane[1][2], c, plane[1][3]),
+        );
+        let (l2, h2) = (
+            _mm512_permutex2var_epi8(plane[2][0], c, plane[2][1]),
+            _mm512_permutex2var_epi8(plane[2][2], c, plane[2][3]),
+        );
+        let (l3, h3) = (
+            _mm512_permutex2var_epi8(plane[3][0], c, plane[3][1]),
+            _mm512_permutex2var_epi8(plane[3][2], c, plane[3][3]),
+        );
+        let (b0, b1) = (_mm512_mask_blend_epi8(high, l0, h0), _mm512_mask_blend_epi8(high, l1, h1));
+        let (b2, b3) = (_mm512_mask_blend_epi8(high, l2, h2), _mm512_mask_blend_epi8(high, l3, h3));
+        let (w01, w23) = (_mm512_unpacklo_epi8(b0, b1), _mm512_unpacklo_epi8(b2, b3));
+        let (x01, x23) = (_mm512_unpackhi_epi8(b0, b1), _mm512_unpackhi_epi8(b2, b3));
+        let v = [
+            _mm512_unpacklo_epi16(w01, w23),
+            _mm512_unpackhi_epi16(w01, w23),
+            _mm512_unpacklo_epi16(x01, x23),
+            _mm512_unpackhi_epi16(x01, x23),
+        ];
+        for (k, v) in v.iter().enumerate() {
+            // SAFETY: 64 floats in `out`.
+            unsafe { _mm512_storeu_si512(out.as_mut_ptr().add(16 * k) as *mut _, *v) };
+        }
+    }
+}
+
 /// The matrix `m` on the interleaved RGB pixels of `lin` (a multiple of 16 pixels), in place,
 /// with the highlight blend `highlights` for the pixels whose smallest input channel exceeds
 /// its knee (computed as the table path computes it, pixel by pixel, so that a pixel's result
@@ -208,7 +344,7 @@ pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<C
 ///
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`).
-#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl")]
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
 pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<HighlightBlend>) -> usize {
     assert!(lin.len().is_multiple_of(48));
     let idx = |v: [i32; 16]| {
@@ -298,7 +434,7 @@ pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<Highlig
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`); `dst` and `noise` (if given) are at
 /// least as long as `lin`.
-#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl")]
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
 pub unsafe fn encode<T: IntSample>(lin: &[f32], dst: &mut [T], curve: Option<Curve>, noise: Option<&[f32]>) {
     assert!(lin.len().is_multiple_of(STEP) && dst.len() >= lin.len() && noise.is_none_or(|n| n.len() >= lin.len()));
     // SAFETY: the caller's promise and the lengths asserted; one loop per case, so that the
@@ -316,7 +452,7 @@ pub unsafe fn encode<T: IntSample>(lin: &[f32], dst: &mut [T], curve: Option<Cur
 /// # Safety
 /// As `encode`.
 #[inline]
-#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl")]
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
 unsafe fn encode_with<T: IntSample, const DITHER: bool>(
     lin: &[f32],
     dst: &mut [T],
@@ -335,7 +471,7 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool>(
         let e = match curve {
             None => x,
             Some(c) => {
-                let mut e = pow4(x, c.p);
+                let mut e = if T::MAX == 255 { pow4::<false>(x, c.p) } else { pow4::<true>(x, c.p) };
                 for k in 0..4 {
                     let power = _mm512_fmsub_ps(_mm512_set1_ps(c.a), e[k], _mm512_set1_ps(c.a - 1.0));
                     let toe = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(x[k], _mm512_set1_ps(c.toe));
@@ -366,31 +502,59 @@ mod tests {
     use crate::rgb::{color_space, transfer::Transfer};
 
     #[test]
-    fn the_power_is_within_a_hundredth_of_a_16_bit_code() {
+    fn the_power_is_within_a_hundredth_of_a_code() {
         // Against f64's powf on 2²² points of (0, 1), for the exponents of the curves the
-        // kernel takes (sRGB, BT.709/2020, BT.1886, ROMM, Adobe RGB's 563/256, 2.2), both ways.
+        // kernel takes (sRGB, BT.709/2020, BT.1886, ROMM, Adobe RGB's 563/256, 2.2), both ways:
+        // the fine power within 0.01 of a 16-bit code, the coarse one of an 8-bit code.
         if !available() {
             return;
         }
-        for g in [2.4, 1.0 / 0.45, 1.8, 2.2, 563.0 / 256.0] {
-            for p in [g, 1.0 / g] {
-                let mut worst = 0.0f64;
-                for k in (0u32..1 << 22).step_by(STEP) {
-                    let xs: [f32; STEP] = std::array::from_fn(|j| ((k + j as u32) as f32 + 0.5) / (1u32 << 22) as f32);
-                    // SAFETY: the CPU has the features (checked above); 64 floats in xs.
-                    let r =
-                        unsafe { pow4(std::array::from_fn(|q| _mm512_loadu_ps(xs.as_ptr().add(16 * q))), p as f32) };
-                    let mut out = [0f32; STEP];
-                    for (q, r) in r.iter().enumerate() {
-                        // SAFETY: as above.
-                        unsafe { _mm512_storeu_ps(out.as_mut_ptr().add(16 * q), *r) };
+        for (fine, codes) in [(true, 65535.0), (false, 255.0)] {
+            for g in [2.4, 1.0 / 0.45, 1.8, 2.2, 563.0 / 256.0] {
+                for p in [g, 1.0 / g] {
+                    let mut worst = 0.0f64;
+                    for k in (0u32..1 << 22).step_by(STEP) {
+                        let xs: [f32; STEP] =
+                            std::array::from_fn(|j| ((k + j as u32) as f32 + 0.5) / (1u32 << 22) as f32);
+                        // SAFETY: the CPU has the features (checked above); 64 floats in xs.
+                        let x = std::array::from_fn(|q| unsafe { _mm512_loadu_ps(xs.as_ptr().add(16 * q)) });
+                        let r = unsafe {
+                            if fine {
+                                pow4::<true>(x, p as f32)
+                            } else {
+                                pow4::<false>(x, p as f32)
+                            }
+                        };
+                        let mut out = [0f32; STEP];
+                        for (q, r) in r.iter().enumerate() {
+                            // SAFETY: as above.
+                            unsafe { _mm512_storeu_ps(out.as_mut_ptr().add(16 * q), *r) };
+                        }
+                        for (x, o) in xs.iter().zip(out) {
+                            worst = worst.max((o as f64 - (*x as f64).powf(p as f32 as f64)).abs() * codes);
+                        }
                     }
-                    for (x, o) in xs.iter().zip(out) {
-                        worst = worst.max((o as f64 - (*x as f64).powf(p as f32 as f64)).abs() * 65535.0);
-                    }
+                    assert!(worst < 0.01, "x^{p}, fine {fine}: {worst} of a code");
                 }
-                assert!(worst < 0.01, "x^{p}: {worst} of a code");
             }
+        }
+    }
+
+    #[test]
+    fn the_byte_planes_give_the_decoding_table_exactly() {
+        // Every 8-bit code, in an order that mixes the permute's halves and lanes, decoded by
+        // the byte planes: bit for bit the table's value (a table of distinct, arbitrary bits).
+        if !available() || !vbmi() {
+            return;
+        }
+        let table: [f32; 256] =
+            std::array::from_fn(|c| f32::from_bits(0x3A00_0000 + (c as u32 * 0x0001_9D3B) % 0x0500_0000));
+        let codes: Vec<u8> = (0..1024u32).map(|i| ((i * 167 + i / 256) % 256) as u8).collect();
+        let mut lin = vec![0f32; codes.len()];
+        // SAFETY: the CPU has the features (checked above); the lengths are 1024.
+        unsafe { decode_bytes(&codes, &mut lin, &table) };
+        for (c, v) in codes.iter().zip(&lin) {
+            assert_eq!(v.to_bits(), table[*c as usize].to_bits(), "code {c}");
         }
     }
 

@@ -1028,6 +1028,8 @@ impl Pipeline {
         let max = T::MAX as f32;
         let decode = T::decode_table(self)
             .get_or_init(|| (0..=T::MAX).map(|c| self.decode.decode(c as f64 / T::MAX as f64) as f32).collect());
+        #[cfg(target_arch = "x86_64")]
+        let decode_table: &[f32] = decode;
         // Linear codes need no table: a multiply instead of three lookups into a table that,
         // for 16-bit codes, is 256 KiB and does not stay in the L1 cache.
         let linear = self.decode == Transfer::Linear;
@@ -1065,7 +1067,7 @@ impl Pipeline {
                 // noise 3·BLOCK.
                 unsafe {
                     if n.is_multiple_of(PIXELS) {
-                        decode(sb, &mut lin[..3 * n], dec);
+                        decode(sb, &mut lin[..3 * n], dec, decode_table);
                         clipped += mix(&mut lin[..3 * n], m, self.highlights);
                         encode(&lin[..3 * n], db, en, noise);
                     } else {
@@ -1075,7 +1077,7 @@ impl Pipeline {
                         let padded = 3 * n.next_multiple_of(PIXELS);
                         let mut codes = [T::from_u32(0); 3 * BLOCK];
                         codes[..3 * n].copy_from_slice(sb);
-                        decode(&codes[..padded], &mut lin[..padded], dec);
+                        decode(&codes[..padded], &mut lin[..padded], dec, decode_table);
                         clipped += mix(&mut lin[..padded], m, self.highlights);
                         encode(&lin[..padded], &mut codes[..padded], en, noise);
                         db.copy_from_slice(&codes[..3 * n]);
