@@ -1,81 +1,32 @@
 //! The 8/16-bit RGB kernel of `Pipeline::apply_int` on CPUs with AVX-512: decode → 3×3 matrix →
-//! encode → dither → quantise, sixteen values an instruction, with the transfer curves
-//! computed, not looked up (8-bit codes excepted: their decoding is looked up in registers).
+//! encode → dither → quantise, sixteen values an instruction, every table it uses held in
+//! registers.
 //!
-//! Why arithmetic: on an AVX-512 CPU (measured on Zen 5) a table lookup costs 0.2–0.4 ns a
-//! value whether by scalar loads or by gathers, and the table kernel makes two a value; a
-//! float32 power on sixteen lanes (exponent and mantissa by `vgetexpps`/`vgetmantps`, log₂ of
-//! the mantissa by a sixteen-entry table in a register and a short polynomial, 2^fraction by a
-//! polynomial, `vscalefps`) costs less, and four of them interleaved keep the FMA pipes busy
-//! despite the polynomials' dependency chains. The 256 decoded values of 8-bit codes fit in
-//! sixteen registers as byte planes, looked up by byte permutes (`decode_bytes`, AVX-512 VBMI).
+//! Why registers: on an AVX-512 CPU (measured on Zen 5) a lookup in memory costs 0.2–0.4 ns a
+//! value whether by scalar loads or by gathers, and a table kernel makes two a value. Here a
+//! power x^g splits x = m·2^e and looks up the octave's factor 2^(g·e) (a 32- or 64-entry table
+//! in two or four registers, `vpermi2ps`) and the coefficients of a cubic for m^g on one of
+//! sixteen segments of [1, 2) (`vpermps`): about fifteen instructions, no logarithm or
+//! exponential (`Power`). The 256 decoded values of 8-bit codes fit in sixteen registers as
+//! byte planes, looked up by byte permutes (`decode_bytes`, AVX-512 VBMI). Four vectors are
+//! interleaved to overlap the dependency chains.
 //!
-//! Accuracy: the polynomials are least-squares fits on Chebyshev nodes (log₂(1 + r)/r of degree
-//! 3 on the table's reduced interval, max error 9.3e-10; 2^t of degree 6 on [−½, ½], 1.8e-8),
-//! so a 16-bit power is within ~1e-7 relative of the exact one, under 0.01 of a 16-bit code
-//! after the encoding (tested on 2²² points for each exponent); 8-bit codes take polynomials
-//! of degree 1 and 4 (~1.5e-5, under 0.01 of an 8-bit code, tested likewise) and the exact
-//! decoding table. The result is within ½ LSB + 0.02 of the exact float64 pipeline before the
-//! dither, on every code of every channel (tested for sRGB, Rec.709, Rec.2020, Display P3,
-//! Adobe RGB and ProPhoto; saturated colours ½ LSB + 0.1, float32's rounding of the matrix).
-//! The curves are the `ToePower` form (a linear toe and a shifted power); the others, gamut
-//! mapping and pixel counts that are not a multiple of 64 keep the table path. The results
-//! differ from the table path's (AVX2 or scalar) by at most a code where either rounds the
-//! other way; they do not depend on the thread count.
+//! Accuracy: each segment's polynomial interpolates m^g at Chebyshev nodes, computed in float64
+//! (the cubic's constant kept to twice float32's precision), so a 16-bit power is within ~1e-7
+//! of the exact one, under 0.01 of a 16-bit code (0.0074 at worst, tested on 2²² + 2¹⁸ points
+//! for each exponent); 8-bit codes take quadratics (under 0.01 of an 8-bit code, tested likewise)
+//! and the exact decoding table. The result is within ½ LSB + 0.02 of the exact float64
+//! pipeline before the dither, on every code of every channel (tested for sRGB, Rec.709,
+//! Rec.2020, Display P3, Adobe RGB and ProPhoto; saturated colours within ½ LSB + 0.1, float32's
+//! rounding of the matrix where channels cancel). The curves are the `ToePower` form (a linear
+//! toe and a shifted power); the others, gamut mapping and pixel counts that are not a
+//! multiple of 64 keep the table path. The results differ from the table path's (AVX2 or
+//! scalar) by at most a code where either rounds the other way; they do not depend on the
+//! thread count.
 
 use super::pipeline::{HighlightBlend, IntSample};
 use super::transfer::ToePower;
 use std::arch::x86_64::*;
-
-/// log₂ of the mantissa m ∈ [1, 2) by sixteen intervals (Tang's table method): m's top four
-/// fraction bits pick c ≈ 1/m at the interval's centre and −log₂ c, r = m·c − 1 ∈ [−0.0304,
-/// 0.0303] (one rounding, by a fused multiply-add), and log₂ m = −log₂ c + r·q(r). Each c was
-/// chosen among the float32 values near the centre's reciprocal for the one whose −log₂ c is
-/// nearest a float32 (within 1.2e-11 of it: the table adds no error of its own).
-#[allow(clippy::approx_constant, clippy::excessive_precision)]
-const LOG2_C: [f32; 16] = [
-    0.96969086, 0.9141801, 0.8646962, 0.820501, 0.78045154, 0.74418026, 0.71124357, 0.68084514, 0.6530516, 0.62748593,
-    0.603628, 0.5819738, 0.5615789, 0.5423538, 0.52444273, 0.5080143,
-];
-/// −log₂ of each `LOG2_C`, less 1 from the eighth interval on (m ≥ 1.4375, where `LOG2_E`
-/// adds the 1 to the exponent): |log₂ m| stays ≤ 0.49 + 0.044, so that p·log₂ m rounds as finely
-/// as the old √2 split made it.
-#[allow(clippy::approx_constant, clippy::excessive_precision)]
-const LOG2_MINUS_LOG_C: [f32; 16] = [
-    0.04440321,
-    0.12944968,
-    0.20973474,
-    0.28542295,
-    0.35761905,
-    0.42627597,
-    0.4915844,
-    -0.4453986,
-    -0.38526893,
-    -0.32765502,
-    -0.2717316,
-    -0.21902609,
-    -0.16756071,
-    -0.11730622,
-    -0.06885715,
-    -0.022941073,
-];
-/// What each interval adds to the exponent (see `LOG2_MINUS_LOG_C`).
-const LOG2_E: [f32; 16] = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0];
-/// log₂(1 + r)/r on [−0.0304, 0.0303], ascending powers of r (degree 3: a least-squares fit on
-/// Chebyshev nodes, max error of r·q(r) against log₂(1 + r) 9.3e-10 after float32 rounding).
-/// (The first is near log₂ e, not it.)
-#[allow(clippy::approx_constant, clippy::excessive_precision)]
-const LOG2: [f32; 4] = [1.442695, -0.72134745, 0.48116347, -0.36095724];
-/// The same of degree 1 for 8-bit codes (max error 6.8e-6: with `EXP2_COARSE`, a power within
-/// ~1.5e-5 relative, 0.004 of an 8-bit code).
-#[allow(clippy::approx_constant, clippy::excessive_precision)]
-const LOG2_COARSE: [f32; 2] = [1.4429159, -0.7216021];
-/// 2^t on [−½, ½], ascending powers of t (degree 6, max relative error 1.8e-8 with float32 coefficients).
-#[allow(clippy::approx_constant, clippy::excessive_precision)]
-const EXP2: [f32; 7] = [1.0, 0.693_147_2, 0.240_226_5, 0.055_503_272, 0.009_618_025, 0.001_340_043_3, 0.000_154_697_32];
-/// The same of degree 4 for 8-bit codes (max relative error 3.7e-6).
-#[allow(clippy::approx_constant, clippy::excessive_precision)]
-const EXP2_COARSE: [f32; 5] = [1.0000001, 0.693121, 0.24022107, 0.055922035, 0.009676037];
 
 /// Values per step: four vectors, interleaved so that their dependency chains overlap.
 pub const STEP: usize = 64;
@@ -84,25 +35,131 @@ pub const STEP: usize = 64;
 /// `encode` (64 values) and whole groups of 16 pixels of `mix`.
 pub const PIXELS: usize = 64;
 
-/// A curve in float32, as the kernel uses it.
-#[derive(Clone, Copy, Debug)]
+/// x^g on sixteen lanes for x ∈ [2^−63, 1] (`WIDE`) or [2^−31, 1], by tables that sit in
+/// registers: x = m·2^e, x^g = 2^(g·e)·m^g, the octave's factor 2^(g·e) looked up by e (one or
+/// two 32-entry permutes, `vpermi2ps`) and m^g by a polynomial in m on one of sixteen segments of
+/// [1, 2) picked by m's top four fraction bits (`vpermps` per coefficient). No logarithm or
+/// exponential is evaluated, so it costs a third less than a power by log₂ and 2^t.
+#[derive(Clone, Debug)]
+pub struct Power {
+    /// 2^(g·(i − 63)): the factor of the octave whose biased exponent is 64 + i.
+    octave: [f32; 64],
+    /// Each segment's cubic in t = m − (its centre), t ∈ [−1/32, 1/32), ascending powers (16-bit
+    /// codes), and the rounding error of its constant term (so that the constant, m^g at the
+    /// centre, is kept to twice float32's precision: the sum rounds once, at the end).
+    fine: [[f32; 16]; 5],
+    /// The same, quadratics (8-bit codes).
+    coarse: [[f32; 16]; 3],
+}
+
+impl Power {
+    /// The tables of x^g: each segment's polynomial interpolates m^g at Chebyshev nodes (near the
+    /// minimax polynomial: within ~5e-9 relative for the cubics and ~1e-6 for the quadratics, for
+    /// the curves' exponents 0.4–2.4), computed in float64, then rounded to float32.
+    pub fn new(g: f64) -> Power {
+        let fit = |n: usize, k: usize| -> Vec<f64> {
+            let centre = 1.0 + (k as f64 + 0.5) / 16.0;
+            let nodes: Vec<f64> =
+                (0..n).map(|j| (std::f64::consts::PI * (j as f64 + 0.5) / n as f64).cos() / 32.0).collect();
+            let a: Vec<f64> = nodes.iter().flat_map(|t| (0..n).map(move |q| t.powi(q as i32))).collect();
+            let b: Vec<f64> = nodes.iter().map(|t| (centre + t).powf(g)).collect();
+            crate::linalg::solve(a, b, n).expect("distinct nodes")
+        };
+        let (mut fine, mut coarse) = ([[0f32; 16]; 5], [[0f32; 16]; 3]);
+        for k in 0..16 {
+            let cubic = fit(4, k);
+            for (q, c) in cubic.iter().enumerate() {
+                fine[q][k] = *c as f32;
+            }
+            fine[4][k] = (cubic[0] - cubic[0] as f32 as f64) as f32;
+            for (q, c) in fit(3, k).into_iter().enumerate() {
+                coarse[q][k] = c as f32;
+            }
+        }
+        Power { octave: std::array::from_fn(|i| (g * (i as f64 - 63.0)).exp2() as f32), fine, coarse }
+    }
+}
+
+/// A `Power`'s tables loaded into registers (octaves, then the coefficients, highest unused for
+/// quadratics).
+#[derive(Clone, Copy)]
+struct PowerRegisters {
+    octave: [__m512; 4],
+    coefficients: [__m512; 5],
+}
+
+/// `power`'s tables in registers, the cubics' (`FINE`) or the quadratics'.
+#[inline]
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
+fn registers<const FINE: bool>(power: &Power) -> PowerRegisters {
+    // SAFETY: each load reads 16 floats of a 16- or 64-float array.
+    let load = |t: &[f32]| unsafe { _mm512_loadu_ps(t.as_ptr()) };
+    PowerRegisters {
+        octave: std::array::from_fn(|q| load(&power.octave[16 * q..])),
+        coefficients: std::array::from_fn(|q| match (FINE, q) {
+            (true, q) => load(&power.fine[q]),
+            (false, 3 | 4) => _mm512_setzero_ps(),
+            (false, q) => load(&power.coarse[q]),
+        }),
+    }
+}
+
+/// x^g for four vectors of x in the table's domain (`Power`; `WIDE`: [2^−63, 1], else
+/// [2^−31, 1]); cubic segments (`FINE`) or quadratic.
+#[inline]
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
+fn power4<const FINE: bool, const WIDE: bool>(x: [__m512; 4], r: &PowerRegisters) -> [__m512; 4] {
+    let (fraction, scale, offset) =
+        (_mm512_set1_epi32(0x7_FFFF), _mm512_set1_ps(1.0 / (1u32 << 23) as f32), _mm512_set1_ps(-1.0 / 32.0));
+    let mut out = x;
+    for k in 0..4 {
+        let bits = _mm512_castps_si512(x[k]);
+        // The biased exponent: its low five bits index a 32-entry table; bit 5 picks the half.
+        let e = _mm512_srli_epi32::<23>(bits);
+        let octave = if WIDE {
+            let low = _mm512_permutex2var_ps(r.octave[0], e, r.octave[1]);
+            let high = _mm512_permutex2var_ps(r.octave[2], e, r.octave[3]);
+            _mm512_mask_blend_ps(_mm512_test_epi32_mask(e, _mm512_set1_epi32(32)), low, high)
+        } else {
+            _mm512_permutex2var_ps(r.octave[2], e, r.octave[3])
+        };
+        // `vpermps` reads the index's low four bits: m's top four fraction bits, the segment;
+        // the other nineteen, the position in it.
+        let segment = _mm512_srli_epi32::<19>(bits);
+        let t = _mm512_fmadd_ps(_mm512_cvtepi32_ps(_mm512_and_si512(bits, fraction)), scale, offset);
+        let c = |q: usize| _mm512_permutexvar_ps(segment, r.coefficients[q]);
+        let m = if FINE {
+            let rest =
+                _mm512_fmadd_ps(_mm512_fmadd_ps(c(3), t, c(2)), _mm512_mul_ps(t, t), _mm512_fmadd_ps(c(1), t, c(4)));
+            _mm512_add_ps(c(0), rest)
+        } else {
+            _mm512_fmadd_ps(_mm512_fmadd_ps(c(2), t, c(1)), t, c(0))
+        };
+        out[k] = _mm512_mul_ps(octave, m);
+    }
+    out
+}
+
+/// A curve in float32, as the kernel uses it, with the tables of its power for the one
+/// direction it is used in.
+#[derive(Clone, Debug)]
 pub struct Curve {
     a: f32,
-    p: f32,
     toe: f32,
     slope: f32,
     toe_decoded: f32,
+    power: Power,
 }
 
 impl Curve {
-    /// The float32 constants of a toe-power curve.
-    pub fn new(c: ToePower) -> Curve {
+    /// The float32 constants of a toe-power curve, for decoding (`decoding`) or encoding.
+    pub fn new(c: ToePower, decoding: bool) -> Curve {
         Curve {
             a: c.a as f32,
-            p: c.p as f32,
             toe: c.toe as f32,
             slope: c.slope as f32,
             toe_decoded: c.toe_decoded as f32,
+            power: Power::new(if decoding { 1.0 / c.p } else { c.p }),
         }
     }
 }
@@ -120,61 +177,6 @@ pub fn available() -> bool {
             // For the clip count's `count_ones` (else a dozen scalar instructions a 16 pixels).
             && std::arch::is_x86_feature_detected!("popcnt")
     })
-}
-
-/// x^p for four vectors of positive, finite, normal x: within ~1e-7 relative (`FINE`, for
-/// 16-bit codes) or ~1.5e-5 (8-bit codes, by polynomials of lower degree).
-#[inline]
-#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
-fn pow4<const FINE: bool>(x: [__m512; 4], p: f32) -> [__m512; 4] {
-    let (one, p) = (_mm512_set1_ps(1.0), _mm512_set1_ps(p));
-    let table = |t: &[f32; 16]| {
-        // SAFETY: 16 floats.
-        unsafe { _mm512_loadu_ps(t.as_ptr()) }
-    };
-    let (ctab, ltab, etab) = (table(&LOG2_C), table(&LOG2_MINUS_LOG_C), table(&LOG2_E));
-    let c = |v: f32| _mm512_set1_ps(v);
-    let mut r = x;
-    for k in 0..4 {
-        // x = m·2^e with m ∈ [1, 2); `vpermps` reads the index's low four bits, here m's top
-        // four fraction bits (bits 19–22 of x).
-        let i = _mm512_srli_epi32::<19>(_mm512_castps_si512(x[k]));
-        let e = _mm512_add_ps(_mm512_getexp_ps(x[k]), _mm512_permutexvar_ps(i, etab));
-        let m = _mm512_getmant_ps::<_MM_MANT_NORM_1_2, _MM_MANT_SIGN_ZERO>(x[k]);
-        let (ci, li) = (_mm512_permutexvar_ps(i, ctab), _mm512_permutexvar_ps(i, ltab));
-        let f = _mm512_fmsub_ps(m, ci, one);
-        // The polynomial by Estrin's scheme: a chain of two multiply-adds.
-        let q = if FINE {
-            _mm512_fmadd_ps(
-                _mm512_fmadd_ps(c(LOG2[3]), f, c(LOG2[2])),
-                _mm512_mul_ps(f, f),
-                _mm512_fmadd_ps(c(LOG2[1]), f, c(LOG2[0])),
-            )
-        } else {
-            _mm512_fmadd_ps(c(LOG2_COARSE[1]), f, c(LOG2_COARSE[0]))
-        };
-        let log_m = _mm512_fmadd_ps(f, q, li);
-        // p·log₂ x = p·e + p·log₂ m = n + t, n an integer and |t| ≤ ½, with t from p·e − n by
-        // one rounding (a fused multiply-add) rather than from the rounded p·log₂ x, whose
-        // error grows with |e|; x^p = 2^t·2^n.
-        let pfq = _mm512_mul_ps(p, log_m);
-        let n = _mm512_roundscale_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(_mm512_fmadd_ps(p, e, pfq));
-        let t = _mm512_add_ps(_mm512_fmsub_ps(p, e, n), pfq);
-        let t2 = _mm512_mul_ps(t, t);
-        let q = if FINE {
-            let p01 = _mm512_fmadd_ps(c(EXP2[1]), t, c(EXP2[0]));
-            let p23 = _mm512_fmadd_ps(c(EXP2[3]), t, c(EXP2[2]));
-            let p45 = _mm512_fmadd_ps(c(EXP2[5]), t, c(EXP2[4]));
-            let high = _mm512_fmadd_ps(c(EXP2[6]), t2, p45);
-            _mm512_fmadd_ps(_mm512_fmadd_ps(high, t2, p23), t2, p01)
-        } else {
-            let p01 = _mm512_fmadd_ps(c(EXP2_COARSE[1]), t, c(EXP2_COARSE[0]));
-            let p23 = _mm512_fmadd_ps(c(EXP2_COARSE[3]), t, c(EXP2_COARSE[2]));
-            _mm512_fmadd_ps(_mm512_fmadd_ps(c(EXP2_COARSE[4]), t2, p23), t2, p01)
-        };
-        r[k] = _mm512_scalef_ps(q, n);
-    }
-    r
 }
 
 /// Sixteen codes from `p` as integers (`T` is u8 or u16, the sealed `IntSample`).
@@ -219,7 +221,7 @@ unsafe fn store<T: IntSample>(p: *mut T, v: __m512i) {
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`); `lin.len() ≥ codes.len()`.
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
-pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<Curve>, table: &[f32]) {
+pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<&Curve>, table: &[f32]) {
     assert!(codes.len().is_multiple_of(STEP) && lin.len() >= codes.len());
     if T::MAX == 255 && curve.is_some() && vbmi() {
         let table: &[f32; 256] = table.try_into().expect("the decoding of the 256 codes");
@@ -229,19 +231,20 @@ pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<C
         return;
     }
     let max = T::MAX as f32;
+    let fine = T::MAX != 255;
+    let registers = curve.map(|c| if fine { registers::<true>(&c.power) } else { registers::<false>(&c.power) });
     for j in (0..codes.len()).step_by(STEP) {
         // SAFETY: j + 16k + 16 ≤ codes.len() (a multiple of STEP).
         let code: [__m512; 4] =
             std::array::from_fn(|k| _mm512_cvtepi32_ps(unsafe { load(codes.as_ptr().add(j + 16 * k)) }));
-        let x = match curve {
-            None => code.map(|c| _mm512_mul_ps(c, _mm512_set1_ps(1.0 / max))),
-            Some(c) => {
-                // The power's argument (y + a − 1)/a of y = code/max, kept normal (the toe's
-                // codes take the toe below).
+        let x = match (curve, &registers) {
+            (Some(c), Some(r)) => {
+                // The power's argument (y + a − 1)/a of y = code/max, kept in the power's domain
+                // (the toe's codes take the toe below).
                 let (scale, offset) = (_mm512_set1_ps(1.0 / (max * c.a)), _mm512_set1_ps((c.a - 1.0) / c.a));
-                let u =
-                    code.map(|v| _mm512_max_ps(_mm512_fmadd_ps(v, scale, offset), _mm512_set1_ps(f32::MIN_POSITIVE)));
-                let mut x = if T::MAX == 255 { pow4::<false>(u, 1.0 / c.p) } else { pow4::<true>(u, 1.0 / c.p) };
+                let least = _mm512_set1_ps(f32::from_bits((127 - 31) << 23));
+                let u = code.map(|v| _mm512_max_ps(_mm512_fmadd_ps(v, scale, offset), least));
+                let mut x = if fine { power4::<true, false>(u, r) } else { power4::<false, false>(u, r) };
                 let (toe, slope) = (_mm512_set1_ps(c.toe_decoded * max), _mm512_set1_ps(1.0 / (max * c.slope)));
                 for k in 0..4 {
                     let below = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(code[k], toe);
@@ -249,6 +252,7 @@ pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<C
                 }
                 x
             }
+            _ => code.map(|c| _mm512_mul_ps(c, _mm512_set1_ps(1.0 / max))),
         };
         for (k, x) in x.iter().enumerate() {
             // SAFETY: as the loads; lin.len() ≥ codes.len().
@@ -435,7 +439,7 @@ pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<Highlig
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`); `dst` and `noise` (if given) are at
 /// least as long as `lin`.
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
-pub unsafe fn encode<T: IntSample>(lin: &[f32], dst: &mut [T], curve: Option<Curve>, noise: Option<&[f32]>) {
+pub unsafe fn encode<T: IntSample>(lin: &[f32], dst: &mut [T], curve: Option<&Curve>, noise: Option<&[f32]>) {
     assert!(lin.len().is_multiple_of(STEP) && dst.len() >= lin.len() && noise.is_none_or(|n| n.len() >= lin.len()));
     // SAFETY: the caller's promise and the lengths asserted; one loop per case, so that the
     // noise's presence is not tested per vector.
@@ -456,22 +460,26 @@ pub unsafe fn encode<T: IntSample>(lin: &[f32], dst: &mut [T], curve: Option<Cur
 unsafe fn encode_with<T: IntSample, const DITHER: bool>(
     lin: &[f32],
     dst: &mut [T],
-    curve: Option<Curve>,
+    curve: Option<&Curve>,
     noise: &[f32],
 ) {
     let (zero, one, max, half) =
         (_mm512_setzero_ps(), _mm512_set1_ps(1.0), _mm512_set1_ps(T::MAX as f32), _mm512_set1_ps(0.5));
+    let fine = T::MAX != 255;
+    let registers = curve.map(|c| if fine { registers::<true>(&c.power) } else { registers::<false>(&c.power) });
+    // The power's domain starts at 2^−63, whose encoding by the flattest curve (x^(1/2.2))
+    // is 2e-9, 0.0002 of a 16-bit code.
+    let least = _mm512_set1_ps(f32::from_bits((127 - 63) << 23));
     for j in (0..lin.len()).step_by(STEP) {
-        // SAFETY: j + 16k + 16 ≤ lin.len(). max(·, tiny) sends NaN and negatives to a positive
-        // normal (the power's domain), whose code is 0.
+        // SAFETY: j + 16k + 16 ≤ lin.len(). max(·, least) sends NaN and negatives into the
+        // power's domain, where their code is 0.
         let x: [__m512; 4] = std::array::from_fn(|k| {
             let v = unsafe { _mm512_loadu_ps(lin.as_ptr().add(j + 16 * k)) };
-            _mm512_min_ps(_mm512_max_ps(v, _mm512_set1_ps(f32::MIN_POSITIVE)), one)
+            _mm512_min_ps(_mm512_max_ps(v, least), one)
         });
-        let e = match curve {
-            None => x,
-            Some(c) => {
-                let mut e = if T::MAX == 255 { pow4::<false>(x, c.p) } else { pow4::<true>(x, c.p) };
+        let e = match (curve, &registers) {
+            (Some(c), Some(r)) => {
+                let mut e = if fine { power4::<true, true>(x, r) } else { power4::<false, true>(x, r) };
                 for k in 0..4 {
                     let power = _mm512_fmsub_ps(_mm512_set1_ps(c.a), e[k], _mm512_set1_ps(c.a - 1.0));
                     let toe = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(x[k], _mm512_set1_ps(c.toe));
@@ -479,6 +487,7 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool>(
                 }
                 e
             }
+            _ => x,
         };
         for (k, e) in e.iter().enumerate() {
             let at = j + 16 * k;
@@ -503,38 +512,51 @@ mod tests {
 
     #[test]
     fn the_power_is_within_a_hundredth_of_a_code() {
-        // Against f64's powf on 2²² points of (0, 1), for the exponents of the curves the
-        // kernel takes (sRGB, BT.709/2020, BT.1886, ROMM, Adobe RGB's 563/256, 2.2), both ways:
-        // the fine power within 0.01 of a 16-bit code, the coarse one of an 8-bit code.
+        // Against f64's powf, for the exponents of the curves the kernel takes (sRGB,
+        // BT.709/2020, BT.1886, ROMM, Adobe RGB's 563/256, 2.2) both ways, on 2²² points of
+        // (0, 1) and 2¹⁸ log-spaced points of the domain (from 2^−63, or 2^−31 in the narrow
+        // form): the cubics within 0.01 of a 16-bit code, the quadratics of an 8-bit code.
         if !available() {
             return;
         }
-        for (fine, codes) in [(true, 65535.0), (false, 255.0)] {
-            for g in [2.4, 1.0 / 0.45, 1.8, 2.2, 563.0 / 256.0] {
-                for p in [g, 1.0 / g] {
-                    let mut worst = 0.0f64;
-                    for k in (0u32..1 << 22).step_by(STEP) {
-                        let xs: [f32; STEP] =
-                            std::array::from_fn(|j| ((k + j as u32) as f32 + 0.5) / (1u32 << 22) as f32);
-                        // SAFETY: the CPU has the features (checked above); 64 floats in xs.
-                        let x = std::array::from_fn(|q| unsafe { _mm512_loadu_ps(xs.as_ptr().add(16 * q)) });
-                        let r = unsafe {
-                            if fine {
-                                pow4::<true>(x, p as f32)
-                            } else {
-                                pow4::<false>(x, p as f32)
-                            }
-                        };
-                        let mut out = [0f32; STEP];
-                        for (q, r) in r.iter().enumerate() {
-                            // SAFETY: as above.
-                            unsafe { _mm512_storeu_ps(out.as_mut_ptr().add(16 * q), *r) };
-                        }
-                        for (x, o) in xs.iter().zip(out) {
-                            worst = worst.max((o as f64 - (*x as f64).powf(p as f32 as f64)).abs() * codes);
-                        }
+        fn run(power: &Power, fine: bool, wide: bool, xs: &[f32]) -> Vec<f32> {
+            // SAFETY: the CPU has the features (checked by the caller); 64 floats a step.
+            unsafe {
+                let r = if fine { registers::<true>(power) } else { registers::<false>(power) };
+                let mut out = vec![0f32; xs.len()];
+                for (x, o) in xs.chunks_exact(STEP).zip(out.chunks_exact_mut(STEP)) {
+                    let v = std::array::from_fn(|q| _mm512_loadu_ps(x.as_ptr().add(16 * q)));
+                    let y = match (fine, wide) {
+                        (true, true) => power4::<true, true>(v, &r),
+                        (true, false) => power4::<true, false>(v, &r),
+                        (false, true) => power4::<false, true>(v, &r),
+                        (false, false) => power4::<false, false>(v, &r),
+                    };
+                    for (q, y) in y.iter().enumerate() {
+                        _mm512_storeu_ps(o.as_mut_ptr().add(16 * q), *y);
                     }
-                    assert!(worst < 0.01, "x^{p}, fine {fine}: {worst} of a code");
+                }
+                out
+            }
+        }
+        let uniform: Vec<f32> = (0..1u32 << 22).map(|k| (k as f32 + 0.5) / (1u32 << 22) as f32).collect();
+        for g in [2.4, 1.0 / 0.45, 1.8, 2.2, 563.0 / 256.0] {
+            for p in [g, 1.0 / g] {
+                let power = Power::new(p);
+                for wide in [true, false] {
+                    let low = if wide { -63.0 } else { -31.0 };
+                    let mut xs: Vec<f32> =
+                        (0..1u32 << 18).map(|k| (low * (1.0 - k as f64 / (1u32 << 18) as f64)).exp2() as f32).collect();
+                    xs.extend(&uniform);
+                    for (fine, codes) in [(true, 65535.0), (false, 255.0)] {
+                        let out = run(&power, fine, wide, &xs);
+                        let worst = xs
+                            .iter()
+                            .zip(&out)
+                            .map(|(x, o)| (*o as f64 - (*x as f64).powf(p)).abs() * codes)
+                            .fold(0.0, f64::max);
+                        assert!(worst < 0.01, "x^{p}, fine {fine}, wide {wide}: {worst} of a code");
+                    }
                 }
             }
         }

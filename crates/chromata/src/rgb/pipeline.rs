@@ -414,6 +414,9 @@ pub struct Pipeline {
     /// Decoded value of every 8- and 16-bit code, built on first use.
     decode_u8: OnceLock<Vec<f32>>,
     decode_u16: OnceLock<Vec<f32>>,
+    /// The curves of the AVX-512 integer kernel, built on first use (None: it does not apply).
+    #[cfg(target_arch = "x86_64")]
+    wide: OnceLock<Option<(Option<super::int_avx512::Curve>, Option<super::int_avx512::Curve>)>>,
 }
 
 impl Clone for Pipeline {
@@ -513,6 +516,8 @@ impl Pipeline {
             code_encode: OnceLock::new(),
             decode_u8: OnceLock::new(),
             decode_u16: OnceLock::new(),
+            #[cfg(target_arch = "x86_64")]
+            wide: OnceLock::new(),
         }
     }
 
@@ -1067,9 +1072,9 @@ impl Pipeline {
                 // noise 3·BLOCK.
                 unsafe {
                     if n.is_multiple_of(PIXELS) {
-                        decode(sb, &mut lin[..3 * n], dec, decode_table);
+                        decode(sb, &mut lin[..3 * n], dec.as_ref(), decode_table);
                         clipped += mix(&mut lin[..3 * n], m, self.highlights);
-                        encode(&lin[..3 * n], db, en, noise);
+                        encode(&lin[..3 * n], db, en.as_ref(), noise);
                     } else {
                         // The run's last block, padded with black (never clipped) to whole
                         // vectors, so that every pixel takes this kernel whatever the split of
@@ -1077,9 +1082,9 @@ impl Pipeline {
                         let padded = 3 * n.next_multiple_of(PIXELS);
                         let mut codes = [T::from_u32(0); 3 * BLOCK];
                         codes[..3 * n].copy_from_slice(sb);
-                        decode(&codes[..padded], &mut lin[..padded], dec, decode_table);
+                        decode(&codes[..padded], &mut lin[..padded], dec.as_ref(), decode_table);
                         clipped += mix(&mut lin[..padded], m, self.highlights);
-                        encode(&lin[..padded], &mut codes[..padded], en, noise);
+                        encode(&lin[..padded], &mut codes[..padded], en.as_ref(), noise);
                         db.copy_from_slice(&codes[..3 * n]);
                     }
                 }
@@ -1171,16 +1176,21 @@ impl Pipeline {
     fn wide_curves(
         &self,
         channels: usize,
-    ) -> Option<(Option<super::int_avx512::Curve>, Option<super::int_avx512::Curve>)> {
+    ) -> Option<&(Option<super::int_avx512::Curve>, Option<super::int_avx512::Curve>)> {
         use super::int_avx512::{available, Curve};
-        let curve = |t: Transfer| match t {
-            Transfer::Linear => Some(None),
-            t => t.toe_power_form().map(|c| Some(Curve::new(c))),
-        };
         if channels != 3 || self.gamut != Gamut::Keep || self.tables_only || !available() {
             return None;
         }
-        Some((curve(self.decode)?, curve(self.encode)?))
+        // The curves' tables, built once.
+        self.wide
+            .get_or_init(|| {
+                let curve = |t: Transfer, decoding: bool| match t {
+                    Transfer::Linear => Some(None),
+                    t => t.toe_power_form().map(|c| Some(Curve::new(c, decoding))),
+                };
+                Some((curve(self.decode, true)?, curve(self.encode, false)?))
+            })
+            .as_ref()
     }
 
     /// float32 images with `channels` ≥ 3: colour channels converted, the rest copied.
