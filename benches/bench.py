@@ -60,6 +60,22 @@ def best_of(fn: Callable[[], Any], repeat: int = 5, min_time: float = 0.2) -> fl
     return min(times)
 
 
+def best_of_interleaved(fns: list[Callable[[], Any]], rounds: int = 7) -> list[float]:
+    """Best wall-clock time of each of `fns`, run in turn `rounds` times (after a warm-up of
+    each), so that the machine's drift between minutes (up to 1.5–2× on the project machine)
+    falls on all of them alike: a ratio of two of them compares the same moments."""
+    time.sleep(SETTLE)
+    for fn in fns:
+        fn()
+    best = [float("inf")] * len(fns)
+    for _ in range(rounds):
+        for k, fn in enumerate(fns):
+            t0 = time.perf_counter()
+            fn()
+            best[k] = min(best[k], time.perf_counter() - t0)
+    return best
+
+
 ROWS: list[tuple[str, str, float, float, str]] = []
 
 
@@ -512,10 +528,10 @@ def bench_kernels(width: int = 6000, height: int = 4000) -> None:
             img = rng.integers(0, np.iinfo(dtype).max + 1, (height, width, 3), dtype=dtype)
         name = np.dtype(dtype).name
         work = img.copy()
-        copies[name] = best_of(lambda: img.copy(), repeat=3)
-        t_copy_pre = best_of(lambda: np.copyto(work, img), repeat=3)
-        t_ours = best_of(lambda: t_srgb.apply(img), repeat=3)
-        t_inplace = best_of(lambda: t_srgb.apply(work, out=work), repeat=3)
+        # The copies and the kernel interleaved, so that their ratio compares the same moments.
+        copies[name], t_copy_pre, t_ours, t_inplace = best_of_interleaved(
+            [lambda: img.copy(), lambda: np.copyto(work, img), lambda: t_srgb.apply(img), lambda: t_srgb.apply(work, out=work)]
+        )
         record(f"sRGB decode → matrix → Rec.2020 encode, 24 MP {name}, {threads} threads (fresh output)", "a numpy copy of the image (fresh pages)",
                t_ours, copies[name], f"kernel = {t_ours / copies[name]:.1f}× a fresh copy, {t_ours / t_copy_pre:.1f}× a copy into existing pages")
         if ocio is not None:
@@ -548,8 +564,7 @@ def bench_kernels(width: int = 6000, height: int = 4000) -> None:
                 dark[: 2 * height // 5] = 0
                 dark[2 * height // 5 : 3 * height // 5] //= 400
                 dark_ocio = dark.copy()
-                t_dark = best_of(lambda: t_srgb.apply(dark, out=dark), repeat=3)
-                t_dark_ocio = best_of(lambda: halves(ocio_apply(cpu, depth), dark_ocio), repeat=3)
+                t_dark, t_dark_ocio = best_of_interleaved([lambda: t_srgb.apply(dark, out=dark), lambda: halves(ocio_apply(cpu, depth), dark_ocio)], rounds=5)
                 record(f"the same, a dark 24 MP uint16 photograph (40 % black, 20 % near black), in place", f"OpenColorIO {ocio.__version__}, {threads} threads, in place",
                        t_dark, t_dark_ocio, "black and near-black values on the tables (no exact fallback)")
             if dtype == np.float32:

@@ -239,11 +239,12 @@ pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<&
             std::array::from_fn(|k| _mm512_cvtepi32_ps(unsafe { load(codes.as_ptr().add(j + 16 * k)) }));
         let x = match (curve, &registers) {
             (Some(c), Some(r)) => {
-                // The power's argument (y + a − 1)/a of y = code/max, kept in the power's domain
-                // (the toe's codes take the toe below).
+                // The power's argument (y + a − 1)/a of y = code/max. It is in the power's domain
+                // [2^−31, 1] for every code above the toe (≥ 0.09 for sRGB, 0.16 for BT.709, 1/max
+                // for the pure powers, whose code 0 gives 0 as bits and 2^(−31g) here, as good as
+                // 0); the toe's codes, whose argument may be out of it, take the toe below.
                 let (scale, offset) = (_mm512_set1_ps(1.0 / (max * c.a)), _mm512_set1_ps((c.a - 1.0) / c.a));
-                let least = _mm512_set1_ps(f32::from_bits((127 - 31) << 23));
-                let u = code.map(|v| _mm512_max_ps(_mm512_fmadd_ps(v, scale, offset), least));
+                let u = code.map(|v| _mm512_fmadd_ps(v, scale, offset));
                 let mut x = if fine { power4::<true, false>(u, r) } else { power4::<false, false>(u, r) };
                 let (toe, slope) = (_mm512_set1_ps(c.toe_decoded * max), _mm512_set1_ps(1.0 / (max * c.slope)));
                 for k in 0..4 {
@@ -383,7 +384,6 @@ pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<Highlig
         idx([26, 1, 2, 27, 4, 5, 28, 7, 8, 29, 10, 11, 30, 13, 14, 31]),
     );
     let mm = m.map(|row| row.map(|v| _mm512_set1_ps(v)));
-    let (zero, one) = (_mm512_setzero_ps(), _mm512_set1_ps(1.0));
     let knee = highlights.map(|h| _mm512_set1_ps(h.knee));
     let mut clipped = 0;
     for pixels in lin.chunks_exact_mut(48) {
@@ -417,8 +417,8 @@ pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<Highlig
                 };
             }
         }
-        let inside = |v: __m512| _mm512_cmp_ps_mask::<_CMP_GE_OQ>(v, zero) & _mm512_cmp_ps_mask::<_CMP_LE_OQ>(v, one);
-        clipped += (!(inside(x) & inside(y) & inside(z))).count_ones() as usize;
+        let outside = outside_unit(x, y, z);
+        clipped += outside.count_ones() as usize;
         let w0 = _mm512_permutex2var_ps(_mm512_permutex2var_ps(x, o0, y), o0b, z);
         let w1 = _mm512_permutex2var_ps(_mm512_permutex2var_ps(x, o1, y), o1b, z);
         let w2 = _mm512_permutex2var_ps(_mm512_permutex2var_ps(x, o2, y), o2b, z);
@@ -430,10 +430,25 @@ pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<Highlig
     clipped
 }
 
+/// The lanes where any of x, y, z is outside [0, 1] (or NaN), by the bits: as unsigned
+/// integers, the floats of [+0, 1] are exactly those ≤ 1's bits, and every negative float and
+/// every NaN is above them; −0 too, so each value is first added to +0 (which turns −0 into +0
+/// and leaves the rest alone). Then the largest of the three is above 1's bits exactly when a
+/// channel is outside. Six instructions instead of six compares and five mask operations
+/// (10 % of the 16-bit kernel's time).
+#[inline]
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
+fn outside_unit(x: __m512, y: __m512, z: __m512) -> __mmask16 {
+    let bits = |v: __m512| _mm512_castps_si512(_mm512_add_ps(v, _mm512_setzero_ps()));
+    let largest = _mm512_max_epu32(_mm512_max_epu32(bits(x), bits(y)), bits(z));
+    _mm512_cmpgt_epu32_mask(largest, _mm512_set1_epi32(1.0f32.to_bits() as i32))
+}
+
 /// Encodes the linear values of `lin` (a multiple of `STEP`) by the curve (None: linear) and
-/// quantises them into `dst`: v·max + noise + ½, truncated, saturated to [0, max], with the
-/// block's dither `noise` when given. Values are clamped to [0, 1] first (NaN to 0): the codes
-/// of values outside are 0 and max either way.
+/// quantises them into `dst`: v·max + offset, truncated, saturated to [0, max], the offset
+/// being the block's dither plus ½ (`noise`: the pipeline's `block_offsets`) when given, else ½.
+/// Values are clamped to [0, 1] first (NaN to 0): the codes of values outside are 0 and max
+/// either way.
 ///
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`); `dst` and `noise` (if given) are at
@@ -463,13 +478,13 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool>(
     curve: Option<&Curve>,
     noise: &[f32],
 ) {
-    let (zero, one, max, half) =
-        (_mm512_setzero_ps(), _mm512_set1_ps(1.0), _mm512_set1_ps(T::MAX as f32), _mm512_set1_ps(0.5));
+    let (one, max, half) = (_mm512_set1_ps(1.0), _mm512_set1_ps(T::MAX as f32), _mm512_set1_ps(0.5));
     let fine = T::MAX != 255;
     let registers = curve.map(|c| if fine { registers::<true>(&c.power) } else { registers::<false>(&c.power) });
-    // The power's domain starts at 2^−63, whose encoding by the flattest curve (x^(1/2.2))
-    // is 2e-9, 0.0002 of a 16-bit code.
-    let least = _mm512_set1_ps(f32::from_bits((127 - 63) << 23));
+    // The power's domain starts at 2^−63 for 16-bit codes, whose encoding by the flattest curve
+    // (x^(1/2.2)) is 2e-9, 0.0002 of a code; at 2^−31 for 8-bit codes (6e-5, 0.015 of a code,
+    // and one table of octaves instead of two).
+    let least = _mm512_set1_ps(f32::from_bits(if fine { 127 - 63 } else { 127 - 31 } << 23));
     for j in (0..lin.len()).step_by(STEP) {
         // SAFETY: j + 16k + 16 ≤ lin.len(). max(·, least) sends NaN and negatives into the
         // power's domain, where their code is 0.
@@ -479,7 +494,7 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool>(
         });
         let e = match (curve, &registers) {
             (Some(c), Some(r)) => {
-                let mut e = if fine { power4::<true, true>(x, r) } else { power4::<false, true>(x, r) };
+                let mut e = if fine { power4::<true, true>(x, r) } else { power4::<false, false>(x, r) };
                 for k in 0..4 {
                     let power = _mm512_fmsub_ps(_mm512_set1_ps(c.a), e[k], _mm512_set1_ps(c.a - 1.0));
                     let toe = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(x[k], _mm512_set1_ps(c.toe));
@@ -492,11 +507,11 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool>(
         for (k, e) in e.iter().enumerate() {
             let at = j + 16 * k;
             // SAFETY: noise.len() ≥ lin.len() with the dither (asserted by `encode`).
-            let offset =
-                if DITHER { _mm512_add_ps(unsafe { _mm512_loadu_ps(noise.as_ptr().add(at)) }, half) } else { half };
-            // e ∈ [0, 1 + ε]: the code before truncation is ≥ 0 (the noise ≥ −½) and at most
-            // max + 1, which the unsigned saturating narrowing brings back to max.
-            let y = _mm512_max_ps(_mm512_fmadd_ps(*e, max, offset), zero);
+            let offset = if DITHER { unsafe { _mm512_loadu_ps(noise.as_ptr().add(at)) } } else { half };
+            // e ∈ [0, 1 + ε] (x ≥ least > 0, the power and the toe increasing from 0) and the
+            // offset > 0 (the noise > −½): the code before truncation is ≥ 0 and at most max + 1,
+            // which the unsigned saturating narrowing brings back to max.
+            let y = _mm512_fmadd_ps(*e, max, offset);
             // SAFETY: dst.len() ≥ lin.len().
             unsafe { store(dst.as_mut_ptr().add(at), _mm512_cvttps_epu32(y)) };
         }
@@ -556,6 +571,52 @@ mod tests {
                             .map(|(x, o)| (*o as f64 - (*x as f64).powf(p)).abs() * codes)
                             .fold(0.0, f64::max);
                         assert!(worst < 0.01, "x^{p}, fine {fine}, wide {wide}: {worst} of a code");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_pixel_is_outside_when_a_channel_is_outside_the_unit_interval_or_nan() {
+        // The bit test against the float compares, on the edges: ±0, 1 and its neighbours, the
+        // smallest subnormals, ±∞, NaN of both signs, in every channel.
+        if !available() {
+            return;
+        }
+        let edges = [
+            0.0f32,
+            -0.0,
+            1.0,
+            f32::from_bits(1.0f32.to_bits() + 1),
+            f32::from_bits(1.0f32.to_bits() - 1),
+            f32::from_bits(1),
+            -f32::from_bits(1),
+            0.5,
+            -0.5,
+            2.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -f32::NAN,
+            f32::MIN_POSITIVE,
+            -1.0,
+        ];
+        for a in edges {
+            for b in edges {
+                // Lane k: (a, b, edges[k]) and the channels turned about.
+                let lanes: [[f32; 3]; 16] = std::array::from_fn(|k| [a, b, edges[k]]);
+                for turn in 0..3 {
+                    let channel = |c: usize| {
+                        let v: [f32; 16] = std::array::from_fn(|k| lanes[k][(c + turn) % 3]);
+                        // SAFETY: 16 floats.
+                        unsafe { _mm512_loadu_ps(v.as_ptr()) }
+                    };
+                    // SAFETY: the CPU has the features (checked above).
+                    let mask = unsafe { outside_unit(channel(0), channel(1), channel(2)) };
+                    for (k, lane) in lanes.iter().enumerate() {
+                        let expected = !lane.iter().all(|v| (0.0..=1.0).contains(v));
+                        assert_eq!(mask & (1 << k) != 0, expected, "{lane:?}");
                     }
                 }
             }

@@ -839,7 +839,15 @@ const NOISE_POOL: usize = 4096;
 /// (xorshifts and odd multiplies modulo 2¹², each invertible). 16 KiB that stay in the L1/L2
 /// cache, read in order: the per-sample hash it replaces cost 0.2–0.25 ns of the 2.2 ns a value
 /// of the 16-bit kernel (in cache, one thread).
-static NOISE: [f32; NOISE_POOL] = {
+static NOISE: [f32; NOISE_POOL] = noise_pool(0.0);
+
+/// `NOISE` + ½ (exactly: each is a multiple of 2⁻¹³ in [0, 1)), the AVX-512 kernel's rounding
+/// offsets, so that it adds the noise and the ½ of rounding to nearest in one operation.
+#[cfg(target_arch = "x86_64")]
+static NOISE_PLUS_HALF: [f32; NOISE_POOL] = noise_pool(0.5);
+
+/// The pool of `NOISE`, plus `shift`.
+const fn noise_pool(shift: f32) -> [f32; NOISE_POOL] {
     let mut pool = [0.0f32; NOISE_POOL];
     let mut i = 0;
     while i < NOISE_POOL {
@@ -849,11 +857,11 @@ static NOISE: [f32; NOISE_POOL] = {
         x ^= x >> 5;
         x = x.wrapping_mul(0xb93) & 0xfff;
         x ^= x >> 6;
-        pool[i] = (x as f32 + 0.5) * (1.0 / NOISE_POOL as f32) - 0.5;
+        pool[i] = (x as f32 + 0.5) * (1.0 / NOISE_POOL as f32) - 0.5 + shift;
         i += 1;
     }
     pool
-};
+}
 
 /// The dither of the block of `BLOCK` pixels that starts at pixel `first` (a multiple of
 /// `BLOCK`): `noise[3p + k]` is added to channel k of the block's pixel p. A window of the pool
@@ -861,12 +869,24 @@ static NOISE: [f32; NOISE_POOL] = {
 /// same for any thread count and for the scalar and vector paths; neighbouring blocks take
 /// unrelated windows.
 fn block_noise(first: u64, seed: u64) -> &'static [f32] {
+    let start = noise_window(first, seed);
+    &NOISE[start..start + 3 * BLOCK]
+}
+
+/// `block_noise` + ½ (the same window of `NOISE_PLUS_HALF`).
+#[cfg(target_arch = "x86_64")]
+fn block_offsets(first: u64, seed: u64) -> &'static [f32] {
+    let start = noise_window(first, seed);
+    &NOISE_PLUS_HALF[start..start + 3 * BLOCK]
+}
+
+/// Where the window of `block_noise` starts in the pool.
+fn noise_window(first: u64, seed: u64) -> usize {
     debug_assert_eq!(first % BLOCK as u64, 0);
     let block = first / BLOCK as u64;
     let key =
         lowbias32((seed as u32) ^ lowbias32(((seed >> 32) as u32) ^ ((block >> 32) as u32).wrapping_mul(0x9e37_79b9)));
-    let start = lowbias32((block as u32) ^ key) as usize % (NOISE_POOL - 3 * BLOCK);
-    &NOISE[start..start + 3 * BLOCK]
+    lowbias32((block as u32) ^ key) as usize % (NOISE_POOL - 3 * BLOCK)
 }
 
 /// AVX2 kernels for RGB (3-channel) blocks of the integer path: the decode-table lookup, and
@@ -1065,7 +1085,7 @@ impl Pipeline {
             #[cfg(target_arch = "x86_64")]
             if let Some((dec, en)) = wide {
                 use super::int_avx512::{decode, encode, mix, PIXELS};
-                let noise = dither_seed.map(|seed| block_noise((offset + block * BLOCK) as u64, seed));
+                let noise = dither_seed.map(|seed| block_offsets((offset + block * BLOCK) as u64, seed));
                 let m = &self.fast().1;
                 // SAFETY: `wide_curves` checked the CPU (`int_avx512::available`); the buffers
                 // hold the block's 3n values (3·BLOCK, BLOCK a multiple of PIXELS) and the
