@@ -392,10 +392,10 @@ pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<Highlig
         let r = _mm512_permutex2var_ps(_mm512_permutex2var_ps(v0, r01, v1), r2, v2);
         let g = _mm512_permutex2var_ps(_mm512_permutex2var_ps(v0, g01, v1), g2, v2);
         let b = _mm512_permutex2var_ps(_mm512_permutex2var_ps(v0, b01, v1), b2, v2);
-        // m·(r, g, b) as the scalar path sums it: (m0·r + m1·g) + m2·b, the products rounded.
-        let row = |w: &[__m512; 3]| {
-            _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(w[0], r), _mm512_mul_ps(w[1], g)), _mm512_mul_ps(w[2], b))
-        };
+        // m·(r, g, b) by fused multiply-adds, m2·b + (m1·g + m0·r): three instructions instead
+        // of five, and two roundings fewer than the scalar path's (m0·r + m1·g) + m2·b (so the
+        // results may differ from the table kernel's where either rounds the other way).
+        let row = |w: &[__m512; 3]| _mm512_fmadd_ps(w[2], b, _mm512_fmadd_ps(w[1], g, _mm512_mul_ps(w[0], r)));
         let (mut x, mut y, mut z) = (row(&mm[0]), row(&mm[1]), row(&mm[2]));
         if let (Some(h), Some(knee)) = (highlights, knee) {
             let above = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(_mm512_min_ps(_mm512_min_ps(r, g), b), knee);
