@@ -37,16 +37,19 @@ pub const PIXELS: usize = 64;
 
 /// x^g on sixteen lanes for x ∈ [2^−63, 1] (`WIDE`) or [2^−31, 1], by tables that sit in
 /// registers: x = m·2^e, x^g = 2^(g·e)·m^g, the octave's factor 2^(g·e) looked up by e (one or
-/// two 32-entry permutes, `vpermi2ps`) and m^g by a polynomial in m on one of sixteen segments of
-/// [1, 2) picked by m's top four fraction bits (`vpermps` per coefficient). No logarithm or
-/// exponential is evaluated, so it costs a third less than a power by log₂ and 2^t.
+/// two 32-entry permutes, `vpermi2ps`) and m^g by a polynomial on one of sixteen segments of
+/// [1, 2) picked by m's top four fraction bits (`vpermps` per coefficient), in m's other
+/// nineteen fraction bits as an integer (so that the variable costs an `and` and a conversion).
+/// No logarithm or exponential is evaluated, so it costs a third less than a power by log₂ and
+/// 2^t.
 #[derive(Clone, Debug)]
 pub struct Power {
     /// 2^(g·(i − 63)): the factor of the octave whose biased exponent is 64 + i.
     octave: [f32; 64],
-    /// Each segment's cubic in t = m − (its centre), t ∈ [−1/32, 1/32), ascending powers (16-bit
-    /// codes), and the rounding error of its constant term (so that the constant, m^g at the
-    /// centre, is kept to twice float32's precision: the sum rounds once, at the end).
+    /// Each segment's cubic in n = (m − its start)·2²³, an integer in [0, 2¹⁹), ascending powers
+    /// (16-bit codes), and the rounding error of its constant term (so that the constant, m^g at
+    /// the segment's start, is kept to twice float32's precision: the sum rounds once, at the
+    /// end).
     fine: [[f32; 16]; 5],
     /// The same, quadratics (8-bit codes).
     coarse: [[f32; 16]; 3],
@@ -57,13 +60,14 @@ impl Power {
     /// minimax polynomial: within ~5e-9 relative for the cubics and ~1e-6 for the quadratics, for
     /// the curves' exponents 0.4–2.4), computed in float64, then rounded to float32.
     pub fn new(g: f64) -> Power {
+        // In s = n/2¹⁹ ∈ [0, 1) (m = 1 + (k + s)/16), then scaled to n by powers of two (exact).
         let fit = |n: usize, k: usize| -> Vec<f64> {
-            let centre = 1.0 + (k as f64 + 0.5) / 16.0;
             let nodes: Vec<f64> =
-                (0..n).map(|j| (std::f64::consts::PI * (j as f64 + 0.5) / n as f64).cos() / 32.0).collect();
-            let a: Vec<f64> = nodes.iter().flat_map(|t| (0..n).map(move |q| t.powi(q as i32))).collect();
-            let b: Vec<f64> = nodes.iter().map(|t| (centre + t).powf(g)).collect();
-            crate::linalg::solve(a, b, n).expect("distinct nodes")
+                (0..n).map(|j| 0.5 + 0.5 * (std::f64::consts::PI * (j as f64 + 0.5) / n as f64).cos()).collect();
+            let a: Vec<f64> = nodes.iter().flat_map(|s| (0..n).map(move |q| s.powi(q as i32))).collect();
+            let b: Vec<f64> = nodes.iter().map(|s| (1.0 + (k as f64 + s) / 16.0).powf(g)).collect();
+            let c = crate::linalg::solve(a, b, n).expect("distinct nodes");
+            c.iter().enumerate().map(|(q, c)| c * (-19.0 * q as f64).exp2()).collect()
         };
         let (mut fine, mut coarse) = ([[0f32; 16]; 5], [[0f32; 16]; 3]);
         for k in 0..16 {
@@ -109,8 +113,7 @@ fn registers<const FINE: bool>(power: &Power) -> PowerRegisters {
 #[inline]
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
 fn power4<const FINE: bool, const WIDE: bool>(x: [__m512; 4], r: &PowerRegisters) -> [__m512; 4] {
-    let (fraction, scale, offset) =
-        (_mm512_set1_epi32(0x7_FFFF), _mm512_set1_ps(1.0 / (1u32 << 23) as f32), _mm512_set1_ps(-1.0 / 32.0));
+    let fraction = _mm512_set1_epi32(0x7_FFFF);
     let mut out = x;
     for k in 0..4 {
         let bits = _mm512_castps_si512(x[k]);
@@ -126,7 +129,7 @@ fn power4<const FINE: bool, const WIDE: bool>(x: [__m512; 4], r: &PowerRegisters
         // `vpermps` reads the index's low four bits: m's top four fraction bits, the segment;
         // the other nineteen, the position in it.
         let segment = _mm512_srli_epi32::<19>(bits);
-        let t = _mm512_fmadd_ps(_mm512_cvtepi32_ps(_mm512_and_si512(bits, fraction)), scale, offset);
+        let t = _mm512_cvtepi32_ps(_mm512_and_si512(bits, fraction));
         let c = |q: usize| _mm512_permutexvar_ps(segment, r.coefficients[q]);
         let m = if FINE {
             let rest =
@@ -481,10 +484,13 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool>(
     let (one, max, half) = (_mm512_set1_ps(1.0), _mm512_set1_ps(T::MAX as f32), _mm512_set1_ps(0.5));
     let fine = T::MAX != 255;
     let registers = curve.map(|c| if fine { registers::<true>(&c.power) } else { registers::<false>(&c.power) });
-    // The power's domain starts at 2^−63 for 16-bit codes, whose encoding by the flattest curve
-    // (x^(1/2.2)) is 2e-9, 0.0002 of a code; at 2^−31 for 8-bit codes (6e-5, 0.015 of a code,
-    // and one table of octaves instead of two).
-    let least = _mm512_set1_ps(f32::from_bits(if fine { 127 - 63 } else { 127 - 31 } << 23));
+    // The power's domain starts at 2^−63 for 16-bit codes through a pure power, whose encoding
+    // by the flattest curve (x^(1/2.2)) is 2e-9, 0.0002 of a code; at 2^−31 for 8-bit codes
+    // (6e-5, 0.015 of a code) and for curves with a toe (their values below the toe, ≥ 2^−9,
+    // take the toe: 2^−31 there is 4e-4 of a 16-bit code, less than the dither's margin to the
+    // next code, 1/8192), with one table of octaves instead of two.
+    let wide = fine && curve.is_some_and(|c| c.toe == 0.0);
+    let least = _mm512_set1_ps(f32::from_bits(if wide { 127 - 63 } else { 127 - 31 } << 23));
     for j in (0..lin.len()).step_by(STEP) {
         // SAFETY: j + 16k + 16 ≤ lin.len(). max(·, least) sends NaN and negatives into the
         // power's domain, where their code is 0.
@@ -494,7 +500,11 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool>(
         });
         let e = match (curve, &registers) {
             (Some(c), Some(r)) => {
-                let mut e = if fine { power4::<true, true>(x, r) } else { power4::<false, false>(x, r) };
+                let mut e = match (fine, wide) {
+                    (true, true) => power4::<true, true>(x, r),
+                    (true, false) => power4::<true, false>(x, r),
+                    _ => power4::<false, false>(x, r),
+                };
                 for k in 0..4 {
                     let power = _mm512_fmsub_ps(_mm512_set1_ps(c.a), e[k], _mm512_set1_ps(c.a - 1.0));
                     let toe = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(x[k], _mm512_set1_ps(c.toe));
