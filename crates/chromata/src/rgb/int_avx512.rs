@@ -216,19 +216,29 @@ unsafe fn store<T: IntSample>(p: *mut T, v: __m512i) {
     }
 }
 
+/// Whether a block of `T` codes through the decoding `curve` runs planar: 8-bit codes through a
+/// curve on a CPU with AVX-512 VBMI, whose decoding looks the codes up in registers by byte
+/// permutes (`decode_bytes`), and whose pixels are then kept as planes, 64 pixels at a time
+/// (the values of `lin` as 64 reds, 64 greens, 64 blues), by the same byte permutes that look
+/// them up and write them back (`encode`): no float permutes in `mix`.
+pub fn planar<T: IntSample>(curve: Option<&Curve>) -> bool {
+    T::MAX == 255 && curve.is_some() && vbmi()
+}
+
 /// Decodes the codes (`codes.len()` a multiple of `STEP`) into `lin`: code/max, then the
-/// curve's decoding (None: linear codes), the code's scaling folded into the curve's. 8-bit
-/// codes through a curve are looked up in `table`, the exact decoding of each code (256
-/// values), on CPUs with AVX-512 VBMI (see `decode_bytes`); else the curve is computed.
+/// curve's decoding (None: linear codes), the code's scaling folded into the curve's. Planar
+/// blocks (`planar`: 8-bit codes through a curve, with VBMI; `codes.len()` then a multiple of
+/// 192) are looked up in `table`, the exact decoding of each code (256 values), by
+/// `decode_bytes`, and written as planes; else the curve is computed.
 ///
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`); `lin.len() ≥ codes.len()`.
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
 pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<&Curve>, table: &[f32]) {
     assert!(codes.len().is_multiple_of(STEP) && lin.len() >= codes.len());
-    if T::MAX == 255 && curve.is_some() && vbmi() {
+    if planar::<T>(curve) {
         let table: &[f32; 256] = table.try_into().expect("the decoding of the 256 codes");
-        // SAFETY: T is u8 (the sealed IntSample with MAX 255); the CPU has VBMI (checked).
+        // SAFETY: T is u8 (the sealed IntSample with MAX 255); the CPU has VBMI (`planar`).
         let bytes = unsafe { std::slice::from_raw_parts(codes.as_ptr() as *const u8, codes.len()) };
         unsafe { decode_bytes(bytes, lin, table) };
         return;
@@ -271,19 +281,21 @@ fn vbmi() -> bool {
     *ON.get_or_init(|| std::arch::is_x86_feature_detected!("avx512vbmi"))
 }
 
-/// 8-bit codes (`codes.len()` a multiple of 64) decoded by a 256-entry table of float32, 64
-/// codes at a time, without gathers (which cost more than computing the curve on Zen 5): the
-/// table's four byte planes sit in sixteen registers, each plane is looked up by two 128-byte
-/// permutes (`vpermi2b`, the code's low seven bits) and a blend on its top bit, and the planes
-/// are interleaved back into floats by unpacking. The unpacks work within 128-bit lanes, so the
-/// codes are first permuted into the order that makes their output come out in place. The
+/// 8-bit RGB codes (`codes.len()` a multiple of 192: 64 pixels) decoded by a 256-entry table of
+/// float32 into planes (per 64 pixels: their 64 reds, then greens, then blues), without gathers
+/// (which cost more than computing the curve on Zen 5). The three byte planes of 64 pixels
+/// are gathered from the three vectors of their codes by two byte permutes each; the table's
+/// four byte planes sit in sixteen registers, each looked up by two 128-byte permutes
+/// (`vpermi2b`, the code's low seven bits) and a blend on its top bit; the bytes are
+/// interleaved back into floats by unpacking. The unpacks work within 128-bit lanes, so the
+/// first permutes also put the codes in the order that makes the floats come out in place. The
 /// values are the table's exactly.
 ///
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ, VL and VBMI; `lin.len() ≥ codes.len()`.
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,avx512vbmi")]
 unsafe fn decode_bytes(codes: &[u8], lin: &mut [f32], table: &[f32; 256]) {
-    assert!(codes.len().is_multiple_of(64) && lin.len() >= codes.len());
+    assert!(codes.len().is_multiple_of(192) && lin.len() >= codes.len());
     // plane[b][q]: byte b of the floats 64q … 64q + 63 (each float's bits shifted, then
     // truncated to a byte by `vpmovdb`, sixteen at a time).
     let mut plane = [[_mm512_setzero_si512(); 4]; 4];
@@ -297,53 +309,55 @@ unsafe fn decode_bytes(codes: &[u8], lin: &mut [f32], table: &[f32; 256]) {
             plane[b][q] = _mm512_inserti32x4::<3>(_mm512_inserti32x4::<2>(low, byte(v[2])), byte(v[3]));
         }
     }
-    // After the unpacks, output vector k holds in its 128-bit lane L the inputs at 16L + 4k + j
-    // (j < 4); it must hold codes 16k + 4L + j, so the input at 16L + 4k + j is code 16k + 4L + j.
-    let order: [u8; 64] = std::array::from_fn(|i| {
-        let (lane, k, j) = (i / 16, (i % 16) / 4, i % 4);
-        (16 * k + 4 * lane + j) as u8
-    });
-    // SAFETY: 64 bytes.
-    let order = unsafe { _mm512_loadu_si512(order.as_ptr() as *const _) };
-    for (chunk, out) in codes.chunks_exact(64).zip(lin.chunks_exact_mut(64)) {
-        // SAFETY: 64 bytes in the chunk.
-        let c = _mm512_permutexvar_epi8(order, unsafe { _mm512_loadu_si512(chunk.as_ptr() as *const _) });
-        let high = _mm512_movepi8_mask(c);
-        // (Written out: a closure here was not inlined.)
-        let (l0, h0) = (
-            _mm512_permutex2var_epi8(plane[0][0], c, plane[0][1]),
-            _mm512_permutex2var_epi8(plane[0][2], c, plane[0][3]),
-        );
-        let (l1, h1) = (
-            _mm512_permutex2var_epi8(plane[1][0], c, plane[1][1]),
-            _mm512_permutex2var_epi8(plane[1][2], c, plane[1][3]),
-        );
-        let (l2, h2) = (
-            _mm512_permutex2var_epi8(plane[2][0], c, plane[2][1]),
-            _mm512_permutex2var_epi8(plane[2][2], c, plane[2][3]),
-        );
-        let (l3, h3) = (
-            _mm512_permutex2var_epi8(plane[3][0], c, plane[3][1]),
-            _mm512_permutex2var_epi8(plane[3][2], c, plane[3][3]),
-        );
-        let (b0, b1) = (_mm512_mask_blend_epi8(high, l0, h0), _mm512_mask_blend_epi8(high, l1, h1));
-        let (b2, b3) = (_mm512_mask_blend_epi8(high, l2, h2), _mm512_mask_blend_epi8(high, l3, h3));
-        let (w01, w23) = (_mm512_unpacklo_epi8(b0, b1), _mm512_unpacklo_epi8(b2, b3));
-        let (x01, x23) = (_mm512_unpackhi_epi8(b0, b1), _mm512_unpackhi_epi8(b2, b3));
-        let v = [
-            _mm512_unpacklo_epi16(w01, w23),
-            _mm512_unpackhi_epi16(w01, w23),
-            _mm512_unpacklo_epi16(x01, x23),
-            _mm512_unpackhi_epi16(x01, x23),
-        ];
-        for (k, v) in v.iter().enumerate() {
-            // SAFETY: 64 floats in `out`.
-            unsafe { _mm512_storeu_si512(out.as_mut_ptr().add(16 * k) as *mut _, *v) };
+    // SAFETY: 64 bytes each (`DEINTERLEAVE`).
+    let load = |b: &[u8; 64]| unsafe { _mm512_loadu_si512(b.as_ptr() as *const _) };
+    let pick: [(__m512i, __m512i, __mmask64); 3] =
+        std::array::from_fn(|c| (load(&DEINTERLEAVE.0[c]), load(&DEINTERLEAVE.1[c]), DEINTERLEAVE.2[c]));
+    for (chunk, out) in codes.chunks_exact(192).zip(lin.chunks_exact_mut(192)) {
+        // SAFETY: 192 bytes in the chunk.
+        let v: [__m512i; 3] =
+            std::array::from_fn(|q| unsafe { _mm512_loadu_si512(chunk.as_ptr().add(64 * q) as *const _) });
+        for (c, (first, third, from_third)) in pick.iter().enumerate() {
+            let codes =
+                _mm512_mask_permutexvar_epi8(_mm512_permutex2var_epi8(v[0], *first, v[1]), *from_third, *third, v[2]);
+            let high = _mm512_movepi8_mask(codes);
+            // (Written out: a closure here was not inlined.)
+            let (l0, h0) = (
+                _mm512_permutex2var_epi8(plane[0][0], codes, plane[0][1]),
+                _mm512_permutex2var_epi8(plane[0][2], codes, plane[0][3]),
+            );
+            let (l1, h1) = (
+                _mm512_permutex2var_epi8(plane[1][0], codes, plane[1][1]),
+                _mm512_permutex2var_epi8(plane[1][2], codes, plane[1][3]),
+            );
+            let (l2, h2) = (
+                _mm512_permutex2var_epi8(plane[2][0], codes, plane[2][1]),
+                _mm512_permutex2var_epi8(plane[2][2], codes, plane[2][3]),
+            );
+            let (l3, h3) = (
+                _mm512_permutex2var_epi8(plane[3][0], codes, plane[3][1]),
+                _mm512_permutex2var_epi8(plane[3][2], codes, plane[3][3]),
+            );
+            let (b0, b1) = (_mm512_mask_blend_epi8(high, l0, h0), _mm512_mask_blend_epi8(high, l1, h1));
+            let (b2, b3) = (_mm512_mask_blend_epi8(high, l2, h2), _mm512_mask_blend_epi8(high, l3, h3));
+            let (w01, w23) = (_mm512_unpacklo_epi8(b0, b1), _mm512_unpacklo_epi8(b2, b3));
+            let (x01, x23) = (_mm512_unpackhi_epi8(b0, b1), _mm512_unpackhi_epi8(b2, b3));
+            let floats = [
+                _mm512_unpacklo_epi16(w01, w23),
+                _mm512_unpackhi_epi16(w01, w23),
+                _mm512_unpacklo_epi16(x01, x23),
+                _mm512_unpackhi_epi16(x01, x23),
+            ];
+            for (k, f) in floats.iter().enumerate() {
+                // SAFETY: 192 floats in `out`.
+                unsafe { _mm512_storeu_si512(out.as_mut_ptr().add(64 * c + 16 * k) as *mut _, *f) };
+            }
         }
     }
 }
 
-/// The matrix `m` on the interleaved RGB pixels of `lin` (a multiple of 16 pixels), in place,
+/// The matrix `m` on the RGB pixels of `lin` (interleaved, a multiple of 16 pixels; or
+/// `planar`, in planes of 64 pixels, see `planar`), in place,
 /// with the highlight blend `highlights` for the pixels whose smallest input channel exceeds
 /// its knee (computed as the table path computes it, pixel by pixel, so that a pixel's result
 /// does not depend on its neighbours). Returns how many pixels came out with a channel outside
@@ -353,8 +367,8 @@ unsafe fn decode_bytes(codes: &[u8], lin: &mut [f32], table: &[f32; 256]) {
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`).
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
-pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<HighlightBlend>) -> usize {
-    assert!(lin.len().is_multiple_of(48));
+pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<HighlightBlend>, planar: bool) -> usize {
+    assert!(lin.len().is_multiple_of(if planar { 192 } else { 48 }));
     let idx = |v: [i32; 16]| {
         _mm512_setr_epi32(
             v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13], v[14], v[15],
@@ -389,37 +403,28 @@ pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<Highlig
     let mm = m.map(|row| row.map(|v| _mm512_set1_ps(v)));
     let knee = highlights.map(|h| _mm512_set1_ps(h.knee));
     let mut clipped = 0;
+    if planar {
+        for planes in lin.chunks_exact_mut(192) {
+            for q in (0..64).step_by(16) {
+                // SAFETY: 192 floats in the chunk: the planes at 0, 64 and 128.
+                let [r, g, b] = [0, 64, 128].map(|o| unsafe { _mm512_loadu_ps(planes.as_ptr().add(o + q)) });
+                let [x, y, z] = matrix16(r, g, b, &mm, highlights, knee);
+                clipped += outside_unit(x, y, z).count_ones() as usize;
+                for (o, v) in [(0, x), (64, y), (128, z)] {
+                    // SAFETY: as the loads.
+                    unsafe { _mm512_storeu_ps(planes.as_mut_ptr().add(o + q), v) };
+                }
+            }
+        }
+        return clipped;
+    }
     for pixels in lin.chunks_exact_mut(48) {
         // SAFETY: 48 floats in the chunk.
         let [v0, v1, v2] = [0, 16, 32].map(|o| unsafe { _mm512_loadu_ps(pixels.as_ptr().add(o)) });
         let r = _mm512_permutex2var_ps(_mm512_permutex2var_ps(v0, r01, v1), r2, v2);
         let g = _mm512_permutex2var_ps(_mm512_permutex2var_ps(v0, g01, v1), g2, v2);
         let b = _mm512_permutex2var_ps(_mm512_permutex2var_ps(v0, b01, v1), b2, v2);
-        // m·(r, g, b) by fused multiply-adds, m2·b + (m1·g + m0·r): three instructions instead
-        // of five, and two roundings fewer than the scalar path's (m0·r + m1·g) + m2·b (so the
-        // results may differ from the table kernel's where either rounds the other way).
-        let row = |w: &[__m512; 3]| _mm512_fmadd_ps(w[2], b, _mm512_fmadd_ps(w[1], g, _mm512_mul_ps(w[0], r)));
-        let (mut x, mut y, mut z) = (row(&mm[0]), row(&mm[1]), row(&mm[2]));
-        if let (Some(h), Some(knee)) = (highlights, knee) {
-            let above = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(_mm512_min_ps(_mm512_min_ps(r, g), b), knee);
-            if above != 0 {
-                // The few pixels above the knee, one by one.
-                let [pr, pg, pb, mut px, mut py, mut pz] = [r, g, b, x, y, z].map(|v| {
-                    let mut a = [0f32; 16];
-                    // SAFETY: 16 floats in a.
-                    unsafe { _mm512_storeu_ps(a.as_mut_ptr(), v) };
-                    a
-                });
-                for lane in (0..16).filter(|&l| above & (1 << l) != 0) {
-                    let o = h.apply([pr[lane], pg[lane], pb[lane]], [px[lane], py[lane], pz[lane]]);
-                    (px[lane], py[lane], pz[lane]) = (o[0], o[1], o[2]);
-                }
-                // SAFETY: 16 floats in each.
-                (x, y, z) = unsafe {
-                    (_mm512_loadu_ps(px.as_ptr()), _mm512_loadu_ps(py.as_ptr()), _mm512_loadu_ps(pz.as_ptr()))
-                };
-            }
-        }
+        let [x, y, z] = matrix16(r, g, b, &mm, highlights, knee);
         let outside = outside_unit(x, y, z);
         clipped += outside.count_ones() as usize;
         let w0 = _mm512_permutex2var_ps(_mm512_permutex2var_ps(x, o0, y), o0b, z);
@@ -431,6 +436,44 @@ pub unsafe fn mix(lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<Highlig
         }
     }
     clipped
+}
+
+/// m·(r, g, b) on 16 pixels (planes), with the highlight blend for those above the knee.
+#[inline]
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
+fn matrix16(
+    r: __m512,
+    g: __m512,
+    b: __m512,
+    mm: &[[__m512; 3]; 3],
+    highlights: Option<HighlightBlend>,
+    knee: Option<__m512>,
+) -> [__m512; 3] {
+    // m·(r, g, b) by fused multiply-adds, m2·b + (m1·g + m0·r): three instructions instead
+    // of five, and two roundings fewer than the scalar path's (m0·r + m1·g) + m2·b (so the
+    // results may differ from the table kernel's where either rounds the other way).
+    let row = |w: &[__m512; 3]| _mm512_fmadd_ps(w[2], b, _mm512_fmadd_ps(w[1], g, _mm512_mul_ps(w[0], r)));
+    let (mut x, mut y, mut z) = (row(&mm[0]), row(&mm[1]), row(&mm[2]));
+    if let (Some(h), Some(knee)) = (highlights, knee) {
+        let above = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(_mm512_min_ps(_mm512_min_ps(r, g), b), knee);
+        if above != 0 {
+            // The few pixels above the knee, one by one.
+            let [pr, pg, pb, mut px, mut py, mut pz] = [r, g, b, x, y, z].map(|v| {
+                let mut a = [0f32; 16];
+                // SAFETY: 16 floats in a.
+                unsafe { _mm512_storeu_ps(a.as_mut_ptr(), v) };
+                a
+            });
+            for lane in (0..16).filter(|&l| above & (1 << l) != 0) {
+                let o = h.apply([pr[lane], pg[lane], pb[lane]], [px[lane], py[lane], pz[lane]]);
+                (px[lane], py[lane], pz[lane]) = (o[0], o[1], o[2]);
+            }
+            // SAFETY: 16 floats in each.
+            (x, y, z) =
+                unsafe { (_mm512_loadu_ps(px.as_ptr()), _mm512_loadu_ps(py.as_ptr()), _mm512_loadu_ps(pz.as_ptr())) };
+        }
+    }
+    [x, y, z]
 }
 
 /// The lanes where any of x, y, z is outside [0, 1] (or NaN), by the bits: as unsigned
@@ -457,31 +500,77 @@ fn outside_unit(x: __m512, y: __m512, z: __m512) -> __mmask16 {
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`); `dst` and `noise` (if given) are at
 /// least as long as `lin`.
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
-pub unsafe fn encode<T: IntSample>(lin: &[f32], dst: &mut [T], curve: Option<&Curve>, noise: Option<&[f32]>) {
+pub unsafe fn encode<T: IntSample>(
+    lin: &[f32],
+    dst: &mut [T],
+    curve: Option<&Curve>,
+    noise: Option<&[f32]>,
+    planar: bool,
+) {
     assert!(lin.len().is_multiple_of(STEP) && dst.len() >= lin.len() && noise.is_none_or(|n| n.len() >= lin.len()));
+    assert!(!planar || (T::MAX == 255 && vbmi() && lin.len().is_multiple_of(192)));
     // SAFETY: the caller's promise and the lengths asserted; one loop per case, so that the
-    // noise's presence is not tested per vector.
+    // noise's presence and the layout are not tested per vector.
     unsafe {
-        match noise {
-            Some(noise) => encode_with::<T, true>(lin, dst, curve, noise),
-            None => encode_with::<T, false>(lin, dst, curve, &[]),
+        match (noise, planar) {
+            (Some(noise), false) => encode_interleaved::<T, true>(lin, dst, curve, noise),
+            (None, false) => encode_interleaved::<T, false>(lin, dst, curve, &[]),
+            (Some(noise), true) => encode_planar::<T, true>(lin, dst, curve, noise),
+            (None, true) => encode_planar::<T, false>(lin, dst, curve, &[]),
         }
     }
 }
 
-/// `encode`, with the dither (`DITHER`: `noise` as long as `lin`) or without.
+/// `encode_with` from interleaved pixels, compiled for AVX-512 without VBMI.
 ///
 /// # Safety
 /// As `encode`.
-#[inline]
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
-unsafe fn encode_with<T: IntSample, const DITHER: bool>(
+unsafe fn encode_interleaved<T: IntSample, const DITHER: bool>(
     lin: &[f32],
     dst: &mut [T],
     curve: Option<&Curve>,
     noise: &[f32],
 ) {
-    let (one, max, half) = (_mm512_set1_ps(1.0), _mm512_set1_ps(T::MAX as f32), _mm512_set1_ps(0.5));
+    // SAFETY: the caller's promise.
+    unsafe { encode_with::<T, DITHER, false>(lin, dst, curve, noise) }
+}
+
+/// `encode_with` from planes, compiled for AVX-512 with VBMI (its byte permutes).
+///
+/// # Safety
+/// As `encode`; the CPU has VBMI and T is u8.
+#[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,avx512vbmi,popcnt")]
+unsafe fn encode_planar<T: IntSample, const DITHER: bool>(
+    lin: &[f32],
+    dst: &mut [T],
+    curve: Option<&Curve>,
+    noise: &[f32],
+) {
+    // SAFETY: the caller's promise.
+    unsafe { encode_with::<T, DITHER, true>(lin, dst, curve, noise) }
+}
+
+/// `encode`, with the dither (`DITHER`: `noise` as long as `lin`) or without, from interleaved
+/// pixels or from planes (`PLANAR`, 8-bit codes: each plane's codes gathered as bytes, and the
+/// three planes of 64 pixels interleaved back by two byte permutes a vector).
+///
+/// Without target features of its own, and always inlined: the two callers above compile it
+/// for their features (VBMI only where `PLANAR` needs it).
+///
+/// # Safety
+/// As `encode`; the CPU has the caller's features; with `PLANAR`, VBMI, and T is u8.
+#[inline(always)]
+unsafe fn encode_with<T: IntSample, const DITHER: bool, const PLANAR: bool>(
+    lin: &[f32],
+    dst: &mut [T],
+    curve: Option<&Curve>,
+    noise: &[f32],
+) {
+    // SAFETY: 64 bytes each (`INTERLEAVE`).
+    let load = |b: &[u8; 64]| unsafe { _mm512_loadu_si512(b.as_ptr() as *const _) };
+    let interleave: [(__m512i, __m512i, __mmask64); 3] =
+        std::array::from_fn(|q| (load(&INTERLEAVE.0[q]), load(&INTERLEAVE.1[q]), INTERLEAVE.2[q]));
     let fine = T::MAX != 255;
     let registers = curve.map(|c| if fine { registers::<true>(&c.power) } else { registers::<false>(&c.power) });
     // The power's domain starts at 2^−63 for 16-bit codes through a pure power, whose encoding
@@ -490,17 +579,120 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool>(
     // take the toe: 2^−31 there is 4e-4 of a 16-bit code, less than the dither's margin to the
     // next code, 1/8192), with one table of octaves instead of two.
     let wide = fine && curve.is_some_and(|c| c.toe == 0.0);
-    let least = _mm512_set1_ps(f32::from_bits(if wide { 127 - 63 } else { 127 - 31 } << 23));
-    for j in (0..lin.len()).step_by(STEP) {
-        // SAFETY: j + 16k + 16 ≤ lin.len(). max(·, least) sends NaN and negatives into the
-        // power's domain, where their code is 0.
-        let x: [__m512; 4] = std::array::from_fn(|k| {
-            let v = unsafe { _mm512_loadu_ps(lin.as_ptr().add(j + 16 * k)) };
-            _mm512_min_ps(_mm512_max_ps(v, least), one)
-        });
-        let e = match (curve, &registers) {
+    let step =
+        Step { curve, registers, fine, wide, least: f32::from_bits(if wide { 127 - 63 } else { 127 - 31 } << 23) };
+    if PLANAR {
+        for group in (0..lin.len()).step_by(192) {
+            // SAFETY: group + 192 ≤ lin.len() (a multiple of 192, asserted by `encode`).
+            let planes = unsafe {
+                [
+                    bytes(step.codes::<T, DITHER>(lin, noise, group)),
+                    bytes(step.codes::<T, DITHER>(lin, noise, group + 64)),
+                    bytes(step.codes::<T, DITHER>(lin, noise, group + 128)),
+                ]
+            };
+            for (q, (from_two, from_third, third)) in interleave.iter().enumerate() {
+                let v = _mm512_mask_permutexvar_epi8(
+                    _mm512_permutex2var_epi8(planes[0], *from_two, planes[1]),
+                    *third,
+                    *from_third,
+                    planes[2],
+                );
+                // SAFETY: T is u8 (asserted by `encode`); group + 192 ≤ lin.len() ≤ dst.len().
+                unsafe { _mm512_storeu_si512(dst.as_mut_ptr().add(group + 64 * q) as *mut _, v) };
+            }
+        }
+    } else {
+        for j in (0..lin.len()).step_by(STEP) {
+            // SAFETY: j + STEP ≤ lin.len() (a multiple of STEP).
+            let codes = unsafe { step.codes::<T, DITHER>(lin, noise, j) };
+            for (k, c) in codes.iter().enumerate() {
+                // SAFETY: dst.len() ≥ lin.len().
+                unsafe { store(dst.as_mut_ptr().add(j + 16 * k), *c) };
+            }
+        }
+    }
+}
+
+/// The byte permutes that interleave three planes of 64 codes into 192 bytes of RGB: output
+/// byte o is byte o/3 of plane o mod 3. For each of the three output vectors: the index into
+/// the first two planes (`vpermi2b`), the index into the third, and the bytes that take it.
+static INTERLEAVE: ([[u8; 64]; 3], [[u8; 64]; 3], [u64; 3]) = {
+    let (mut two, mut third, mut mask) = ([[0u8; 64]; 3], [[0u8; 64]; 3], [0u64; 3]);
+    let mut o = 0;
+    while o < 192 {
+        let (q, i) = (o / 64, o % 64);
+        two[q][i] = (64 * (o % 3) % 128 + o / 3) as u8;
+        third[q][i] = (o / 3) as u8;
+        if o % 3 == 2 {
+            mask[q] |= 1 << i;
+        }
+        o += 1;
+    }
+    (two, third, mask)
+};
+
+/// The byte permutes of `decode_bytes`: for each channel c, byte i of its plane is the code of
+/// pixel p(i) = 16k + 4L + j (i = 16L + 4k + j: the order that the unpacks into floats undo),
+/// byte 3·p(i) + c of the 192. The index into the first two vectors, the index into the third,
+/// and the bytes that take it.
+static DEINTERLEAVE: ([[u8; 64]; 3], [[u8; 64]; 3], [u64; 3]) = {
+    let (mut two, mut third, mut mask) = ([[0u8; 64]; 3], [[0u8; 64]; 3], [0u64; 3]);
+    let mut c = 0;
+    while c < 3 {
+        let mut i = 0;
+        while i < 64 {
+            let (lane, k, j) = (i / 16, (i % 16) / 4, i % 4);
+            let source = 3 * (16 * k + 4 * lane + j) + c;
+            two[c][i] = (source % 128) as u8;
+            third[c][i] = (source % 64) as u8;
+            if source >= 128 {
+                mask[c] |= 1 << i;
+            }
+            i += 1;
+        }
+        c += 1;
+    }
+    (two, third, mask)
+};
+
+/// Sixty-four codes (four vectors of 32-bit lanes) as bytes, in order. Always inlined into its
+/// caller, which has AVX-512 F and BW.
+#[inline(always)]
+unsafe fn bytes(codes: [__m512i; 4]) -> __m512i {
+    let b = codes.map(|c| _mm512_cvtusepi32_epi8(c));
+    _mm512_inserti32x4::<3>(
+        _mm512_inserti32x4::<2>(_mm512_inserti32x4::<1>(_mm512_castsi128_si512(b[0]), b[1]), b[2]),
+        b[3],
+    )
+}
+
+/// What `encode_with` computes for each 64 values, set up once.
+struct Step<'a> {
+    curve: Option<&'a Curve>,
+    registers: Option<PowerRegisters>,
+    fine: bool,
+    wide: bool,
+    least: f32,
+}
+
+impl Step<'_> {
+    /// The codes (32-bit lanes, in [0, `T::MAX`] after the saturating narrowing) of the 64
+    /// values of `lin` at `j`, with the offsets of `noise` (`DITHER`) or ½. Always inlined into
+    /// its caller, which has AVX-512 F, BW, DQ and VL.
+    ///
+    /// # Safety
+    /// j + 64 ≤ lin.len(), and ≤ noise.len() with the dither.
+    #[inline(always)]
+    unsafe fn codes<T: IntSample, const DITHER: bool>(&self, lin: &[f32], noise: &[f32], j: usize) -> [__m512i; 4] {
+        let (one, max, half, least) =
+            (_mm512_set1_ps(1.0), _mm512_set1_ps(T::MAX as f32), _mm512_set1_ps(0.5), _mm512_set1_ps(self.least));
+        // max(·, least) sends NaN and negatives into the power's domain, where their code is 0.
+        let load = |k: usize| _mm512_min_ps(_mm512_max_ps(_mm512_loadu_ps(lin.as_ptr().add(j + 16 * k)), least), one);
+        let x = [load(0), load(1), load(2), load(3)];
+        let e = match (self.curve, &self.registers) {
             (Some(c), Some(r)) => {
-                let mut e = match (fine, wide) {
+                let mut e = match (self.fine, self.wide) {
                     (true, true) => power4::<true, true>(x, r),
                     (true, false) => power4::<true, false>(x, r),
                     _ => power4::<false, false>(x, r),
@@ -514,17 +706,15 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool>(
             }
             _ => x,
         };
-        for (k, e) in e.iter().enumerate() {
-            let at = j + 16 * k;
-            // SAFETY: noise.len() ≥ lin.len() with the dither (asserted by `encode`).
-            let offset = if DITHER { unsafe { _mm512_loadu_ps(noise.as_ptr().add(at)) } } else { half };
+        let mut codes = [_mm512_setzero_si512(); 4];
+        for k in 0..4 {
+            let offset = if DITHER { _mm512_loadu_ps(noise.as_ptr().add(j + 16 * k)) } else { half };
             // e ∈ [0, 1 + ε] (x ≥ least > 0, the power and the toe increasing from 0) and the
             // offset > 0 (the noise > −½): the code before truncation is ≥ 0 and at most max + 1,
             // which the unsigned saturating narrowing brings back to max.
-            let y = _mm512_fmadd_ps(*e, max, offset);
-            // SAFETY: dst.len() ≥ lin.len().
-            unsafe { store(dst.as_mut_ptr().add(at), _mm512_cvttps_epu32(y)) };
+            codes[k] = _mm512_cvttps_epu32(_mm512_fmadd_ps(e[k], max, offset));
         }
+        codes
     }
 }
 
@@ -635,19 +825,29 @@ mod tests {
 
     #[test]
     fn the_byte_planes_give_the_decoding_table_exactly() {
-        // Every 8-bit code, in an order that mixes the permute's halves and lanes, decoded by
-        // the byte planes: bit for bit the table's value (a table of distinct, arbitrary bits).
+        // Every 8-bit code in every channel, in an order that mixes the permutes' halves and
+        // lanes, decoded into planes: bit for bit the table's value of each pixel's channel, in
+        // its plane (a table of distinct, arbitrary bits).
         if !available() || !vbmi() {
             return;
         }
         let table: [f32; 256] =
             std::array::from_fn(|c| f32::from_bits(0x3A00_0000 + (c as u32 * 0x0001_9D3B) % 0x0500_0000));
-        let codes: Vec<u8> = (0..1024u32).map(|i| ((i * 167 + i / 256) % 256) as u8).collect();
+        let codes: Vec<u8> = (0..192 * 8u32).map(|i| ((i * 167 + i / 256) % 256) as u8).collect();
         let mut lin = vec![0f32; codes.len()];
-        // SAFETY: the CPU has the features (checked above); the lengths are 1024.
+        // SAFETY: the CPU has the features (checked above); 192 · 8 values.
         unsafe { decode_bytes(&codes, &mut lin, &table) };
-        for (c, v) in codes.iter().zip(&lin) {
-            assert_eq!(v.to_bits(), table[*c as usize].to_bits(), "code {c}");
+        for (group, (c, l)) in codes.chunks_exact(192).zip(lin.chunks_exact(192)).enumerate() {
+            for p in 0..64 {
+                for ch in 0..3 {
+                    let (code, value) = (c[3 * p + ch], l[64 * ch + p]);
+                    assert_eq!(
+                        value.to_bits(),
+                        table[code as usize].to_bits(),
+                        "group {group}, pixel {p}, channel {ch}"
+                    );
+                }
+            }
         }
     }
 
@@ -764,6 +964,18 @@ mod tests {
             let mut c = vec![0u16; part];
             p.apply_int(&src[..part], &mut c, 3, Some(3));
             assert_eq!(c, a[..part]);
+            // The same for 8-bit codes (planar on CPUs with VBMI).
+            let src8: Vec<u8> = src.iter().map(|&v| (v >> 8) as u8).collect();
+            let (mut a8, mut b8) = (vec![0u8; n], vec![0u8; n]);
+            let (ca, cb) = (p.apply_int(&src8, &mut a8, 3, Some(3)), tables.apply_int(&src8, &mut b8, 3, Some(3)));
+            assert!(a8.iter().zip(&b8).all(|(x, y)| x.abs_diff(*y) <= 1));
+            assert!(ca.abs_diff(cb) <= 2, "{ca} {cb}");
+            let mut inplace8 = src8.clone();
+            p.apply_int_in_place(&mut inplace8, 3, Some(3));
+            assert_eq!(inplace8, a8);
+            let mut c8 = vec![0u8; part];
+            p.apply_int(&src8[..part], &mut c8, 3, Some(3));
+            assert_eq!(c8, a8[..part]);
         }
     }
 }

@@ -1084,17 +1084,18 @@ impl Pipeline {
             let n = sb.len() / channels;
             #[cfg(target_arch = "x86_64")]
             if let Some((dec, en)) = wide {
-                use super::int_avx512::{decode, encode, mix, PIXELS};
+                use super::int_avx512::{decode, encode, mix, planar, PIXELS};
                 let noise = dither_seed.map(|seed| block_offsets((offset + block * BLOCK) as u64, seed));
                 let m = &self.fast().1;
                 // SAFETY: `wide_curves` checked the CPU (`int_avx512::available`); the buffers
                 // hold the block's 3n values (3·BLOCK, BLOCK a multiple of PIXELS) and the
                 // noise 3·BLOCK.
+                let planar = planar::<T>(dec.as_ref());
                 unsafe {
                     if n.is_multiple_of(PIXELS) {
                         decode(sb, &mut lin[..3 * n], dec.as_ref(), decode_table);
-                        clipped += mix(&mut lin[..3 * n], m, self.highlights);
-                        encode(&lin[..3 * n], db, en.as_ref(), noise);
+                        clipped += mix(&mut lin[..3 * n], m, self.highlights, planar);
+                        encode(&lin[..3 * n], db, en.as_ref(), noise, planar);
                     } else {
                         // The run's last block, padded with black (never clipped) to whole
                         // vectors, so that every pixel takes this kernel whatever the split of
@@ -1103,8 +1104,8 @@ impl Pipeline {
                         let mut codes = [T::from_u32(0); 3 * BLOCK];
                         codes[..3 * n].copy_from_slice(sb);
                         decode(&codes[..padded], &mut lin[..padded], dec.as_ref(), decode_table);
-                        clipped += mix(&mut lin[..padded], m, self.highlights);
-                        encode(&lin[..padded], &mut codes[..padded], en.as_ref(), noise);
+                        clipped += mix(&mut lin[..padded], m, self.highlights, planar);
+                        encode(&lin[..padded], &mut codes[..padded], en.as_ref(), noise, planar);
                         db.copy_from_slice(&codes[..3 * n]);
                     }
                 }
