@@ -227,18 +227,19 @@ pub fn planar<T: IntSample>(curve: Option<&Curve>) -> bool {
 
 /// Decodes the codes (`codes.len()` a multiple of `STEP`) into `lin`: code/max, then the
 /// curve's decoding (None: linear codes), the code's scaling folded into the curve's. Planar
-/// blocks (`planar`: 8-bit codes through a curve, with VBMI; `codes.len()` then a multiple of
-/// 192) are looked up in `table`, the exact decoding of each code (256 values), by
-/// `decode_bytes`, and written as planes; else the curve is computed.
+/// blocks (`planar`, as `planar()` decides it: 8-bit codes through a curve, with VBMI;
+/// `codes.len()` then a multiple of 192) are looked up in `table`, the exact decoding of each
+/// code (256 values), by `decode_bytes`, and written as planes; else the curve is computed.
 ///
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`); `lin.len() ≥ codes.len()`.
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
-pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<&Curve>, table: &[f32]) {
+pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<&Curve>, table: &[f32], planar: bool) {
     assert!(codes.len().is_multiple_of(STEP) && lin.len() >= codes.len());
-    if planar::<T>(curve) {
+    if planar {
+        assert!(T::MAX == 255 && curve.is_some() && vbmi() && codes.len().is_multiple_of(192));
         let table: &[f32; 256] = table.try_into().expect("the decoding of the 256 codes");
-        // SAFETY: T is u8 (the sealed IntSample with MAX 255); the CPU has VBMI (`planar`).
+        // SAFETY: T is u8 (the sealed IntSample with MAX 255); the CPU has VBMI (asserted).
         let bytes = unsafe { std::slice::from_raw_parts(codes.as_ptr() as *const u8, codes.len()) };
         unsafe { decode_bytes(bytes, lin, table) };
         return;
@@ -821,6 +822,42 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn eight_bit_blocks_give_the_same_codes_planar_and_interleaved() {
+        // The interleaved 8-bit path (AVX-512 CPUs without VBMI: the curve computed, float
+        // permutes in the matrix) against the planar one, on every code in every channel and
+        // random pixels, without dither: within a code of each other (the decodings differ by
+        // the quadratics' ~1e-6), and the same clip count but for values at the edge.
+        if !available() || !vbmi() {
+            return;
+        }
+        let (srgb, p3) = (color_space("sRGB").unwrap(), color_space("Display P3").unwrap());
+        let p = Pipeline::new(srgb.transfer, p3.xyz_to_rgb * srgb.rgb_to_xyz, Gamut::Keep, p3.transfer);
+        let (dec, en) = (
+            Curve::new(srgb.transfer.toe_power_form().unwrap(), true),
+            Curve::new(p3.transfer.toe_power_form().unwrap(), false),
+        );
+        let table: Vec<f32> = (0..256).map(|c| srgb.transfer.decode(c as f64 / 255.0) as f32).collect();
+        let m = p.matrix.0.map(|row| row.map(|v| v as f32));
+        let mut codes: Vec<u8> = (0..=255u8).flat_map(|k| [k, 0, 0, 0, k, 0, 0, 0, k, k, k, k]).collect();
+        codes.extend((0..3 * 64 * 20u32).map(|i| (i.wrapping_mul(2_654_435_761) >> 24) as u8));
+        codes.truncate(codes.len() / 192 * 192);
+        let run = |planar: bool| {
+            let (mut lin, mut out) = (vec![0f32; codes.len()], vec![0u8; codes.len()]);
+            // SAFETY: the CPU has the features (checked above); the lengths are multiples of 192.
+            let clipped = unsafe {
+                decode(&codes, &mut lin, Some(&dec), &table, planar);
+                let clipped = mix(&mut lin, &m, None, planar);
+                encode(&lin, &mut out, Some(&en), None, planar);
+                clipped
+            };
+            (out, clipped)
+        };
+        let ((a, ca), (b, cb)) = (run(true), run(false));
+        assert!(a.iter().zip(&b).all(|(x, y)| x.abs_diff(*y) <= 1));
+        assert!(ca.abs_diff(cb) <= 2, "{ca} {cb}");
     }
 
     #[test]

@@ -1093,7 +1093,7 @@ impl Pipeline {
                 let planar = planar::<T>(dec.as_ref());
                 unsafe {
                     if n.is_multiple_of(PIXELS) {
-                        decode(sb, &mut lin[..3 * n], dec.as_ref(), decode_table);
+                        decode(sb, &mut lin[..3 * n], dec.as_ref(), decode_table, planar);
                         clipped += mix(&mut lin[..3 * n], m, self.highlights, planar);
                         encode(&lin[..3 * n], db, en.as_ref(), noise, planar);
                     } else {
@@ -1103,7 +1103,7 @@ impl Pipeline {
                         let padded = 3 * n.next_multiple_of(PIXELS);
                         let mut codes = [T::from_u32(0); 3 * BLOCK];
                         codes[..3 * n].copy_from_slice(sb);
-                        decode(&codes[..padded], &mut lin[..padded], dec.as_ref(), decode_table);
+                        decode(&codes[..padded], &mut lin[..padded], dec.as_ref(), decode_table, planar);
                         clipped += mix(&mut lin[..padded], m, self.highlights, planar);
                         encode(&lin[..padded], &mut codes[..padded], en.as_ref(), noise, planar);
                         db.copy_from_slice(&codes[..3 * n]);
