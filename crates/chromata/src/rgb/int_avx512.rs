@@ -8,12 +8,13 @@
 //! in two or four registers, `vpermi2ps`) and the coefficients of a cubic for m^g on one of
 //! sixteen segments of [1, 2) (`vpermps`): about fifteen instructions, no logarithm or
 //! exponential (`Power`). The 256 decoded values of 8-bit codes fit in sixteen registers as
-//! byte planes, looked up by byte permutes (`decode_bytes`, AVX-512 VBMI). Four vectors are
-//! interleaved to overlap the dependency chains.
+//! byte planes, looked up by byte permutes (`decode_bytes`, AVX-512 VBMI), which also gather
+//! each channel's codes, so that 8-bit pixels stay in planes of 64 (`planar`) until the encode
+//! interleaves their codes back. Four vectors are interleaved to overlap the dependency chains.
 //!
 //! Accuracy: each segment's polynomial interpolates m^g at Chebyshev nodes, computed in float64
 //! (the cubic's constant kept to twice float32's precision), so a 16-bit power is within ~1e-7
-//! of the exact one, under 0.01 of a 16-bit code (0.0074 at worst, tested on 2²² + 2¹⁸ points
+//! of the exact one, under 0.01 of a 16-bit code (0.0076 at worst, tested on 2²² + 2¹⁸ points
 //! for each exponent); 8-bit codes take quadratics (under 0.01 of an 8-bit code, tested likewise)
 //! and the exact decoding table. The result is within ½ LSB + 0.02 of the exact float64
 //! pipeline before the dither, on every code of every channel (tested for sRGB, Rec.709,
