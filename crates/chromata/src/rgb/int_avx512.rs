@@ -54,6 +54,12 @@ pub struct Power {
     fine: [[f32; 16]; 5],
     /// The same, quadratics (8-bit codes).
     coarse: [[f32; 16]; 3],
+    /// The largest relative error of the cubics and of the quadratics (float32 coefficients,
+    /// evaluated in float64) at 65 points of each segment: it grows with the exponent (m^g
+    /// bends more), so `Curve::fits` refuses the exponents whose polynomials miss.
+    error: (f64, f64),
+    /// g.
+    exponent: f64,
 }
 
 impl Power {
@@ -81,7 +87,32 @@ impl Power {
                 coarse[q][k] = c as f32;
             }
         }
-        Power { octave: std::array::from_fn(|i| (g * (i as f64 - 63.0)).exp2() as f32), fine, coarse }
+        let error = |rows: &[[f32; 16]], split: bool| {
+            let mut worst = 0f64;
+            for k in 0..16 {
+                for j in 0..=64 {
+                    let n = (j as f64 / 64.0 * ((1u32 << 19) - 1) as f64).round();
+                    let exact = (1.0 + (k as f64 + n / (1u32 << 19) as f64) / 16.0).powf(g);
+                    let mut v = 0.0;
+                    for q in (0..if split { 4 } else { rows.len() }).rev() {
+                        v = v * n + rows[q][k] as f64;
+                    }
+                    if split {
+                        v += rows[4][k] as f64;
+                    }
+                    worst = worst.max((v / exact - 1.0).abs());
+                }
+            }
+            worst
+        };
+        let error = (error(&fine, true), error(&coarse, false));
+        Power {
+            octave: std::array::from_fn(|i| (g * (i as f64 - 63.0)).exp2() as f32),
+            fine,
+            coarse,
+            error,
+            exponent: g,
+        }
     }
 }
 
@@ -152,6 +183,7 @@ pub struct Curve {
     toe: f32,
     slope: f32,
     toe_decoded: f32,
+    decoding: bool,
     power: Power,
 }
 
@@ -163,8 +195,22 @@ impl Curve {
             toe: c.toe as f32,
             slope: c.slope as f32,
             toe_decoded: c.toe_decoded as f32,
+            decoding,
             power: Power::new(if decoding { 1.0 / c.p } else { c.p }),
         }
+    }
+
+    /// Whether the power's polynomials are close enough for both sample types: the cubics
+    /// within 3e-8 (0.002 of a 16-bit code) and the quadratics within 2e-5 (0.005 of an 8-bit
+    /// code). True for the exponents up to 3.3 at least (every named curve's are 0.4–2.6: at 2.6
+    /// the errors are 7.2e-9 and 3.1e-6), false from 3.5; beyond, the table kernel runs, as for
+    /// the curves of other forms.
+    ///
+    /// A pure power's encoding also needs p ≥ 0.35 (gammas up to 2.85): its values below 2^−62
+    /// stand for their power, which is then under 0.02 of a 16-bit code.
+    pub fn fits(&self) -> bool {
+        let encoding_pure_power = self.toe == 0.0 && self.toe_decoded == 0.0 && !self.decoding;
+        self.power.error.0 <= 3e-8 && self.power.error.1 <= 2e-5 && !(encoding_pure_power && self.power.exponent < 0.35)
     }
 }
 
@@ -261,7 +307,9 @@ pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<&
                 let (scale, offset) = (_mm512_set1_ps(1.0 / (max * c.a)), _mm512_set1_ps((c.a - 1.0) / c.a));
                 let u = code.map(|v| _mm512_fmadd_ps(v, scale, offset));
                 let mut x = if fine { power4::<true, false>(u, r) } else { power4::<false, false>(u, r) };
-                let (toe, slope) = (_mm512_set1_ps(c.toe_decoded * max), _mm512_set1_ps(1.0 / (max * c.slope)));
+                // Code 0 takes the toe too, so that a pure power (no toe) decodes it to 0 exactly.
+                let (toe, slope) =
+                    (_mm512_set1_ps((c.toe_decoded * max).max(0.5)), _mm512_set1_ps(1.0 / (max * c.slope)));
                 for k in 0..4 {
                     let below = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(code[k], toe);
                     x[k] = _mm512_mask_mul_ps(x[k], below, code[k], slope);
@@ -575,14 +623,15 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool, const PLANAR: bool>(
         std::array::from_fn(|q| (load(&INTERLEAVE.0[q]), load(&INTERLEAVE.1[q]), INTERLEAVE.2[q]));
     let fine = T::MAX != 255;
     let registers = curve.map(|c| if fine { registers::<true>(&c.power) } else { registers::<false>(&c.power) });
-    // The power's domain starts at 2^−63 for 16-bit codes through a pure power, whose encoding
-    // by the flattest curve (x^(1/2.2)) is 2e-9, 0.0002 of a code; at 2^−31 for 8-bit codes
-    // (6e-5, 0.015 of a code) and for curves with a toe (their values below the toe, ≥ 2^−9,
-    // take the toe: 2^−31 there is 4e-4 of a 16-bit code, less than the dither's margin to the
-    // next code, 1/8192), with one table of octaves instead of two.
-    let wide = fine && curve.is_some_and(|c| c.toe == 0.0);
-    let step =
-        Step { curve, registers, fine, wide, least: f32::from_bits(if wide { 127 - 63 } else { 127 - 31 } << 23) };
+    // The power's domain starts at 2^−63 for a pure power (two tables of octaves), at 2^−31
+    // for curves with a toe (one table: their values below the toe, ≥ 2^−9, take the toe).
+    let wide = curve.is_some_and(|c| c.toe == 0.0);
+    let least = f32::from_bits(if wide { 127 - 63 } else { 127 - 31 } << 23);
+    // Values below the toe take it, on their value clamped to [0, 1] (not to the power's
+    // domain: 0 must give 0 whatever the dither); a pure power's "toe" is below 2·least, where
+    // x itself stands for x^p (within 0.02 of a 16-bit code for p ≥ 0.35, `Curve::fits`).
+    let toe = curve.map_or(0.0, |c| c.toe.max(2.0 * least));
+    let step = Step { curve, registers, fine, wide, least, toe };
     if PLANAR {
         for group in (0..lin.len()).step_by(192) {
             // SAFETY: group + 192 ≤ lin.len() (a multiple of 192, asserted by `encode`).
@@ -676,6 +725,7 @@ struct Step<'a> {
     fine: bool,
     wide: bool,
     least: f32,
+    toe: f32,
 }
 
 impl Step<'_> {
@@ -689,19 +739,29 @@ impl Step<'_> {
     unsafe fn codes<T: IntSample, const DITHER: bool>(&self, lin: &[f32], noise: &[f32], j: usize) -> [__m512i; 4] {
         let (one, max, half, least) =
             (_mm512_set1_ps(1.0), _mm512_set1_ps(T::MAX as f32), _mm512_set1_ps(0.5), _mm512_set1_ps(self.least));
-        // max(·, least) sends NaN and negatives into the power's domain, where their code is 0.
-        let load = |k: usize| _mm512_min_ps(_mm512_max_ps(_mm512_loadu_ps(lin.as_ptr().add(j + 16 * k)), least), one);
+        // max(·, 0) sends NaN (the second operand) and negatives to 0; max(·, least) then
+        // puts the power's argument in its domain.
+        let zero = _mm512_setzero_ps();
+        let load = |k: usize| _mm512_min_ps(_mm512_max_ps(_mm512_loadu_ps(lin.as_ptr().add(j + 16 * k)), zero), one);
         let x = [load(0), load(1), load(2), load(3)];
         let e = match (self.curve, &self.registers) {
             (Some(c), Some(r)) => {
+                // (Written out: a closure here was not inlined.)
+                let u = [
+                    _mm512_max_ps(x[0], least),
+                    _mm512_max_ps(x[1], least),
+                    _mm512_max_ps(x[2], least),
+                    _mm512_max_ps(x[3], least),
+                ];
                 let mut e = match (self.fine, self.wide) {
-                    (true, true) => power4::<true, true>(x, r),
-                    (true, false) => power4::<true, false>(x, r),
-                    _ => power4::<false, false>(x, r),
+                    (true, true) => power4::<true, true>(u, r),
+                    (true, false) => power4::<true, false>(u, r),
+                    (false, true) => power4::<false, true>(u, r),
+                    (false, false) => power4::<false, false>(u, r),
                 };
                 for k in 0..4 {
                     let power = _mm512_fmsub_ps(_mm512_set1_ps(c.a), e[k], _mm512_set1_ps(c.a - 1.0));
-                    let toe = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(x[k], _mm512_set1_ps(c.toe));
+                    let toe = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(x[k], _mm512_set1_ps(self.toe));
                     e[k] = _mm512_mask_mul_ps(power, toe, x[k], _mm512_set1_ps(c.slope));
                 }
                 e
@@ -711,7 +771,7 @@ impl Step<'_> {
         let mut codes = [_mm512_setzero_si512(); 4];
         for k in 0..4 {
             let offset = if DITHER { _mm512_loadu_ps(noise.as_ptr().add(j + 16 * k)) } else { half };
-            // e ∈ [0, 1 + ε] (x ≥ least > 0, the power and the toe increasing from 0) and the
+            // e ∈ [0, 1 + ε] (x ∈ [0, 1], the power and the toe increasing from 0) and the
             // offset > 0 (the noise > −½): the code before truncation is ≥ 0 and at most max + 1,
             // which the unsigned saturating narrowing brings back to max.
             codes[k] = _mm512_cvttps_epu32(_mm512_fmadd_ps(e[k], max, offset));
@@ -820,6 +880,104 @@ mod tests {
                         let expected = !lane.iter().all(|v| (0.0..=1.0).contains(v));
                         assert_eq!(mask & (1 << k) != 0, expected, "{lane:?}");
                     }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn large_exponents_go_to_the_tables_and_the_rest_stay_within_half_a_code() {
+        // A gamma is any positive number ("gamma 1e-1" parses): the segment polynomials bend less
+        // well as the exponent grows, so the kernel takes a pure power only where they fit
+        // (`Curve::fits`), and is then within ½ code + 0.02 of the float64 pipeline.
+        if !available() {
+            return;
+        }
+        let fits = |g: f64| {
+            let c = Transfer::Gamma(g).toe_power_form().unwrap();
+            (Curve::new(c, true).fits(), Curve::new(c, false).fits())
+        };
+        // Decoding takes x^g, encoding x^(1/g): both fit for gammas in [1/3.3, 2.85].
+        for g in [1.0 / 3.3, 0.5, 1.0, 1.8, 2.2, 2.4, 2.6, 2.85] {
+            assert_eq!(fits(g), (true, true), "gamma {g}");
+        }
+        for g in [3.0, 3.3] {
+            assert_eq!(fits(g), (true, false), "gamma {g}");
+        }
+        for g in [3.5, 4.0, 5.0, 10.0] {
+            assert_eq!(fits(g), (false, false), "gamma {g}");
+            assert_eq!(fits(1.0 / g), (true, false), "gamma 1/{g}");
+        }
+        let m = crate::math::Mat3([[0.9, 0.1, 0.0], [0.05, 0.9, 0.05], [0.0, 0.1, 0.9]]);
+        for (from, to) in [(0.1, 2.8), (3.3, 0.1), (5.0, 2.2), (2.2, 10.0), (2.2, 2.6), (0.4, 0.5)] {
+            let p = Pipeline::new(Transfer::Gamma(from), m, Gamut::Keep, Transfer::Gamma(to));
+            let kernel = p.integer_kernel(3);
+            assert_eq!(kernel == "tables", !(fits(from).0 && fits(to).1), "{from} → {to}: {kernel}");
+            fn worst<T: IntSample + Into<u32> + Default + Copy>(p: &Pipeline, step: usize) -> f64 {
+                let top = T::MAX;
+                let codes: Vec<T> =
+                    (0..=top).step_by(step).flat_map(|k| [k, 0, 0, k, k, k, 0, k, top]).map(T::from_u32).collect();
+                let mut out = vec![T::default(); codes.len()];
+                p.apply_int(&codes, &mut out, 3, None);
+                let mut worst = 0f64;
+                for (c, o) in codes.chunks_exact(3).zip(out.chunks_exact(3)) {
+                    let e = p.apply_pixel(std::array::from_fn(|k| c[k].into() as f64 / top as f64));
+                    for k in 0..3 {
+                        worst = worst.max((o[k].into() as f64 - e[k].clamp(0.0, 1.0) * top as f64).abs());
+                    }
+                }
+                worst
+            }
+            let (w8, w16) = (worst::<u8>(&p, 1), worst::<u16>(&p, 7));
+            // (The tables, for the steep curves they take, are within a code: issue 16's bar.)
+            let bound = if kernel == "tables" { 1.0 } else { 0.52 };
+            assert!(w8 <= bound && w16 <= bound, "{from} → {to} ({kernel}): {w8} {w16} codes");
+        }
+    }
+
+    #[test]
+    fn black_stays_black_and_white_stays_white_whatever_the_dither() {
+        // Black and white pixels through every curve form the kernel takes (toes, pure powers,
+        // linear), 8- and 16-bit, dithered by three seeds: exactly 0 and exactly max.
+        if !available() {
+            return;
+        }
+        let curves = [
+            Transfer::Srgb,
+            Transfer::Bt709,
+            Transfer::Bt2020,
+            Transfer::Bt1886,
+            Transfer::Romm,
+            Transfer::Gamma(2.2),
+            Transfer::Gamma(2.6),
+            Transfer::Gamma(563.0 / 256.0),
+            Transfer::Linear,
+        ];
+        let identity = crate::math::Mat3([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+        let near = crate::math::Mat3([[1.0, 1e-9, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+        fn run<T: IntSample + Into<u32> + Copy + Default>(p: &Pipeline) {
+            let n = 3 * 64 * 80;
+            for (code, expected) in [(0u32, 0u32), (T::MAX as u32, T::MAX as u32)] {
+                let src = vec![T::from_u32(code); n];
+                for seed in [Some(1), Some(2), Some(0x5EED)] {
+                    let mut out = vec![T::default(); n];
+                    p.apply_int(&src, &mut out, 3, seed);
+                    assert!(
+                        out.iter().all(|v| (*v).into() == expected),
+                        "{:?} → {:?}, {}: {code}",
+                        p.decode,
+                        p.encode,
+                        T::MAX
+                    );
+                }
+            }
+        }
+        for from in curves {
+            for to in curves {
+                for m in [identity, near] {
+                    let p = Pipeline::new(from, m, Gamut::Keep, to);
+                    run::<u8>(&p);
+                    run::<u16>(&p);
                 }
             }
         }

@@ -1192,7 +1192,8 @@ impl Pipeline {
 
     /// The curves of the AVX-512 integer kernel (`int_avx512`: None inside for linear codes),
     /// or None where it does not apply: another CPU, not RGB, gamut mapping, or a curve that is
-    /// not a linear toe and a shifted power.
+    /// not a linear toe and a shifted power whose power the kernel's polynomials fit
+    /// (`Curve::fits`: exponents up to 3.3 at least, not from 3.5).
     #[cfg(target_arch = "x86_64")]
     fn wide_curves(
         &self,
@@ -1207,7 +1208,7 @@ impl Pipeline {
             .get_or_init(|| {
                 let curve = |t: Transfer, decoding: bool| match t {
                     Transfer::Linear => Some(None),
-                    t => t.toe_power_form().map(|c| Some(Curve::new(c, decoding))),
+                    t => t.toe_power_form().map(|c| Curve::new(c, decoding)).filter(Curve::fits).map(Some),
                 };
                 Some((curve(self.decode, true)?, curve(self.encode, false)?))
             })
