@@ -33,7 +33,8 @@ use std::arch::x86_64::*;
 pub const STEP: usize = 64;
 
 /// The pixel counts the kernel takes are multiples of this: whole steps of `decode` and
-/// `encode` (64 values) and whole groups of 16 pixels of `mix`.
+/// `encode` (64 values), whole groups of 16 pixels of `mix`, and whole planes of 64 pixels in
+/// the planar layout (`planar`).
 pub const PIXELS: usize = 64;
 
 /// x^g on sixteen lanes for x ∈ [2^−63, 1] (`WIDE`) or [2^−31, 1], by tables that sit in
@@ -58,8 +59,6 @@ pub struct Power {
     /// evaluated in float64) at 65 points of each segment: it grows with the exponent (m^g
     /// bends more), so `Curve::fits` refuses the exponents whose polynomials miss.
     error: (f64, f64),
-    /// g.
-    exponent: f64,
 }
 
 impl Power {
@@ -106,13 +105,7 @@ impl Power {
             worst
         };
         let error = (error(&fine, true), error(&coarse, false));
-        Power {
-            octave: std::array::from_fn(|i| (g * (i as f64 - 63.0)).exp2() as f32),
-            fine,
-            coarse,
-            error,
-            exponent: g,
-        }
+        Power { octave: std::array::from_fn(|i| (g * (i as f64 - 63.0)).exp2() as f32), fine, coarse, error }
     }
 }
 
@@ -183,21 +176,36 @@ pub struct Curve {
     toe: f32,
     slope: f32,
     toe_decoded: f32,
-    decoding: bool,
     power: Power,
+    /// Whether the power's polynomials fit (see `fits`), decided when built.
+    fits: bool,
+    /// The exact decoding of the 256 8-bit codes as byte planes (decoding curves only).
+    bytes: Option<BytePlanes>,
 }
 
 impl Curve {
     /// The float32 constants of a toe-power curve, for decoding (`decoding`) or encoding.
     pub fn new(c: ToePower, decoding: bool) -> Curve {
+        let g = if decoding { 1.0 / c.p } else { c.p };
+        let power = Power::new(g);
+        // A pure power's encoding also needs p ≥ 0.35 (gammas up to 2.85): its values below
+        // 2^−62 stand for their power, which is then under 0.02 of a 16-bit code.
+        let pure_encoding = !decoding && c.toe == 0.0 && c.toe_decoded == 0.0;
+        let fits = power.error.0 <= 3e-8 && power.error.1 <= 2e-5 && !(pure_encoding && g < 0.35);
         Curve {
             a: c.a as f32,
             toe: c.toe as f32,
             slope: c.slope as f32,
             toe_decoded: c.toe_decoded as f32,
-            decoding,
-            power: Power::new(if decoding { 1.0 / c.p } else { c.p }),
+            power,
+            fits,
+            bytes: None,
         }
+    }
+
+    /// The curve with the byte planes of `table`, the exact decoding of the 256 8-bit codes.
+    pub fn with_bytes(self, table: &[f32]) -> Curve {
+        Curve { bytes: Some(BytePlanes::new(table)), ..self }
     }
 
     /// Whether the power's polynomials are close enough for both sample types: the cubics
@@ -209,8 +217,7 @@ impl Curve {
     /// A pure power's encoding also needs p ≥ 0.35 (gammas up to 2.85): its values below 2^−62
     /// stand for their power, which is then under 0.02 of a 16-bit code.
     pub fn fits(&self) -> bool {
-        let encoding_pure_power = self.toe == 0.0 && self.toe_decoded == 0.0 && !self.decoding;
-        self.power.error.0 <= 3e-8 && self.power.error.1 <= 2e-5 && !(encoding_pure_power && self.power.exponent < 0.35)
+        self.fits
     }
 }
 
@@ -269,23 +276,23 @@ unsafe fn store<T: IntSample>(p: *mut T, v: __m512i) {
 /// (the values of `lin` as 64 reds, 64 greens, 64 blues), by the same byte permutes that look
 /// them up and write them back (`encode`): no float permutes in `mix`.
 pub fn planar<T: IntSample>(curve: Option<&Curve>) -> bool {
-    T::MAX == 255 && curve.is_some() && vbmi()
+    T::MAX == 255 && curve.is_some_and(|c| c.bytes.is_some()) && vbmi()
 }
 
 /// Decodes the codes (`codes.len()` a multiple of `STEP`) into `lin`: code/max, then the
 /// curve's decoding (None: linear codes), the code's scaling folded into the curve's. Planar
 /// blocks (`planar`, as `planar()` decides it: 8-bit codes through a curve, with VBMI;
-/// `codes.len()` then a multiple of 192) are looked up in `table`, the exact decoding of each
-/// code (256 values), by `decode_bytes`, and written as planes; else the curve is computed.
+/// `codes.len()` then a multiple of 192) are looked up in the curve's byte planes, the exact
+/// decoding of each code, by `decode_bytes`, and written as planes; else the curve is computed.
 ///
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ and VL (`available`); `lin.len() ≥ codes.len()`.
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,popcnt")]
-pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<&Curve>, table: &[f32], planar: bool) {
+pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<&Curve>, planar: bool) {
     assert!(codes.len().is_multiple_of(STEP) && lin.len() >= codes.len());
     if planar {
-        assert!(T::MAX == 255 && curve.is_some() && vbmi() && codes.len().is_multiple_of(192));
-        let table: &[f32; 256] = table.try_into().expect("the decoding of the 256 codes");
+        assert!(self::planar::<T>(curve) && codes.len().is_multiple_of(192));
+        let table = curve.and_then(|c| c.bytes.as_ref()).expect("planar blocks have the byte planes");
         // SAFETY: T is u8 (the sealed IntSample with MAX 255); the CPU has VBMI (asserted).
         let bytes = unsafe { std::slice::from_raw_parts(codes.as_ptr() as *const u8, codes.len()) };
         unsafe { decode_bytes(bytes, lin, table) };
@@ -331,6 +338,22 @@ fn vbmi() -> bool {
     *ON.get_or_init(|| std::arch::is_x86_feature_detected!("avx512vbmi"))
 }
 
+/// A 256-entry float32 table as four byte planes (`decode_bytes`): `.0[4b + q]` holds byte b
+/// (little-endian) of entries 64q … 64q + 63. Built once, with the decoding curve.
+#[derive(Clone, Debug)]
+pub struct BytePlanes([[u8; 64]; 16]);
+
+impl BytePlanes {
+    /// The planes of `table` (256 values).
+    pub fn new(table: &[f32]) -> BytePlanes {
+        assert_eq!(table.len(), 256, "the decoding of the 256 codes");
+        BytePlanes(std::array::from_fn(|row| {
+            let (b, q) = (row / 4, row % 4);
+            std::array::from_fn(|i| table[64 * q + i].to_le_bytes()[b])
+        }))
+    }
+}
+
 /// 8-bit RGB codes (`codes.len()` a multiple of 192: 64 pixels) decoded by a 256-entry table of
 /// float32 into planes (per 64 pixels: their 64 reds, then greens, then blues), without gathers
 /// (which cost more than computing the curve on Zen 5). The three byte planes of 64 pixels
@@ -344,21 +367,13 @@ fn vbmi() -> bool {
 /// # Safety
 /// The CPU has AVX-512 F, BW, DQ, VL and VBMI; `lin.len() ≥ codes.len()`.
 #[target_feature(enable = "avx512f,avx512bw,avx512dq,avx512vl,avx512vbmi")]
-unsafe fn decode_bytes(codes: &[u8], lin: &mut [f32], table: &[f32; 256]) {
+unsafe fn decode_bytes(codes: &[u8], lin: &mut [f32], table: &BytePlanes) {
     assert!(codes.len().is_multiple_of(192) && lin.len() >= codes.len());
-    // plane[b][q]: byte b of the floats 64q … 64q + 63 (each float's bits shifted, then
-    // truncated to a byte by `vpmovdb`, sixteen at a time).
-    let mut plane = [[_mm512_setzero_si512(); 4]; 4];
-    for q in 0..4 {
-        // SAFETY: 64q + 16i + 16 ≤ 256.
-        let v: [__m512i; 4] =
-            std::array::from_fn(|i| unsafe { _mm512_loadu_si512(table.as_ptr().add(64 * q + 16 * i) as *const _) });
-        for (b, shift) in [0, 8, 16, 24].into_iter().enumerate() {
-            let byte = |v: __m512i| _mm512_cvtepi32_epi8(_mm512_srlv_epi32(v, _mm512_set1_epi32(shift)));
-            let low = _mm512_inserti32x4::<1>(_mm512_castsi128_si512(byte(v[0])), byte(v[1]));
-            plane[b][q] = _mm512_inserti32x4::<3>(_mm512_inserti32x4::<2>(low, byte(v[2])), byte(v[3]));
-        }
-    }
+    // plane[b][q]: byte b of the floats 64q … 64q + 63.
+    // SAFETY: 64 bytes each.
+    let plane: [[__m512i; 4]; 4] = std::array::from_fn(|b| {
+        std::array::from_fn(|q| unsafe { _mm512_loadu_si512(table.0[4 * b + q].as_ptr() as *const _) })
+    });
     // SAFETY: 64 bytes each (`DEINTERLEAVE`).
     let load = |b: &[u8; 64]| unsafe { _mm512_loadu_si512(b.as_ptr() as *const _) };
     let pick: [(__m512i, __m512i, __mmask64); 3] =
@@ -999,6 +1014,7 @@ mod tests {
             Curve::new(p3.transfer.toe_power_form().unwrap(), false),
         );
         let table: Vec<f32> = (0..256).map(|c| srgb.transfer.decode(c as f64 / 255.0) as f32).collect();
+        let dec = dec.with_bytes(&table);
         let m = p.matrix.0.map(|row| row.map(|v| v as f32));
         let mut codes: Vec<u8> = (0..=255u8).flat_map(|k| [k, 0, 0, 0, k, 0, 0, 0, k, k, k, k]).collect();
         codes.extend((0..3 * 64 * 20u32).map(|i| (i.wrapping_mul(2_654_435_761) >> 24) as u8));
@@ -1007,7 +1023,7 @@ mod tests {
             let (mut lin, mut out) = (vec![0f32; codes.len()], vec![0u8; codes.len()]);
             // SAFETY: the CPU has the features (checked above); the lengths are multiples of 192.
             let clipped = unsafe {
-                decode(&codes, &mut lin, Some(&dec), &table, planar);
+                decode(&codes, &mut lin, Some(&dec), planar);
                 let clipped = mix(&mut lin, &m, None, planar);
                 encode(&lin, &mut out, Some(&en), None, planar);
                 clipped
@@ -1032,7 +1048,7 @@ mod tests {
         let codes: Vec<u8> = (0..192 * 8u32).map(|i| ((i * 167 + i / 256) % 256) as u8).collect();
         let mut lin = vec![0f32; codes.len()];
         // SAFETY: the CPU has the features (checked above); 192 · 8 values.
-        unsafe { decode_bytes(&codes, &mut lin, &table) };
+        unsafe { decode_bytes(&codes, &mut lin, &BytePlanes::new(&table)) };
         for (group, (c, l)) in codes.chunks_exact(192).zip(lin.chunks_exact(192)).enumerate() {
             for p in 0..64 {
                 for ch in 0..3 {

@@ -1051,10 +1051,7 @@ impl Pipeline {
         dither_seed: Option<u64>,
     ) -> usize {
         let max = T::MAX as f32;
-        let decode = T::decode_table(self)
-            .get_or_init(|| (0..=T::MAX).map(|c| self.decode.decode(c as f64 / T::MAX as f64) as f32).collect());
-        #[cfg(target_arch = "x86_64")]
-        let decode_table: &[f32] = decode;
+        let decode = self.code_decoding::<T>();
         // Linear codes need no table: a multiply instead of three lookups into a table that,
         // for 16-bit codes, is 256 KiB and does not stay in the L1 cache.
         let linear = self.decode == Transfer::Linear;
@@ -1066,7 +1063,14 @@ impl Pipeline {
         #[cfg(target_arch = "x86_64")]
         let wide = self.wide_curves(channels);
         let mut clipped = 0;
-        let (mut lin, mut enc) = ([0.0f32; 3 * BLOCK], [0.0f32; 3 * BLOCK]);
+        // (The AVX-512 kernel needs no second buffer: none is zeroed for it.)
+        #[cfg(target_arch = "x86_64")]
+        let mut enc = if wide.is_some() { Vec::new() } else { vec![0.0f32; 3 * BLOCK] };
+        #[cfg(not(target_arch = "x86_64"))]
+        let mut enc = vec![0.0f32; 3 * BLOCK];
+        let mut lin = [0.0f32; 3 * BLOCK];
+        #[cfg(target_arch = "x86_64")]
+        let planar = wide.is_some_and(|(dec, _)| super::int_avx512::planar::<T>(dec.as_ref()));
         for (block, db) in d.chunks_mut(channels * BLOCK).enumerate() {
             let source = match s {
                 Some(s) => match s.chunks(channels * BLOCK).nth(block) {
@@ -1084,16 +1088,15 @@ impl Pipeline {
             let n = sb.len() / channels;
             #[cfg(target_arch = "x86_64")]
             if let Some((dec, en)) = wide {
-                use super::int_avx512::{decode, encode, mix, planar, PIXELS};
+                use super::int_avx512::{decode, encode, mix, PIXELS};
                 let noise = dither_seed.map(|seed| block_offsets((offset + block * BLOCK) as u64, seed));
                 let m = &self.fast().1;
                 // SAFETY: `wide_curves` checked the CPU (`int_avx512::available`); the buffers
                 // hold the block's 3n values (3·BLOCK, BLOCK a multiple of PIXELS) and the
                 // noise 3·BLOCK.
-                let planar = planar::<T>(dec.as_ref());
                 unsafe {
                     if n.is_multiple_of(PIXELS) {
-                        decode(sb, &mut lin[..3 * n], dec.as_ref(), decode_table, planar);
+                        decode(sb, &mut lin[..3 * n], dec.as_ref(), planar);
                         clipped += mix(&mut lin[..3 * n], m, self.highlights, planar);
                         encode(&lin[..3 * n], db, en.as_ref(), noise, planar);
                     } else {
@@ -1103,7 +1106,7 @@ impl Pipeline {
                         let padded = 3 * n.next_multiple_of(PIXELS);
                         let mut codes = [T::from_u32(0); 3 * BLOCK];
                         codes[..3 * n].copy_from_slice(sb);
-                        decode(&codes[..padded], &mut lin[..padded], dec.as_ref(), decode_table, planar);
+                        decode(&codes[..padded], &mut lin[..padded], dec.as_ref(), planar);
                         clipped += mix(&mut lin[..padded], m, self.highlights, planar);
                         encode(&lin[..padded], &mut codes[..padded], en.as_ref(), noise, planar);
                         db.copy_from_slice(&codes[..3 * n]);
@@ -1178,6 +1181,12 @@ impl Pipeline {
         clipped
     }
 
+    /// The decoded value of every `T` code, built on first use.
+    fn code_decoding<T: IntSample>(&self) -> &[f32] {
+        T::decode_table(self)
+            .get_or_init(|| (0..=T::MAX).map(|c| self.decode.decode(c as f64 / T::MAX as f64) as f32).collect())
+    }
+
     /// Which kernel converts 8/16-bit images with `channels` channels on this CPU:
     /// "AVX-512 arithmetic" (`int_avx512`) or "tables" (the lookup tables, on every CPU the same
     /// codes). Reports record it: the two can differ by a code.
@@ -1210,7 +1219,9 @@ impl Pipeline {
                     Transfer::Linear => Some(None),
                     t => t.toe_power_form().map(|c| Curve::new(c, decoding)).filter(Curve::fits).map(Some),
                 };
-                Some((curve(self.decode, true)?, curve(self.encode, false)?))
+                // The decoding curve carries the 8-bit codes' exact decoding as byte planes.
+                let decoding = curve(self.decode, true)?.map(|c| c.with_bytes(self.code_decoding::<u8>()));
+                Some((decoding, curve(self.encode, false)?))
             })
             .as_ref()
     }
