@@ -66,6 +66,8 @@
 use std::mem::MaybeUninit;
 
 mod lanes;
+mod power;
+pub use power::{powf_fixed, powf_fixed_in_place, powf_fixed_kernel, FixedPower};
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod wide;
 pub(crate) use lanes::lanes_fn;

@@ -788,7 +788,7 @@ impl Bt1886 {
 
     /// V → L.
     pub fn eotf(self, v: f64) -> f64 {
-        self.eotf_with(v, fastmath::powf(self.eotf_arg(v), 2.4))
+        self.eotf_with(v, fastmath::powf_fixed(self.eotf_arg(v), 2.4))
     }
 
     #[inline(always)]
@@ -809,7 +809,7 @@ impl Bt1886 {
 
     /// L → V.
     pub fn eotf_inverse(self, l: f64) -> f64 {
-        self.inverse_with(l, fastmath::powf((l / self.a).abs(), 1.0 / 2.4))
+        self.inverse_with(l, fastmath::powf_fixed((l / self.a).abs(), 1.0 / 2.4))
     }
 
     #[inline(always)]
@@ -823,7 +823,7 @@ impl Bt1886 {
             v,
             out,
             |v| self.eotf_arg(v),
-            |b| fastmath::powf_in_place(b, 2.4),
+            fastmath::powf_fixed_kernel(2.4),
             |v, p| self.eotf_with(v, p),
         )
     }
@@ -834,7 +834,7 @@ impl Bt1886 {
             l,
             out,
             |l| (l / self.a).abs(),
-            |b| fastmath::powf_in_place(b, 1.0 / 2.4),
+            fastmath::powf_fixed_kernel(1.0 / 2.4),
             |l, p| self.inverse_with(l, p),
         )
     }

@@ -302,12 +302,14 @@ impl Transfer {
                     with_sign(x, 1.055 * p - 0.055)
                 }
             }),
+            // (The divisions by constants as products by their reciprocals: two divisions a
+            // value were a third of the decoding's time on AMD Zen 5; within an ulp of them.)
             (Transfer::Srgb, false) => run.run(
-                |y| (y.abs() + 0.055) / 1.055,
+                |y| (y.abs() + 0.055) * (1.0 / 1.055),
                 Pow(2.4),
                 |y, p| {
                     if y.abs() <= 0.04045 {
-                        y / 12.92
+                        y * (1.0 / 12.92)
                     } else {
                         with_sign(y, p)
                     }
@@ -532,11 +534,11 @@ fn toe_power<R: Run>(run: R, encode: bool, beta: f64, alpha: f64) -> R::Out {
     } else {
         let switch = alpha * beta.powf(0.45) - (alpha - 1.0);
         run.run(
-            move |y| (y.abs() + (alpha - 1.0)) / alpha,
+            move |y| (y.abs() + (alpha - 1.0)) * (1.0 / alpha),
             Stage::Pow(1.0 / 0.45),
             move |y, p| {
                 if y.abs() < switch {
-                    y / 4.5
+                    y * (1.0 / 4.5)
                 } else {
                     with_sign(y, p)
                 }
@@ -548,7 +550,7 @@ fn toe_power<R: Run>(run: R, encode: bool, beta: f64, alpha: f64) -> R::Out {
 /// The elementary function in the middle of a staged curve.
 #[derive(Clone, Copy)]
 enum Stage {
-    /// a^p (`fastmath::powf`).
+    /// a^p (`fastmath::powf_fixed`: p's shared table where it has one).
     Pow(f64),
     /// ln a.
     Ln,
@@ -592,30 +594,42 @@ impl Stage {
     #[inline(always)]
     fn scalar(self, a: f64) -> f64 {
         match self {
-            Stage::Pow(p) => fastmath::powf(a, p),
+            Stage::Pow(p) => fastmath::powf_fixed(a, p),
             Stage::Ln => fastmath::ln(a),
             Stage::Exp => fastmath::exp(a),
-            Stage::PqEncode => fastmath::powf(pq_encode_ratio(fastmath::powf(a, PQ_M1)), PQ_M2),
-            Stage::PqDecode => fastmath::powf(pq_decode_ratio(fastmath::powf(a, 1.0 / PQ_M2)), 1.0 / PQ_M1),
+            Stage::PqEncode => fastmath::powf_fixed(pq_encode_ratio(fastmath::powf_fixed(a, PQ_M1)), PQ_M2),
+            Stage::PqDecode => fastmath::powf_fixed(pq_decode_ratio(fastmath::powf_fixed(a, 1.0 / PQ_M2)), 1.0 / PQ_M1),
         }
     }
 
-    #[inline(always)]
-    fn slice(self, b: &mut [f64]) {
-        use crate::fastmath::{exp_in_place, ln_in_place, powf_in_place};
-        match self {
-            Stage::Pow(p) => powf_in_place(b, p),
+    /// The stage on a block of values, with its powers' tables looked up once (the same bits
+    /// as `scalar`).
+    fn slice(self) -> impl Fn(&mut [f64]) {
+        use crate::fastmath::{exp_in_place, ln_in_place, powf_fixed_kernel as power};
+        let (first, second) = match self {
+            Stage::Pow(p) => (Some(power(p)), None),
+            Stage::PqEncode => (Some(power(PQ_M1)), Some(power(PQ_M2))),
+            Stage::PqDecode => (Some(power(1.0 / PQ_M2)), Some(power(1.0 / PQ_M1))),
+            Stage::Ln | Stage::Exp => (None, None),
+        };
+        fn apply(f: &Option<impl Fn(&mut [f64])>, b: &mut [f64]) {
+            if let Some(f) = f {
+                f(b)
+            }
+        }
+        move |b: &mut [f64]| match self {
             Stage::Ln => ln_in_place(b),
             Stage::Exp => exp_in_place(b),
+            Stage::Pow(_) => apply(&first, b),
             Stage::PqEncode => {
-                powf_in_place(b, PQ_M1);
+                apply(&first, b);
                 pq_encode_ratios(b);
-                powf_in_place(b, PQ_M2);
+                apply(&second, b);
             }
             Stage::PqDecode => {
-                powf_in_place(b, 1.0 / PQ_M2);
+                apply(&first, b);
                 pq_decode_ratios(b);
-                powf_in_place(b, 1.0 / PQ_M1);
+                apply(&second, b);
             }
         }
     }
@@ -642,7 +656,7 @@ struct Slice<'a>(&'a [f64], &'a mut [f64]);
 impl Run for Slice<'_> {
     type Out = ();
     fn run(self, arg: impl Fn(f64) -> f64, stage: Stage, finish: impl Fn(f64, f64) -> f64) {
-        crate::fastmath::map_staged(self.0, self.1, arg, |b| stage.slice(b), finish)
+        crate::fastmath::map_staged(self.0, self.1, arg, stage.slice(), finish)
     }
 }
 
