@@ -1239,22 +1239,13 @@ OOTFS: tuple[str, ...] = ("ITU-R BT.2100 HLG", "ITU-R BT.2100 PQ")
 _HLG_OPTIONS: dict[str, Any] = {"L_B": 0.0, "L_W": 1000.0, "gamma": None, "method": "ITU-R BT.2100-2"}
 
 
-def _curve(values: ArrayLike, name: str, encode: bool) -> NDArray[np.float64]:
-    # The core curve on any array-like (numpy arithmetic above may have made a scalar).
-    return _core.curve(as_float64(values, "value"), name, encode)
-
-
-def _scaled(fresh: NDArray[np.float64], k: float) -> NDArray[np.float64]:
-    # `fresh` (a new array of the core's) times k in place: no second array in fresh pages.
-    if k != 1.0:
-        np.multiply(fresh, k, out=fresh)
-    return fresh
-
-
-def _clamp_negatives(V: NDArray[np.float64]) -> NDArray[np.float64]:
-    # colour's ST 2084 EOTF gives 0 for negative signals (chromata's PQ curve mirrors them);
-    # a copy only when there is one (fmin skips NaN, which stays NaN).
-    return np.maximum(V, 0.0) if V.size and np.fmin.reduce(V, axis=None) < 0 else V
+def _curve(
+    values: ArrayLike, name: str, encode: bool, clamp_negative: bool = False, divisor: float = 1.0, scale: float = 1.0
+) -> NDArray[np.float64]:
+    # The core curve on any array-like (numpy arithmetic above may have made a scalar), of
+    # max(values, 0) (if clamp_negative) / divisor, times scale: in the curve's own pass, the
+    # same bits as numpy's steps without their arrays.
+    return _core.curve(as_float64(values, "value"), name, encode, io=(clamp_negative, float(divisor), float(scale)))
 
 
 def _options(kwargs: dict[str, Any], allowed: dict[str, Any], function: str) -> dict[str, Any]:
@@ -1314,7 +1305,7 @@ def eotf(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> ND
         return _core.bt1886(V, float(o["L_B"]), float(o["L_W"]), False)
     if name in ("ST 2084", "ITU-R BT.2100 PQ"):
         o = _options(kwargs, {"L_p": 10000.0} if name == "ST 2084" else {}, name)
-        return _scaled(_curve(_clamp_negatives(V), "ST 2084", False), float(o.get("L_p", 10000.0)))
+        return _curve(V, "ST 2084", False, clamp_negative=True, scale=float(o.get("L_p", 10000.0)))
     if name == "ITU-R BT.2100 HLG":
         o = _options(kwargs, _HLG_OPTIONS, name)
         if _hlg_revision(o["method"]) == "ITU-R BT.2100-2":
@@ -1329,7 +1320,7 @@ def eotf(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> ND
         o = _options(kwargs, {"in_int": False}, name)
         if o["in_int"]:
             V = V / 4095.0
-        return _scaled(_curve(V, "ST 428-1", False), 48.0)
+        return _curve(V, "ST 428-1", False, scale=48.0)
     _options(kwargs, {}, name)  # ITU-T H.273 ST.428-1
     return _curve(V, "ST 428-1", False)
 
@@ -1355,7 +1346,7 @@ def eotf_inverse(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: An
         return _core.bt1886(L, float(o["L_B"]), float(o["L_W"]), True)
     if name in ("ST 2084", "ITU-R BT.2100 PQ"):
         o = _options(kwargs, {"L_p": 10000.0} if name == "ST 2084" else {}, name)
-        return _curve(L / o.get("L_p", 10000.0), "ST 2084", True)
+        return _curve(L, "ST 2084", True, divisor=float(o.get("L_p", 10000.0)))
     if name == "ITU-R BT.2100 HLG":
         o = _options(kwargs, _HLG_OPTIONS, name)
         E = _curve(ootf_inverse_BT2100_HLG(L, o["L_B"], o["L_W"], o["gamma"], o["method"]), "HLG", True)
@@ -1370,7 +1361,7 @@ def eotf_inverse(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: An
             return np.round(_core.dicom_gsdf(L, True, 1.0)).astype(np.int64)
         return _core.dicom_gsdf(L, True, 1023.0)
     o = _options(kwargs, {"out_int": False}, name)  # DCDM
-    X = _curve(L / 48.0, "ST 428-1", True)
+    X = _curve(L, "ST 428-1", True, divisor=48.0)
     return np.round(4095.0 * X).astype(np.int64) if o["out_int"] else X
 
 
@@ -1429,7 +1420,7 @@ def oetf(value: ArrayLike, function: str = "ITU-R BT.709", **kwargs: Any) -> NDA
     E = as_float64(value, "value")
     if name == "ITU-R BT.2100 PQ":
         _options(kwargs, {}, name)
-        return _curve(_scaled(ootf_BT2100_PQ(E), 1.0 / 10000.0), "ST 2084", True)
+        return _curve(ootf_BT2100_PQ(E), "ST 2084", True, divisor=10000.0)
     _oetf_options(name, kwargs)
     return _curve(E, _OETF_CURVES[name], True)
 
@@ -1447,7 +1438,7 @@ def oetf_inverse(value: ArrayLike, function: str = "ITU-R BT.709", **kwargs: Any
     V = as_float64(value, "value")
     if name == "ITU-R BT.2100 PQ":
         _options(kwargs, {}, name)
-        return ootf_inverse_BT2100_PQ(_scaled(_curve(_clamp_negatives(V), "ST 2084", False), 10000.0))
+        return ootf_inverse_BT2100_PQ(_curve(V, "ST 2084", False, clamp_negative=True, scale=10000.0))
     _oetf_options(name, kwargs)
     return _curve(V, _OETF_CURVES[name], False)
 

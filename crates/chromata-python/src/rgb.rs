@@ -56,7 +56,7 @@ fn transfer_names() -> Vec<&'static str> {
 /// coded curves "S-Log", "S-Log2", "S-Log3", "V-Log" with their coding options, or "ACESproxy"
 /// (codes of `bit_depth` bits).
 #[pyfunction]
-#[pyo3(signature = (values, name, encode, bit_depth=10, normalised_code_value=true, reflection=true, logc3=None))]
+#[pyo3(signature = (values, name, encode, bit_depth=10, normalised_code_value=true, reflection=true, logc3=None, io=(false, 1.0, 1.0)))]
 #[allow(clippy::too_many_arguments)]
 fn curve<'py>(
     py: Python<'py>,
@@ -67,6 +67,7 @@ fn curve<'py>(
     normalised_code_value: bool,
     reflection: bool,
     logc3: Option<(u32, String, String)>,
+    io: (bool, f64, f64),
 ) -> Out<'py> {
     use chromata::rgb::curves::{self, CameraLog, LogCoding};
     let a = input(&values, None, "values")?;
@@ -132,7 +133,8 @@ fn curve<'py>(
             }
         }
     };
-    let out = detach(py, || map_chunks(a.data(), 1, 1, |src, dst| kernel(src, dst)));
+    let io = chromata::rgb::transfer::CurveIo { clamp_negative: io.0, divisor: io.1, scale: io.2 };
+    let out = detach(py, || map_chunks(a.data(), 1, 1, |src, dst| io.apply(src, dst, &kernel)));
     output(py, out, a.shape(), None)
 }
 

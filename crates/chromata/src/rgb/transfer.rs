@@ -825,9 +825,68 @@ fn logc4_constants() -> (f64, f64, f64, f64, f64) {
     (a, b, c, s, t)
 }
 
+/// How a curve's caller scales its values around it, as colour-science's dispatchers do
+/// (ST 2084 in cd/m², DCDM relative to 48 cd/m²): `curve(max(x, 0)/divisor)·scale`, fused
+/// into the curve's pass so that no second array is made (the same bits as the separate
+/// divisions and products).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurveIo {
+    /// Negative inputs taken as 0 (colour's ST 2084 EOTF); NaN stays NaN.
+    pub clamp_negative: bool,
+    /// Each input divided by this first.
+    pub divisor: f64,
+    /// Each output multiplied by this.
+    pub scale: f64,
+}
+
+impl Default for CurveIo {
+    fn default() -> Self {
+        CurveIo { clamp_negative: false, divisor: 1.0, scale: 1.0 }
+    }
+}
+
+impl CurveIo {
+    /// `curve` (a slice kernel) of `x` into `out` with the inputs and outputs scaled: the
+    /// inputs prepared a block at a time in a buffer on the stack.
+    pub fn apply(self, x: &[f64], out: &mut [f64], curve: impl Fn(&[f64], &mut [f64])) {
+        const BLOCK: usize = 2048;
+        if self.clamp_negative || self.divisor != 1.0 {
+            let mut buffer = [0.0; BLOCK];
+            for (xs, os) in x.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+                let b = &mut buffer[..xs.len()];
+                for (b, &v) in b.iter_mut().zip(xs) {
+                    let v = if self.clamp_negative && v < 0.0 { 0.0 } else { v };
+                    *b = if self.divisor != 1.0 { v / self.divisor } else { v };
+                }
+                curve(b, os);
+            }
+        } else {
+            curve(x, out);
+        }
+        if self.scale != 1.0 {
+            for o in out.iter_mut() {
+                *o *= self.scale;
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn curve_io_gives_the_bits_of_the_separate_steps() {
+        let x: Vec<f64> = (0..5000).map(|i| (i as f64 - 300.0) * 2.7).chain([f64::NAN, -0.0, 0.0]).collect();
+        let io = CurveIo { clamp_negative: true, divisor: 10000.0, scale: 48.0 };
+        let mut fused = vec![0.0; x.len()];
+        io.apply(&x, &mut fused, |a, b| Transfer::Pq.encode_slice(a, b));
+        for (k, &v) in x.iter().enumerate() {
+            let clamped = if v < 0.0 { 0.0 } else { v };
+            let want = Transfer::Pq.encode(clamped / 10000.0) * 48.0;
+            assert!(want.to_bits() == fused[k].to_bits() || (want.is_nan() && fused[k].is_nan()), "{v}");
+        }
+    }
 
     #[test]
     fn every_curve_inverts() {
