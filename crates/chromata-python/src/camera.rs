@@ -224,9 +224,8 @@ fn colour_correction_apply<'py>(
 ) -> Out<'py> {
     let c = ColourCorrection::new(expansion(method, size, root)?, matrix).map_err(to_py_err)?;
     let a = input(&rgb, Some(3), "RGB")?;
-    let mut out = chromata::parallel::try_zeros(a.data().len() / 3, 3, || "the corrected colours".to_string())
-        .map_err(to_py_err)?;
-    detach(py, || chromata::parallel::for_each_chunk(a.data(), 3, &mut out, 3, |x, o| c.apply_rows(x, o)));
+    // (The output zeroed by the threads that fill it: one memory pass fewer on this one.)
+    let out = detach(py, || chromata::parallel::map_chunks(a.data(), 3, 3, |x, o| c.apply_rows(x, o)));
     output(py, out, a.lead(), Some(3))
 }
 

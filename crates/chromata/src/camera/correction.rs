@@ -142,7 +142,7 @@ impl Expansion {
     }
 }
 
-#[inline]
+#[inline(always)]
 fn cheung_2004(r: f64, g: f64, b: f64, terms: usize, t: &mut impl TermSink) {
     let (rg, rb, gb, rgb) = (r * g, r * b, g * b, r * g * b);
     let (r2, g2, b2) = (r * r, g * g, b * b);
@@ -268,6 +268,7 @@ impl Expansion {
     /// term): the root-polynomials as their monomials first, then each group of roots over
     /// the whole block (the cube roots by the library's vector kernel: the same bits as its
     /// scalar `cbrt`); the others pixel by pixel.
+    #[inline(always)]
     fn expand_block(self, rgb: &[f64], block: &mut [[f64; LANES]]) {
         let monomials = match self {
             Expansion::Finlayson2015 { degree, root: true } if degree >= 2 => Some(degree),
@@ -316,7 +317,7 @@ impl Expansion {
 }
 
 /// The root-polynomial terms before their roots (each degree-k monomial of `root_polynomial`).
-#[inline]
+#[inline(always)]
 fn root_polynomial_monomials(r: f64, g: f64, b: f64, degree: usize, t: &mut impl TermSink) {
     t.extend([r, g, b, r * g, g * b, r * b]);
     if degree >= 3 {
@@ -398,7 +399,7 @@ fn root_polynomial(r: f64, g: f64, b: f64, degree: usize, t: &mut impl TermSink)
     }
 }
 
-#[inline]
+#[inline(always)]
 fn polynomial(r: f64, g: f64, b: f64, degree: usize, t: &mut impl TermSink) {
     t.extend([r, g, b]);
     let (r2, g2, b2) = (r * r, g * g, b * b);
@@ -497,26 +498,55 @@ impl ColourCorrection {
     /// `apply` on rows of RGB (`rgb` and `out` the same length, a multiple of 3). Eight pixels
     /// at a time: their terms side by side, so the three sums run across the pixels (vector
     /// lanes) instead of along one pixel's chain of additions.
+    /// Compiled for AVX2 or AVX-512 where the CPU has it (plain arithmetic, never fused: the
+    /// same bits; 2× the pixels a second of the SSE2 build on AMD Zen 5).
     pub fn apply_rows(&self, rgb: &[f64], out: &mut [f64]) {
         assert_eq!(rgb.len(), out.len(), "ColourCorrection::apply_rows: one output per input value");
+        apply_rows_vectorised(self, rgb, out);
+    }
+}
+
+/// The three outputs of a block of pixels, Σ m[k]·term[k] each in term order, side by side:
+/// three independent chains of additions instead of one at a time (latency-bound: 2× the
+/// time). A function, not a closure: a closure here was not inlined into the AVX twins.
+#[inline(always)]
+fn three_sums(
+    m0: &[f64],
+    m1: &[f64],
+    m2: &[f64],
+    block: &[[f64; LANES]],
+) -> ([f64; LANES], [f64; LANES], [f64; LANES]) {
+    let (mut a, mut b, mut c) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    for (k, term) in block.iter().enumerate() {
+        let (wa, wb, wc) = (m0[k], m1[k], m2[k]);
+        for lane in 0..LANES {
+            a[lane] += wa * term[lane];
+            b[lane] += wb * term[lane];
+            c[lane] += wc * term[lane];
+        }
+    }
+    (a, b, c)
+}
+
+crate::fastmath::avx2_twin! {
+    fn apply_rows_vectorised(c: &ColourCorrection, rgb: &[f64], out: &mut [f64]) {
+        c.apply_rows_body(rgb, out)
+    }
+}
+
+impl ColourCorrection {
+    #[inline(always)]
+    fn apply_rows_body(&self, rgb: &[f64], out: &mut [f64]) {
         let t = self.expansion.terms();
         let mut block = [[0.0; LANES]; MAX_TERMS];
-        let sums = |m: &[f64], block: &[[f64; LANES]]| {
-            let mut acc = [0.0; LANES];
-            for (w, term) in m.iter().zip(block) {
-                for (a, v) in acc.iter_mut().zip(term) {
-                    *a += w * v;
-                }
-            }
-            acc
-        };
         let (m0, rest) = self.matrix.split_at(t);
         let (m1, m2) = rest.split_at(t);
+
         let mut inputs = rgb.chunks_exact(3 * LANES);
         let mut outputs = out.chunks_exact_mut(3 * LANES);
         for (x, o) in (&mut inputs).zip(&mut outputs) {
             self.expansion.expand_block(x, &mut block[..t]);
-            let (a, b, c) = (sums(m0, &block[..t]), sums(m1, &block[..t]), sums(m2, &block[..t]));
+            let (a, b, c) = three_sums(m0, m1, m2, &block[..t]);
             for lane in 0..LANES {
                 o[3 * lane..3 * lane + 3].copy_from_slice(&[a[lane], b[lane], c[lane]]);
             }
@@ -527,7 +557,7 @@ impl ColourCorrection {
             let mut padded = [0.0; 3 * LANES];
             padded[..x.len()].copy_from_slice(x);
             self.expansion.expand_block(&padded, &mut block[..t]);
-            let (a, b, c) = (sums(m0, &block[..t]), sums(m1, &block[..t]), sums(m2, &block[..t]));
+            let (a, b, c) = three_sums(m0, m1, m2, &block[..t]);
             for (lane, px) in o.chunks_exact_mut(3).enumerate() {
                 px.copy_from_slice(&[a[lane], b[lane], c[lane]]);
             }
