@@ -24,9 +24,11 @@
 //!
 //! Speed: on AVX-512 the coefficients of the sixteen segments sit in two registers each and a
 //! `vpermi2pd` picks a lane's, as do the octave factors (`vpermpd`, `vpermi2pd`): some thirty
-//! vector operations for eight values against about fifty for e^(p·ln x). Without AVX-512 the
-//! same operations run one value at a time (fused where the CPU has FMA; elsewhere `mul_add`
-//! is the correctly rounded software fma), so every machine gives the same bits.
+//! vector operations for eight values against about fifty for e^(p·ln x): 0.39 against 0.77
+//! ns a value beyond a copy (one thread, in cache, AMD Zen 5). Without AVX-512 the same
+//! operations run one value at a time (fused where the CPU has FMA; elsewhere `mul_add` is
+//! the correctly rounded software fma: the same bits on every machine), which is slower than
+//! the four-lane e^(p·ln x), so the curves (`powf_fixed`) keep `fastmath::powf` there.
 
 use std::sync::{Arc, RwLock};
 
@@ -405,11 +407,23 @@ impl FixedPower {
     }
 }
 
-/// a^p through `p`'s shared table where it has one (`FixedPower::shared`), else
-/// `fastmath::powf`: for curves whose exponent is a constant.
+/// The table `powf_fixed` uses for p: p's shared one where the CPU has AVX-512 (elsewhere the
+/// tables' one-value-at-a-time loop takes 2.2 ns a value against 1.6 for the four-lane
+/// e^(p·ln x) on AMD Zen 5, so `fastmath::powf` stays: the curves' bits then differ between
+/// the two kinds of CPU by the two powers' few ulp).
+fn table_for(p: f64) -> Option<Arc<FixedPower>> {
+    #[cfg(target_arch = "x86_64")]
+    if super::wide::available() {
+        return FixedPower::shared(p);
+    }
+    None
+}
+
+/// a^p through `p`'s table (`table_for`) where it has one, else `fastmath::powf`: for curves
+/// whose exponent is a constant.
 #[inline]
 pub fn powf_fixed(a: f64, p: f64) -> f64 {
-    match FixedPower::shared(p) {
+    match table_for(p) {
         Some(table) => table.pow(a),
         None => super::powf(a, p),
     }
@@ -422,7 +436,7 @@ pub fn powf_fixed_in_place(values: &mut [f64], p: f64) {
 
 /// `powf_fixed_in_place` with p's table looked up once, for a curve's blocks.
 pub fn powf_fixed_kernel(p: f64) -> impl Fn(&mut [f64]) + Send + Sync {
-    let table = FixedPower::shared(p);
+    let table = table_for(p);
     move |values: &mut [f64]| match &table {
         Some(t) => t.pow_in_place(values),
         None => super::powf_in_place(values, p),
