@@ -5,11 +5,13 @@
 //! - m^p by a polynomial of degree 8 on one of sixteen segments [mⱼ, mⱼ + 1/16) of [1, 2) (m's
 //!   leading four mantissa bits pick it), in u = 32·(m − mⱼ) ∈ [0, 2) (exact in floating
 //!   point), its constant term libm's mⱼ^p. Each segment's polynomial is its Chebyshev
-//!   interpolant (in s = u − 1 ∈ [−1, 1), then shifted) at
-//!   eleven nodes (libm's `powf` at the nodes, the sums compensated), truncated after degree 8;
-//!   a segment whose two dropped terms exceed 2⁻⁵⁴ of its smallest value makes the table
+//!   interpolant (in s = u − 1 ∈ [−1, 1), then shifted) at eleven nodes (libm's `powf` there,
+//!   less the segment's quadratic Taylor part, which is added back exactly; the sums
+//!   compensated), truncated after degree 8; a segment whose two dropped terms exceed 2⁻⁵² of
+//!   its smallest value (their rounding noise is a few tenths of that) makes the table
 //!   refuse p (`FixedPower::new` is `None`, and the callers keep `fastmath::powf`): exponents
-//!   far from 1 in size (ST 2084's m₂ = 78.84) need more terms.
+//!   above about 9 or below about −1.3 (ST 2084's m₂ = 78.84) need more terms. A table takes
+//!   about 13 µs to build; up to 256 exponents' tables are kept (`FixedPower::shared`).
 //! - 2^(p·e) for e in [−64, 63] as the product of two tabulated factors, 2^(p·8k) and
 //!   2^(p·l) with e + 64 = 8k + l (each (2^n)^p from libm's `powf`, within half an ulp).
 //!   Where |p·e| could leave the double's normal range the octaves are narrowed.
@@ -19,8 +21,9 @@
 //! Accuracy: the polynomial's value within 3 ulp, then two roundings by the octave factors
 //! and theirs: within 8 ulp of libm (tested over fifteen curve exponents, 2·10⁶ values each
 //! spread over the tables' 128 octaves; at most 7 seen), against up to 2 + 3|p·ln x| ulp for
-//! `fastmath::powf` (320 ulp for 2.4 at 2⁻⁶⁴). 1^p is exactly 1 (the
-//! first segment's constant term is libm's 1^p).
+//! `fastmath::powf` (320 ulp for 2.4 at 2⁻⁶⁴). 1^p is exactly 1 (the first segment's
+//! constant term is libm's 1^p). LLVM rewrites pow(2ⁿ, p) with a constant base as exp2(n·p),
+//! n·p rounded: the tables' libm calls hide the base from it (`libm_pow`).
 //!
 //! Speed: on AVX-512 the coefficients of the sixteen segments sit in two registers each and a
 //! `vpermi2pd` picks a lane's, as do the octave factors (`vpermpd`, `vpermi2pd`): some thirty
@@ -151,8 +154,8 @@ fn chebyshev_to_monomial(c: &[f64; TERMS]) -> [f64; TERMS] {
 
 impl FixedPower {
     /// The tables for x^p, or `None` where a segment's polynomial would miss by more than
-    /// 2⁻⁵² of its value (|p| beyond about 20), where |p| < 0.25 (`fastmath::powf` is the
-    /// more accurate there) or p is not finite.
+    /// 2⁻⁵² of its value (p above about 9 or below about −1.3; all of 0.25…9 fit, tested),
+    /// where |p| < 0.25 (`fastmath::powf` is the more accurate there) or p is not finite.
     pub fn new(p: f64) -> Option<FixedPower> {
         if !p.is_finite() || p.abs() < SMALLEST_EXPONENT {
             return None;
@@ -162,7 +165,7 @@ impl FixedPower {
             let start = 1.0 + j as f64 / 16.0;
             // The segment's quadratic Taylor part, start^p·(1 + x·(p + q·x)) with
             // x = (s + 1)·w ≈ (m − start)/start, is taken out before the fit and added back
-            // exactly: the Chebyshev sums then see values 10⁻³ of the power's, so their own
+            // exactly: the Chebyshev sums then see values about 10⁻⁵ of the power's, so their own
             // roundings (and those of the nodes' T_k) stay far below an ulp of it.
             let a = libm_pow(start, p);
             let (w, q) = (1.0 / (32.0 * start), p * (p - 1.0) / 2.0);
@@ -520,6 +523,14 @@ mod tests {
         for x in [0.0, -0.0, -1.0, 5e-324, 1e-30, 1e30, f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
             let (got, want) = (table.pow(x), super::super::powf(x, 2.4));
             assert!(got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()), "{x}: {got} {want}");
+        }
+    }
+
+    #[test]
+    fn fits_every_exponent_of_the_curves_range() {
+        for i in 0..=875 {
+            let p = 0.25 + i as f64 * 0.01;
+            assert!(FixedPower::new(p).is_some(), "{p}");
         }
     }
 
