@@ -846,27 +846,43 @@ impl Default for CurveIo {
 }
 
 impl CurveIo {
-    /// `curve` (a slice kernel) of `x` into `out` with the inputs and outputs scaled: the
-    /// inputs prepared a block at a time in a buffer on the stack.
+    /// `curve` (a slice kernel) of `x` into `out` with the inputs and outputs scaled, a block
+    /// at a time in the first-level cache: a block's inputs prepared in a buffer on the stack
+    /// where they change (none negative: the clamp leaves them as they are), its outputs
+    /// scaled after the curve.
     pub fn apply(self, x: &[f64], out: &mut [f64], curve: impl Fn(&[f64], &mut [f64])) {
         const BLOCK: usize = 2048;
-        if self.clamp_negative || self.divisor != 1.0 {
-            let mut buffer = [0.0; BLOCK];
-            for (xs, os) in x.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+        let mut buffer = [0.0; BLOCK];
+        for (xs, os) in x.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+            // (a fold, not `any`: the early exit kept the loop from being vectorised)
+            let clamp = self.clamp_negative && xs.iter().fold(false, |seen, &v| seen | (v < 0.0));
+            if clamp || self.divisor != 1.0 {
                 let b = &mut buffer[..xs.len()];
-                for (b, &v) in b.iter_mut().zip(xs) {
-                    let v = if self.clamp_negative && v < 0.0 { 0.0 } else { v };
-                    *b = if self.divisor != 1.0 { v / self.divisor } else { v };
-                }
+                prepare_inputs(xs, b, clamp, self.divisor);
                 curve(b, os);
+            } else {
+                curve(xs, os);
             }
-        } else {
-            curve(x, out);
+            if self.scale != 1.0 {
+                scale_in_place(os, self.scale);
+            }
         }
-        if self.scale != 1.0 {
-            for o in out.iter_mut() {
-                *o *= self.scale;
-            }
+    }
+}
+
+crate::fastmath::avx2_twin! {
+    fn prepare_inputs(xs: &[f64], b: &mut [f64], clamp: bool, divisor: f64) {
+        for (b, &v) in b.iter_mut().zip(xs) {
+            let v = if clamp && v < 0.0 { 0.0 } else { v };
+            *b = v / divisor;
+        }
+    }
+}
+
+crate::fastmath::avx2_twin! {
+    fn scale_in_place(values: &mut [f64], k: f64) {
+        for v in values.iter_mut() {
+            *v *= k;
         }
     }
 }
