@@ -43,6 +43,8 @@
 //! relative error grows with |p·ln a| (the logarithm's error and the rounding of p·ln a are
 //! multiplied by it): within 2 + 3|p·ln a| ulp of libm's `powf` (tested; for a ≥ 10⁻⁶ and
 //! p ≤ 2.4 that is ≤ 102 ulp, 2·10⁻¹⁴ relative, far below any code value).
+//! For a curve's constant exponent, `FixedPower` (`fastmath::power`) tabulates x^p once and
+//! is twice as fast on AVX-512 and within 8 ulp everywhere in its range (`powf_fixed`).
 
 //! The arctangent atan2(y, x): t = min(|x|, |y|)/max(|x|, |y|) in [0, 1], then
 //! atan t = atan c + atan u with c = j/8 the nearest eighth (atan c tabulated to 106 bits, from
