@@ -1318,9 +1318,7 @@ def eotf(value: ArrayLike, function: str = "ITU-R BT.1886", **kwargs: Any) -> ND
         return _core.dicom_gsdf(V, False, 1.0 if o["in_int"] else 1023.0)
     if name == "DCDM":
         o = _options(kwargs, {"in_int": False}, name)
-        if o["in_int"]:
-            V = V / 4095.0
-        return _curve(V, "ST 428-1", False, scale=48.0)
+        return _curve(V, "ST 428-1", False, divisor=4095.0 if o["in_int"] else 1.0, scale=48.0)
     _options(kwargs, {}, name)  # ITU-T H.273 ST.428-1
     return _curve(V, "ST 428-1", False)
 

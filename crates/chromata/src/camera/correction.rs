@@ -498,17 +498,48 @@ impl ColourCorrection {
     /// `apply` on rows of RGB (`rgb` and `out` the same length, a multiple of 3). Eight pixels
     /// at a time: their terms side by side, so the three sums run across the pixels (vector
     /// lanes) instead of along one pixel's chain of additions.
+    ///
     /// Compiled for AVX2 or AVX-512 where the CPU has it (plain arithmetic, never fused: the
-    /// same bits; 2× the pixels a second of the SSE2 build on AMD Zen 5).
+    /// same bits). With the three sums side by side (`three_sums`): Cheung's 10 terms 5.4–6.2 →
+    /// 3.9–4.3 ns a pixel on AMD Zen 5 (one thread, in cache, the two builds alternated).
     pub fn apply_rows(&self, rgb: &[f64], out: &mut [f64]) {
         assert_eq!(rgb.len(), out.len(), "ColourCorrection::apply_rows: one output per input value");
         apply_rows_vectorised(self, rgb, out);
     }
+
+    #[inline(always)]
+    fn apply_rows_body(&self, rgb: &[f64], out: &mut [f64]) {
+        let t = self.expansion.terms();
+        let mut block = [[0.0; LANES]; MAX_TERMS];
+        let (m0, rest) = self.matrix.split_at(t);
+        let (m1, m2) = rest.split_at(t);
+        let mut inputs = rgb.chunks_exact(3 * LANES);
+        let mut outputs = out.chunks_exact_mut(3 * LANES);
+        for (x, o) in (&mut inputs).zip(&mut outputs) {
+            self.expansion.expand_block(x, &mut block[..t]);
+            let (a, b, c) = three_sums(m0, m1, m2, &block[..t]);
+            for lane in 0..LANES {
+                o[3 * lane..3 * lane + 3].copy_from_slice(&[a[lane], b[lane], c[lane]]);
+            }
+        }
+        // The last pixels: padded with black to a block (so they take the same roots).
+        let (x, o) = (inputs.remainder(), outputs.into_remainder());
+        if !x.is_empty() {
+            let mut padded = [0.0; 3 * LANES];
+            padded[..x.len()].copy_from_slice(x);
+            self.expansion.expand_block(&padded, &mut block[..t]);
+            let (a, b, c) = three_sums(m0, m1, m2, &block[..t]);
+            for (lane, px) in o.chunks_exact_mut(3).enumerate() {
+                px.copy_from_slice(&[a[lane], b[lane], c[lane]]);
+            }
+        }
+    }
 }
 
 /// The three outputs of a block of pixels, Σ m[k]·term[k] each in term order, side by side:
-/// three independent chains of additions instead of one at a time (latency-bound: 2× the
-/// time). A function, not a closure: a closure here was not inlined into the AVX twins.
+/// three independent chains of additions instead of one sum after another, whose chain of
+/// additions bound it. A function, not a closure: a closure here was not inlined into the
+/// AVX twins.
 #[inline(always)]
 fn three_sums(
     m0: &[f64],
@@ -531,37 +562,6 @@ fn three_sums(
 crate::fastmath::avx2_twin! {
     fn apply_rows_vectorised(c: &ColourCorrection, rgb: &[f64], out: &mut [f64]) {
         c.apply_rows_body(rgb, out)
-    }
-}
-
-impl ColourCorrection {
-    #[inline(always)]
-    fn apply_rows_body(&self, rgb: &[f64], out: &mut [f64]) {
-        let t = self.expansion.terms();
-        let mut block = [[0.0; LANES]; MAX_TERMS];
-        let (m0, rest) = self.matrix.split_at(t);
-        let (m1, m2) = rest.split_at(t);
-
-        let mut inputs = rgb.chunks_exact(3 * LANES);
-        let mut outputs = out.chunks_exact_mut(3 * LANES);
-        for (x, o) in (&mut inputs).zip(&mut outputs) {
-            self.expansion.expand_block(x, &mut block[..t]);
-            let (a, b, c) = three_sums(m0, m1, m2, &block[..t]);
-            for lane in 0..LANES {
-                o[3 * lane..3 * lane + 3].copy_from_slice(&[a[lane], b[lane], c[lane]]);
-            }
-        }
-        // The last pixels: padded with black to a block (so they take the same roots).
-        let (x, o) = (inputs.remainder(), outputs.into_remainder());
-        if !x.is_empty() {
-            let mut padded = [0.0; 3 * LANES];
-            padded[..x.len()].copy_from_slice(x);
-            self.expansion.expand_block(&padded, &mut block[..t]);
-            let (a, b, c) = three_sums(m0, m1, m2, &block[..t]);
-            for (lane, px) in o.chunks_exact_mut(3).enumerate() {
-                px.copy_from_slice(&[a[lane], b[lane], c[lane]]);
-            }
-        }
     }
 }
 
