@@ -1206,6 +1206,23 @@ def test_rgb_colourspace_volume_and_coverage_against_colour():
         c.RGB_colourspace_volume_MonteCarlo("sRGB", 0)
     with pytest.raises(ValueError, match="three"):
         c.sample_RGB_colourspace_volume_MonteCarlo("sRGB", 10, limits=[[0, 1]])
+    # A caller's generator (its rows, not the default's planes) counts what colour counts with it.
+    from colour.algebra import random_triplet_generator
+
+    assert c.sample_RGB_colourspace_volume_MonteCarlo(
+        "sRGB", 20_000, random_generator=random_triplet_generator, random_state=np.random.RandomState(7)
+    ) == sample(_derived("sRGB"), 20_000, random_generator=random_triplet_generator, random_state=np.random.RandomState(7))
+    # The core count refuses what it cannot read as samples (an error, not a crash).
+    from chromata import _core
+
+    m = c.color_space("sRGB").matrix_XYZ_to_RGB.tolist()
+    with pytest.raises(ValueError, match="same length"):
+        _core.count_in_rgb_cube([np.zeros(3), np.zeros(3), np.zeros(2)], m)
+    with pytest.raises(ValueError, match="one array of rows or three planes"):
+        _core.count_in_rgb_cube([np.zeros(3), np.zeros(3)], m)
+    with pytest.raises(ValueError, match=r"\(\.\.\., 3\)"):
+        _core.count_in_rgb_cube([np.zeros((4, 2))], m)
+    assert _core.count_in_rgb_cube([np.array([[0.5, 0.5, 0.5], [np.nan, 0.5, 0.5], [2.0, 0.5, 0.5]])], np.eye(3).tolist()) == 1
 
 
 def test_matrix_idt_colour_expectations():

@@ -800,22 +800,23 @@ def _random_triplets(size: int, limits: Any = ([0, 1], [0, 1], [0, 1]), random_s
     """colour-science's `random_triplet_generator`: `size` points uniform in the box `limits`,
     one axis after another from `random_state` (a `numpy.random.RandomState`; a fresh one if
     None), so the same state gives colour's points."""
+    return np.stack(_random_planes(size, limits, random_state), axis=-1)
+
+
+def _random_planes(size: int, limits: Any = ([0, 1], [0, 1], [0, 1]), random_state: Any = None) -> list[NDArray[np.float64]]:
+    # `_random_triplets`'s points as its three axes, for the core's counts: no interleaving
+    # pass (a third of the 10⁶-sample volume's time before).
     rs = random_state if random_state is not None else np.random.RandomState()
     lim = np.asarray(limits, dtype=np.float64)
     if lim.shape != (3, 2):
         raise ValueError(f"limits must be three (low, high) pairs, got shape {lim.shape}")
-    return np.stack([rs.uniform(lim[k, 0], lim[k, 1], size=size) for k in range(3)], axis=-1)
+    return [rs.uniform(lim[k, 0], lim[k, 1], size=size) for k in range(3)]
 
 
 def _samples(samples: Any) -> int:
     if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
         raise ValueError(f"samples must be a positive whole number, got {samples!r}")
     return int(samples)
-
-
-def _in_cube(RGB: NDArray[np.float64]) -> int:
-    # colour counts min ≥ 0 and max ≤ 1: a NaN channel is outside (as `out_of_gamut` says).
-    return int(np.count_nonzero(np.all((RGB >= 0.0) & (RGB <= 1.0), axis=-1)))
 
 
 def sample_RGB_colourspace_volume_MonteCarlo(
@@ -842,20 +843,23 @@ def sample_RGB_colourspace_volume_MonteCarlo(
     """
     cs = color_space(colourspace)
     n = _samples(samples)
-    generate = random_generator if random_generator is not None else _random_triplets
     white = as_float64(illuminant_Lab, "illuminant_Lab")
     m = cs.matrix_XYZ_to_RGB
     if chromatic_adaptation_transform is not None:
         m = m @ matrix_chromatic_adaptation(white, cs.white, chromatic_adaptation_transform)
-    from .colorimetry import Lab_to_XYZ
+    from .colorimetry import _white_XYZ
 
-    # The matrix by the compiled kernel (numpy's (n, 3) @ (3, 3) goes through BLAS: 0.3 s a 10⁶).
-    to_rgb = _pipeline("linear", tuple(map(tuple, m.tolist())), "linear", None, None)
+    # Lab → XYZ → RGB and the count in one compiled pass, without the XYZ and RGB arrays (and
+    # numpy's (n, 3) @ (3, 3), which goes through BLAS: 0.3 s a 10⁶).
+    matrix, white_XYZ = m.tolist(), _white_XYZ(white)
     inside = 0
     for start in range(0, n, _MONTE_CARLO_CHUNK):
         size = min(_MONTE_CARLO_CHUNK, n - start)
-        Lab = np.asarray(generate(size, limits, random_state), dtype=np.float64)
-        inside += _in_cube(to_rgb.apply(Lab_to_XYZ(Lab, white)))
+        if random_generator is None:
+            inside += _core.count_in_rgb_cube(_random_planes(size, limits, random_state), matrix, white_XYZ)
+        else:
+            Lab = np.asarray(random_generator(size, limits, random_state), dtype=np.float64)
+            inside += _core.count_in_rgb_cube([Lab], matrix, white_XYZ)
     return inside
 
 
@@ -931,14 +935,14 @@ def RGB_colourspace_volume_coverage_MonteCarlo(
     cs = color_space(colourspace)
     n = _samples(samples)
     generate = random_generator if random_generator is not None else _random_triplets
-    to_rgb = _pipeline("linear", tuple(map(tuple, cs.matrix_XYZ_to_RGB.tolist())), "linear", None, None)
+    matrix = cs.matrix_XYZ_to_RGB.tolist()
     accepted = inside = 0
     for start in range(0, n, _MONTE_CARLO_CHUNK):
         size = min(_MONTE_CARLO_CHUNK, n - start)
         XYZ = np.asarray(generate(size, random_state=random_state), dtype=np.float64)
         XYZ_vs = np.ascontiguousarray(XYZ[np.asarray(coverage_sampler(XYZ), dtype=bool)])
         accepted += len(XYZ_vs)
-        inside += _in_cube(to_rgb.apply(XYZ_vs))
+        inside += _core.count_in_rgb_cube([XYZ_vs], matrix)
     return 100.0 * inside / accepted if accepted else float("nan")
 
 

@@ -7,7 +7,7 @@ use chromata::colorimetry::dominant::{self, SpectralLocus};
 use chromata::colorimetry::lab::DeltaE;
 use chromata::colorimetry::{chromaticity as chroma, lab, luv, photometry as photo, uvw};
 use chromata::colorimetry::{Scale, SpectralShape, TristimulusWeights};
-use chromata::parallel::{for_each_row, map_chunks, map_row_pairs, map_rows};
+use chromata::parallel::{for_each_chunk, for_each_row, map_chunks, map_row_pairs, map_rows};
 use chromata::spectral::generation;
 use chromata::spectral::illuminant as ill;
 use chromata::spectral::interpolation::Interpolation;
@@ -380,12 +380,16 @@ fn within<'py>(
                 Box::new(move |p| s.contains(p, tolerance))
             }
         }
-    } else if kind == "pointer" {
-        let s = solid::pointer_gamut();
-        Box::new(move |p| s.contains(p, tolerance))
     } else {
-        let s = solid::macadam_limits(kind.trim_start_matches("macadam ")).map_err(to_py_err)?;
-        Box::new(move |p| s.contains(p, tolerance))
+        // The tabulated hulls: their planes a vector at a time, a run of points per thread.
+        let s = if kind == "pointer" {
+            solid::pointer_gamut()
+        } else {
+            solid::macadam_limits(kind.trim_start_matches("macadam ")).map_err(to_py_err)?
+        };
+        let mut out = vec![false; a.data().len() / 3];
+        detach(py, || for_each_chunk(a.data(), 3, &mut out, 1, |p, o| s.contains_rows(p, tolerance, o)));
+        return output(py, out, a.lead(), None);
     };
     let mut out = vec![false; a.data().len() / 3];
     detach(py, || for_each_row(a.data(), 3, &mut out, 1, |p, o| o[0] = test([p[0], p[1], p[2]])));
@@ -406,7 +410,7 @@ fn within_mesh<'py>(
     let vertices: Vec<[f64; 3]> = m.data().chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
     let hull = detach(py, || chromata::colorimetry::solid::MeshVolume::new(&vertices)).map_err(to_py_err)?;
     let mut out = vec![false; a.data().len() / 3];
-    detach(py, || for_each_row(a.data(), 3, &mut out, 1, |p, o| o[0] = hull.contains([p[0], p[1], p[2]], tolerance)));
+    detach(py, || for_each_chunk(a.data(), 3, &mut out, 1, |p, o| hull.contains_rows(p, tolerance, o)));
     output(py, out, a.lead(), None)
 }
 

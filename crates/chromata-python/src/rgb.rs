@@ -229,6 +229,45 @@ fn primaries_whitepoint(m: [[f64; 3]; 3]) -> ([[f64; 2]; 3], [f64; 2]) {
     rgb::primaries_whitepoint(&Mat3(m))
 }
 
+/// How many samples land inside the RGB cube under `xyz_to_rgb`: `samples` one array of rows
+/// `(..., 3)`, or three arrays of the samples' components (planes of equal length); XYZ, or
+/// L*a*b* relative to `lab_white` (XYZ) when given.
+#[pyfunction]
+#[pyo3(signature = (samples, xyz_to_rgb, lab_white=None))]
+fn count_in_rgb_cube(
+    py: Python<'_>,
+    samples: Vec<PyReadonlyArrayDyn<'_, f64>>,
+    xyz_to_rgb: [[f64; 3]; 3],
+    lab_white: Option<[f64; 3]>,
+) -> PyResult<usize> {
+    use chromata::rgb::volume::{count_lab_in_rgb_cube, count_xyz_in_rgb_cube, Samples};
+    let arrays = match samples.len() {
+        1 => vec![input(&samples[0], Some(3), "samples")?],
+        3 => samples.iter().map(|a| input(a, None, "samples")).collect::<PyResult<Vec<_>>>()?,
+        k => {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "samples must be one array of rows or three planes, got {k} arrays"
+            )))
+        }
+    };
+    let samples = match arrays.as_slice() {
+        [rows] => Samples::Rows(rows.data()),
+        [x, y, z] if x.data().len() == y.data().len() && y.data().len() == z.data().len() => {
+            Samples::Planes([x.data(), y.data(), z.data()])
+        }
+        _ => {
+            return Err(pyo3::exceptions::PyValueError::new_err(
+                "the three planes of samples must have the same length",
+            ))
+        }
+    };
+    let m = Mat3(xyz_to_rgb);
+    Ok(detach(py, || match lab_white {
+        Some(white) => count_lab_in_rgb_cube(samples, white, &m),
+        None => count_xyz_in_rgb_cube(samples, &m),
+    }))
+}
+
 /// Y of linear RGB `(..., 3)` by the luminance row of a space's matrix: `(...)`.
 #[pyfunction]
 fn rgb_luminance<'py>(py: Python<'py>, rgb: PyReadonlyArrayDyn<'py, f64>, y_row: [f64; 3]) -> Out<'py> {
@@ -557,6 +596,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(transfer_name, m)?)?;
     m.add_function(wrap_pyfunction!(transfer_names, m)?)?;
     m.add_function(wrap_pyfunction!(curve, m)?)?;
+    m.add_function(wrap_pyfunction!(count_in_rgb_cube, m)?)?;
     m.add_function(wrap_pyfunction!(gamma_function, m)?)?;
     m.add_function(wrap_pyfunction!(bt1886, m)?)?;
     m.add_function(wrap_pyfunction!(dicom_gsdf, m)?)?;

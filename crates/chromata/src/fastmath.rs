@@ -412,9 +412,11 @@ fn exp_series(r: f64) -> f64 {
     let r2 = r * r;
     let r4 = r2 * r2;
     let r8 = r4 * r4;
-    let a = [0, 2, 4, 6, 8].map(|k| c[k + 1] * r + c[k]);
-    let (b0, b1) = (a[1] * r2 + a[0], a[3] * r2 + a[2]);
-    a[4] * r8 + (b1 * r4 + b0)
+    // (Pairs written out: an array's `map` was not inlined into the AVX twins' loops.)
+    let (a0, a1, a2) = (c[1] * r + c[0], c[3] * r + c[2], c[5] * r + c[4]);
+    let (a3, a4) = (c[7] * r + c[6], c[9] * r + c[8]);
+    let (b0, b1) = (a1 * r2 + a0, a3 * r2 + a2);
+    a4 * r8 + (b1 * r4 + b0)
 }
 
 /// e^x, within 1 ulp of libm's: the AVX2 kernel's lane where the CPU has AVX2 and FMA, else the
@@ -461,6 +463,48 @@ pub fn exp_in_place(values: &mut [f64]) {
     }
     for v in values {
         *v = exp_portable(*v);
+    }
+}
+
+/// Every value replaced by e^value − 1, accurate also where e^value is close to 1 (libm's
+/// `exp_m1`, within 4 ulp of it: tested), vectorised: where |x| ≥ ln 2 as `exp_in_place`'s
+/// value less 1 (there e^x/(e^x − 1) ≤ 2, so the subtraction costs at most a bit), below that
+/// from `exp`'s own series, e^h − 1 = h + h²·s(h) at h = x/2 (|h| < ln 2/2, where the series
+/// holds), doubled once as (e^h − 1)(e^h − 1 + 2). ±0 stays ±0; NaN, ±∞ as `f64::exp_m1`.
+pub fn expm1_in_place(values: &mut [f64]) {
+    let mut arguments = [0.0; BLOCK];
+    for block in values.chunks_mut(BLOCK) {
+        let x = &mut arguments[..block.len()];
+        x.copy_from_slice(block);
+        exp_in_place(block);
+        expm1_from_exp(x, block);
+    }
+}
+
+avx2_twin! {
+    /// `expm1_in_place`'s choice per value between e^x − 1 (`e`, from `exp_in_place`) and the
+    /// series near 0 (the loop compiled for AVX2/AVX-512 where the CPU has them: a select).
+    fn expm1_from_exp(x: &[f64], e: &mut [f64]) {
+        // (A block with no value near 0, as Planck's law's usually, skips the series: a fold,
+        // which vectorises, not `any`, whose early exit does not.)
+        if !x.iter().fold(false, |near, &x| near | (x.abs() < std::f64::consts::LN_2)) {
+            for e in e.iter_mut() {
+                *e -= 1.0;
+            }
+            return;
+        }
+        for (e, &x) in e.iter_mut().zip(x) {
+            let h = 0.5 * x;
+            let m = h + h * h * exp_series(h);
+            let near_zero = m * (m + 2.0);
+            *e = if x == 0.0 {
+                x
+            } else if x.abs() < std::f64::consts::LN_2 {
+                near_zero
+            } else {
+                *e - 1.0
+            };
+        }
     }
 }
 
@@ -1032,6 +1076,31 @@ mod tests {
             let s = exp(*x);
             assert!(r.to_bits() == s.to_bits() || (r.is_nan() && s.is_nan()), "{x}: {r} vs {s}");
             assert!(ulps(s, x.exp()) <= 1 || (s.is_nan() && x.is_nan()), "{x}");
+        }
+    }
+
+    #[test]
+    fn expm1_within_four_ulp_of_libm_near_zero_and_far_from_it() {
+        // Dense over ±2 ln 2 (both branches and their switch), log-spaced magnitudes down to
+        // subnormals, and the exponential's whole range.
+        let mut input: Vec<f64> = (0..400_001).map(|i| (i as f64 / 200_000.0 - 1.0) * 1.4).collect();
+        for k in 0..=3000 {
+            let m = 10f64.powf(-320.0 + k as f64 * 0.107);
+            input.extend([m, -m]);
+        }
+        input.extend((0..100_001).map(|i| (i as f64 / 50_000.0 - 1.0) * 708.0));
+        let ln2 = std::f64::consts::LN_2;
+        input.extend([ln2, -ln2, ln2.next_up(), ln2.next_down(), 1e-300, 709.0, -745.0, 800.0]);
+        let mut v = input.clone();
+        expm1_in_place(&mut v);
+        let worst = input.iter().zip(&v).map(|(&x, &r)| ulps(r, x.exp_m1())).max().unwrap();
+        assert!(worst <= 4, "{worst} ulps");
+        let specials = [0.0, -0.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+        let mut v = specials;
+        expm1_in_place(&mut v);
+        for (x, r) in specials.iter().zip(v) {
+            let e = x.exp_m1();
+            assert!(r.to_bits() == e.to_bits() || (r.is_nan() && e.is_nan()), "{x}: {r} against {e}");
         }
     }
 

@@ -27,25 +27,74 @@ use std::sync::OnceLock;
 /// A convex polytope given by its facet planes n·p ≤ d (n unit length).
 #[derive(Debug, Clone)]
 pub struct ConvexPolytope {
-    planes: Vec<[f64; 4]>,
+    /// The planes eight at a time, by component (the last block padded with copies of the
+    /// last plane, which change no decision): a block's eight tests run as one vector.
+    blocks: Vec<PlaneBlock>,
+}
+
+/// Eight planes n·p ≤ d, component by component.
+#[derive(Debug, Clone, Copy)]
+struct PlaneBlock {
+    nx: [f64; 8],
+    ny: [f64; 8],
+    nz: [f64; 8],
+    d: [f64; 8],
 }
 
 impl ConvexPolytope {
     fn parse(text: &str) -> Self {
-        ConvexPolytope { planes: crate::spectral::csv::embedded_rows::<4>(text) }
+        Self::from_planes(&crate::spectral::csv::embedded_rows::<4>(text))
+    }
+
+    fn from_planes(planes: &[[f64; 4]]) -> Self {
+        let blocks = planes
+            .chunks(8)
+            .map(|c| {
+                let plane = |k: usize| c[k.min(c.len() - 1)];
+                PlaneBlock {
+                    nx: std::array::from_fn(|k| plane(k)[0]),
+                    ny: std::array::from_fn(|k| plane(k)[1]),
+                    nz: std::array::from_fn(|k| plane(k)[2]),
+                    d: std::array::from_fn(|k| plane(k)[3]),
+                }
+            })
+            .collect();
+        ConvexPolytope { blocks }
     }
 
     /// The convex hull of `points` (`hull::convex_hull_planes`: an error for non-finite points
     /// or points that span no volume).
     pub fn hull_of(points: &[[f64; 3]]) -> Result<Self> {
-        Ok(ConvexPolytope { planes: super::hull::convex_hull_planes(points)? })
+        Ok(Self::from_planes(&super::hull::convex_hull_planes(points)?))
+    }
+
+    /// The facet planes (n, d), in order.
+    fn planes(&self) -> impl Iterator<Item = [f64; 4]> + '_ {
+        self.blocks.iter().flat_map(|b| (0..8).map(move |k| [b.nx[k], b.ny[k], b.nz[k], b.d[k]]))
     }
 
     /// Whether `p` lies within the polytope, allowing `tol` (in the units of p) outside a facet.
-    /// NaN is outside.
-    #[inline]
+    /// NaN is outside. (n·p is summed as n₀p₀ + n₁p₁ + n₂p₂, never fused: the same decisions
+    /// whether the eight run as lanes or one at a time.)
+    #[inline(always)]
     pub fn contains(&self, p: [f64; 3], tol: f64) -> bool {
-        self.planes.iter().all(|n| n[0] * p[0] + n[1] * p[1] + n[2] * p[2] <= n[3] + tol)
+        self.blocks.iter().all(|b| {
+            (0..8).fold(true, |inside, k| inside & (b.nx[k] * p[0] + b.ny[k] * p[1] + b.nz[k] * p[2] <= b.d[k] + tol))
+        })
+    }
+
+    /// `contains` of every point of `points` (rows of three) into `out`, compiled for
+    /// AVX2/AVX-512 where the CPU has them (a block of planes a vector).
+    pub fn contains_rows(&self, points: &[f64], tol: f64, out: &mut [bool]) {
+        polytope_rows(self, points, tol, out)
+    }
+}
+
+crate::fastmath::avx2_twin! {
+    fn polytope_rows(polytope: &ConvexPolytope, points: &[f64], tol: f64, out: &mut [bool]) {
+        for (p, o) in points.chunks_exact(3).zip(out.iter_mut()) {
+            *o = polytope.contains([p[0], p[1], p[2]], tol);
+        }
     }
 }
 
@@ -73,8 +122,7 @@ impl MeshVolume {
         // The mean of the points is inside their hull; its distance to the nearest facet, less
         // a margin for rounding, is a ball inside.
         let inner = hull
-            .planes
-            .iter()
+            .planes()
             .map(|n| n[3] - (n[0] * centre[0] + n[1] * centre[1] + n[2] * centre[2]))
             .fold(f64::INFINITY, f64::min);
         let inner = (inner - 1e-9 * extent).max(0.0);
@@ -83,7 +131,7 @@ impl MeshVolume {
 
     /// Whether `p` lies within the volume, allowing `tolerance` × the mesh's largest extent
     /// outside a facet. NaN is outside.
-    #[inline]
+    #[inline(always)]
     pub fn contains(&self, p: [f64; 3], tolerance: f64) -> bool {
         let t = tolerance * self.extent;
         if !(0..3).all(|k| p[k] >= self.lo[k] - t && p[k] <= self.hi[k] + t) {
@@ -91,6 +139,20 @@ impl MeshVolume {
         }
         let r2: f64 = (0..3).map(|k| (p[k] - self.centre[k]) * (p[k] - self.centre[k])).sum();
         r2 < self.inner_squared || self.hull.contains(p, t)
+    }
+
+    /// `contains` of every point of `points` (rows of three) into `out`, compiled for
+    /// AVX2/AVX-512 where the CPU has them (as `ConvexPolytope::contains_rows`).
+    pub fn contains_rows(&self, points: &[f64], tolerance: f64, out: &mut [bool]) {
+        mesh_rows(self, points, tolerance, out)
+    }
+}
+
+crate::fastmath::avx2_twin! {
+    fn mesh_rows(mesh: &MeshVolume, points: &[f64], tolerance: f64, out: &mut [bool]) {
+        for (p, o) in points.chunks_exact(3).zip(out.iter_mut()) {
+            *o = mesh.contains([p[0], p[1], p[2]], tolerance);
+        }
     }
 }
 

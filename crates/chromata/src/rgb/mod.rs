@@ -3,7 +3,7 @@
 //! Spaces from primaries and a white point (here), their transfer functions (`transfer`: IEC
 //! 61966-2-1, ITU-R BT.709/2020/2100/1886, SMPTE ST 2084, ISO 22028-2, the camera logs), compiled
 //! decode → matrix → gamut → encode transforms (`pipeline`) and gamut mapping of out-of-range
-//! colours (`gamut`). Standards: SMPTE RP 177-1993 (the normalized primary matrix).
+//! colours (`gamut`), and Monte-Carlo volumes (`volume`). Standards: SMPTE RP 177-1993 (the normalized primary matrix).
 //!
 //! RGB colour spaces from primaries and a white point.
 //!
@@ -27,6 +27,7 @@ pub mod gamut;
 mod int_avx512;
 pub mod pipeline;
 pub mod transfer;
+pub mod volume;
 
 use crate::error::Result;
 use crate::invalid;

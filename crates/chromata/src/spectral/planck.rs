@@ -79,37 +79,46 @@ pub fn spectra(temperatures: &[f64], wavelengths_nm: &[f64], k: &PlanckConstants
 
 /// Planck's law in colour-science's layout: the radiance (W·sr⁻¹·m⁻³) at each wavelength in
 /// metres (rows) and each temperature (columns), `wavelengths_m.len() × temperatures.len()`.
-/// The exponentials run vectorised (`fastmath::exp_in_place`), e^x − 1 taken from them where
-/// x = c2/(nλT) ≥ ln 2 (there the subtraction loses at most a bit: e^x/(e^x − 1) ≤ 2), and
-/// from libm's `exp_m1` in a second pass over the rare temperatures past that (λT above
-/// c2/ln 2 ≈ 0.021 m·K: beyond 25 000 K at 830 nm); `PlanckConstants::radiance` within a few
-/// ulp (tested). The first pass has no branch to stop it running as vectors.
+/// e^x − 1 at x = c2/(nλT) runs vectorised and accurate at every temperature
+/// (`fastmath::expm1_in_place`, within a few ulp of libm's `exp_m1`), so that each value is
+/// `PlanckConstants::radiance`'s within a few ulp (tested), with no branch and no second pass.
+/// Each thread's run of rows goes through three passes (the exponents, e^x − 1 of the whole
+/// run, the prefactors) rather than three per row: colour-science's tables are often a few
+/// dozen temperatures wide, too short a row for the vector kernel's set-up.
 pub fn radiance_table(wavelengths_m: &[f64], temperatures: &[f64], k: &PlanckConstants) -> Result<Vec<f64>> {
-    by_rows(wavelengths_m, temperatures.len(), |w, row| {
-        let nw = k.n * w;
-        let exponent = |t: f64| k.c2 / (nw * t);
-        let prefactor = k.c1 / (k.n * k.n) / std::f64::consts::PI / w.powi(5);
-        let valid_w = w > 0.0 && w.is_finite();
-        crate::fastmath::map_staged(temperatures, row, exponent, crate::fastmath::exp_in_place, |t, e| {
-            let valid = valid_w && t > 0.0 && t.is_finite();
-            if valid {
-                prefactor / (e - 1.0)
-            } else {
-                f64::NAN
-            }
-        });
-        // Where x < ln 2, i.e. T > c2/(nλ ln 2) (compared with margin: both branches are
-        // accurate near the switch).
-        let switch = k.c2 / (nw * std::f64::consts::LN_2) * 0.999;
-        if valid_w && temperatures.iter().any(|&t| t > switch) {
-            for (o, &t) in row.iter_mut().zip(temperatures) {
-                let x = exponent(t);
-                if x < std::f64::consts::LN_2 && t > 0.0 && t.is_finite() {
-                    *o = prefactor / x.exp_m1();
-                }
-            }
+    let columns = temperatures.len();
+    let what = || format!("a table of {} × {columns} radiances", wavelengths_m.len());
+    crate::parallel::try_map_chunks(wavelengths_m, 1, columns, what, |ws, out| {
+        for (&w, row) in ws.iter().zip(out.chunks_exact_mut(columns.max(1))) {
+            exponents(k.c2, k.n * w, temperatures, row);
+        }
+        crate::fastmath::expm1_in_place(out);
+        for (&w, row) in ws.iter().zip(out.chunks_exact_mut(columns.max(1))) {
+            let prefactor = k.c1 / (k.n * k.n) / std::f64::consts::PI / w.powi(5);
+            radiances(prefactor, w > 0.0 && w.is_finite(), temperatures, row);
         }
     })
+}
+
+crate::fastmath::avx2_twin! {
+    /// Planck's exponent c2/(nλ·T) at every temperature, rounded as `PlanckConstants::radiance`
+    /// rounds it (an error in x is one of x·ε in e^x: at x ~ 500 (c2/(c2/nλ)/T) was 50 ulp off).
+    fn exponents(c2: f64, nw: f64, temperatures: &[f64], row: &mut [f64]) {
+        for (o, &t) in row.iter_mut().zip(temperatures) {
+            *o = c2 / (nw * t);
+        }
+    }
+}
+
+crate::fastmath::avx2_twin! {
+    /// The radiance from e^x − 1 (in `row`): `prefactor`/(e^x − 1), NaN where the wavelength
+    /// or the temperature is not finite and positive (a select a lane).
+    fn radiances(prefactor: f64, valid_wavelength: bool, temperatures: &[f64], row: &mut [f64]) {
+        for (o, &t) in row.iter_mut().zip(temperatures) {
+            let valid = valid_wavelength && positive_and_finite(t);
+            *o = if valid { prefactor / *o } else { f64::NAN };
+        }
+    }
 }
 
 /// The Rayleigh–Jeans law in `radiance_table`'s layout (wavelengths in metres as rows).
@@ -164,11 +173,19 @@ fn rayleigh_jeans_factor(wavelength_m: f64) -> f64 {
 /// The radiance from the factor at temperature `t` (branch-free, so that a row vectorises).
 #[inline]
 fn rayleigh_jeans_at(factor: f64, t: f64) -> f64 {
-    if t > 0.0 && t.is_finite() {
+    if positive_and_finite(t) {
         factor * t
     } else {
         f64::NAN
     }
+}
+
+/// 0 < t < ∞ (false for NaN) as two comparisons: `t > 0.0 && t.is_finite()` compiled to a
+/// chain of integer tests on the bits and mask operations, which made a vectorised row of
+/// products twice as slow.
+#[inline(always)]
+fn positive_and_finite(t: f64) -> bool {
+    t > 0.0 && t < f64::INFINITY
 }
 
 /// Radiance and its first two derivatives with respect to temperature, for Newton's method on
