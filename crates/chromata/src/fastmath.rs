@@ -536,6 +536,17 @@ pub fn spow(a: f64, p: f64) -> f64 {
     }
 }
 
+/// `spow` through `powf_fixed` (p's table where it has one): for models whose exponent is a
+/// constant of the model, so that their slices can run the table kernel with the same bits.
+#[inline]
+pub fn spow_fixed(a: f64, p: f64) -> f64 {
+    if a < 0.0 {
+        -powf_fixed(-a, p)
+    } else {
+        powf_fixed(a, p)
+    }
+}
+
 /// Whether p is finite and not an integer: a negative base has no real power then.
 #[inline]
 fn not_an_integer(p: f64) -> bool {

@@ -106,14 +106,14 @@ pub fn abebe_2017(y: f64, y_n: f64, stevens: bool) -> f64 {
     let t = y / y_n;
     let low = y_n <= 100.0;
     match (stevens, low) {
-        (true, true) => 1.226 * spow(t, 0.266) - 0.226,
-        (true, false) => 1.127 * spow(t, 0.23) - 0.127,
+        (true, true) => 1.226 * fastmath::spow_fixed(t, 0.266) - 0.226,
+        (true, false) => 1.127 * fastmath::spow_fixed(t, 0.23) - 0.127,
         (false, true) => {
-            let s = spow(t, 0.582);
+            let s = fastmath::spow_fixed(t, 0.582);
             1.448 * s / (0.813 * s + 0.635)
         }
         (false, false) => {
-            let s = spow(t, 0.293);
+            let s = fastmath::spow_fixed(t, 0.293);
             1.68 * s / (0.096 * s + 1.584)
         }
     }
@@ -123,10 +123,10 @@ pub fn abebe_2017(y: f64, y_n: f64, stevens: bool) -> f64 {
 pub fn abebe_2017_inverse(l: f64, y_n: f64, stevens: bool) -> f64 {
     let low = y_n <= 100.0;
     let t = match (stevens, low) {
-        (true, true) => spow((l + 0.226) / 1.226, 1.0 / 0.266),
-        (true, false) => spow((l + 0.127) / 1.127, 1.0 / 0.23),
-        (false, true) => spow(l * 0.635 / (1.448 - 0.813 * l), 1.0 / 0.582),
-        (false, false) => spow(l * 1.584 / (1.68 - 0.096 * l), 1.0 / 0.293),
+        (true, true) => fastmath::spow_fixed((l + 0.226) / 1.226, 1.0 / 0.266),
+        (true, false) => fastmath::spow_fixed((l + 0.127) / 1.127, 1.0 / 0.23),
+        (false, true) => fastmath::spow_fixed(l * 0.635 / (1.448 - 0.813 * l), 1.0 / 0.582),
+        (false, false) => fastmath::spow_fixed(l * 1.584 / (1.68 - 0.096 * l), 1.0 / 0.293),
     };
     t * y_n
 }
@@ -153,13 +153,25 @@ fn per_value(x: &[f64], out: &mut [f64], f: impl Fn(f64) -> f64) {
 /// |arg| through the kernel and the sign put back: the scalar `spow`'s operations).
 #[inline(always)]
 fn spow_staged(x: &[f64], out: &mut [f64], p: f64, arg: impl Fn(f64) -> f64, finish: impl Fn(f64) -> f64) {
-    fastmath::map_staged(
-        x,
-        out,
-        |v| arg(v).abs(),
-        |b| fastmath::powf_in_place(b, p),
-        |v, r| finish(if arg(v) < 0.0 { -r } else { r }),
-    )
+    signed_power_staged(x, out, |b| fastmath::powf_in_place(b, p), arg, finish)
+}
+
+/// `spow_staged` through p's table (`fastmath::spow_fixed`'s bits), for a model's constant
+/// exponents.
+#[inline(always)]
+fn spow_fixed_staged(x: &[f64], out: &mut [f64], p: f64, arg: impl Fn(f64) -> f64, finish: impl Fn(f64) -> f64) {
+    signed_power_staged(x, out, fastmath::powf_fixed_kernel(p), arg, finish)
+}
+
+#[inline(always)]
+fn signed_power_staged(
+    x: &[f64],
+    out: &mut [f64],
+    power: impl Fn(&mut [f64]),
+    arg: impl Fn(f64) -> f64,
+    finish: impl Fn(f64) -> f64,
+) {
+    fastmath::map_staged(x, out, |v| arg(v).abs(), power, |v, r| finish(if arg(v) < 0.0 { -r } else { r }))
 }
 
 /// One of this module's functions with its parameters, for evaluating many values at once
@@ -354,16 +366,20 @@ impl Model {
                 )
             }
             Abebe2017 { y_n, stevens } => match (stevens, y_n <= 100.0) {
-                (true, true) => spow_staged(x, out, 0.266, |v| v / y_n, |s| 1.226 * s - 0.226),
-                (true, false) => spow_staged(x, out, 0.23, |v| v / y_n, |s| 1.127 * s - 0.127),
-                (false, true) => spow_staged(x, out, 0.582, |v| v / y_n, |s| 1.448 * s / (0.813 * s + 0.635)),
-                (false, false) => spow_staged(x, out, 0.293, |v| v / y_n, |s| 1.68 * s / (0.096 * s + 1.584)),
+                (true, true) => spow_fixed_staged(x, out, 0.266, |v| v / y_n, |s| 1.226 * s - 0.226),
+                (true, false) => spow_fixed_staged(x, out, 0.23, |v| v / y_n, |s| 1.127 * s - 0.127),
+                (false, true) => spow_fixed_staged(x, out, 0.582, |v| v / y_n, |s| 1.448 * s / (0.813 * s + 0.635)),
+                (false, false) => spow_fixed_staged(x, out, 0.293, |v| v / y_n, |s| 1.68 * s / (0.096 * s + 1.584)),
             },
             Abebe2017Inverse { y_n, stevens } => match (stevens, y_n <= 100.0) {
-                (true, true) => spow_staged(x, out, 1.0 / 0.266, |l| (l + 0.226) / 1.226, |t| t * y_n),
-                (true, false) => spow_staged(x, out, 1.0 / 0.23, |l| (l + 0.127) / 1.127, |t| t * y_n),
-                (false, true) => spow_staged(x, out, 1.0 / 0.582, |l| l * 0.635 / (1.448 - 0.813 * l), |t| t * y_n),
-                (false, false) => spow_staged(x, out, 1.0 / 0.293, |l| l * 1.584 / (1.68 - 0.096 * l), |t| t * y_n),
+                (true, true) => spow_fixed_staged(x, out, 1.0 / 0.266, |l| (l + 0.226) / 1.226, |t| t * y_n),
+                (true, false) => spow_fixed_staged(x, out, 1.0 / 0.23, |l| (l + 0.127) / 1.127, |t| t * y_n),
+                (false, true) => {
+                    spow_fixed_staged(x, out, 1.0 / 0.582, |l| l * 0.635 / (1.448 - 0.813 * l), |t| t * y_n)
+                }
+                (false, false) => {
+                    spow_fixed_staged(x, out, 1.0 / 0.293, |l| l * 1.584 / (1.68 - 0.096 * l), |t| t * y_n)
+                }
             },
             // Plain arithmetic, one loop per model so that each vectorises.
             Cie1976FInverse { y_n } => per_value(x, out, |v| y_n * cie_1976_f_inverse(v)),
