@@ -529,21 +529,23 @@ pub fn powf(a: f64, p: f64) -> f64 {
 /// power law below zero that the lightness models and uniform colour spaces use).
 #[inline]
 pub fn spow(a: f64, p: f64) -> f64 {
-    if a < 0.0 {
-        -powf(-a, p)
-    } else {
-        powf(a, p)
-    }
+    with_sign_of(a, |m| powf(m, p))
 }
 
 /// `spow` through `powf_fixed` (p's table where it has one): for models whose exponent is a
 /// constant of the model, so that their slices can run the table kernel with the same bits.
 #[inline]
 pub fn spow_fixed(a: f64, p: f64) -> f64 {
+    with_sign_of(a, |m| powf_fixed(m, p))
+}
+
+/// `power(|a|)` with a's sign put back (a negative a gives −power(−a)).
+#[inline(always)]
+fn with_sign_of(a: f64, power: impl Fn(f64) -> f64) -> f64 {
     if a < 0.0 {
-        -powf_fixed(-a, p)
+        -power(-a)
     } else {
-        powf_fixed(a, p)
+        power(a)
     }
 }
 
