@@ -57,8 +57,7 @@ fn count_inside(samples: Samples<'_>, lab_white: Option<[f64; 3]>, m: &Mat3) -> 
         match samples {
             Samples::Rows(rows) => count_rows(&rows[3 * range.start..3 * range.end], lab_white, m, &mut inside),
             Samples::Planes([x, y, z]) => {
-                let r = range;
-                count_planes(&x[r.clone()], &y[r.clone()], &z[r], lab_white, m, &mut inside)
+                count_planes(&x[range.clone()], &y[range.clone()], &z[range], lab_white, m, &mut inside)
             }
         }
         inside
@@ -112,7 +111,8 @@ mod tests {
 
     #[test]
     fn counts_what_the_separate_steps_decide_including_nan_and_the_faces() {
-        // sRGB's XYZ → RGB (IEC 61966-2-1's rounded matrix is enough here) against D65.
+        // sRGB's XYZ → RGB (IEC 61966-2-1's rounded matrix is enough here) against D65's XYZ
+        // (ASTM E308's 2° white, Y = 1).
         let m = Mat3([[3.2406, -1.5372, -0.4986], [-0.9689, 1.8758, 0.0415], [0.0557, -0.2040, 1.0570]]);
         let white = [0.95047, 1.0, 1.08883];
         let mut s: u64 = 0x2545_F491_4F6C_DD1D;

@@ -86,23 +86,22 @@ pub fn spectra(temperatures: &[f64], wavelengths_nm: &[f64], k: &PlanckConstants
 /// run, the prefactors) rather than three per row: colour-science's tables are often a few
 /// dozen temperatures wide, too short a row for the vector kernel's set-up.
 pub fn radiance_table(wavelengths_m: &[f64], temperatures: &[f64], k: &PlanckConstants) -> Result<Vec<f64>> {
-    let columns = temperatures.len();
-    let what = || format!("a table of {} × {columns} radiances", wavelengths_m.len());
-    crate::parallel::try_map_chunks(wavelengths_m, 1, columns, what, |ws, out| {
-        for (&w, row) in ws.iter().zip(out.chunks_exact_mut(columns.max(1))) {
+    let columns = temperatures.len().max(1);
+    by_row_runs(wavelengths_m, temperatures.len(), |ws, out| {
+        for (&w, row) in ws.iter().zip(out.chunks_exact_mut(columns)) {
             exponents(k.c2, k.n * w, temperatures, row);
         }
         crate::fastmath::expm1_in_place(out);
-        for (&w, row) in ws.iter().zip(out.chunks_exact_mut(columns.max(1))) {
+        for (&w, row) in ws.iter().zip(out.chunks_exact_mut(columns)) {
             let prefactor = k.c1 / (k.n * k.n) / std::f64::consts::PI / w.powi(5);
-            radiances(prefactor, w > 0.0 && w.is_finite(), temperatures, row);
+            radiances(prefactor, positive_and_finite(w), temperatures, row);
         }
     })
 }
 
 crate::fastmath::avx2_twin! {
     /// Planck's exponent c2/(nλ·T) at every temperature, rounded as `PlanckConstants::radiance`
-    /// rounds it (an error in x is one of x·ε in e^x: at x ~ 500 (c2/(c2/nλ)/T) was 50 ulp off).
+    /// rounds it (an error in x is one of x·ε in e^x: at x ~ 500, (c2/nλ)/T was 50 ulp off).
     fn exponents(c2: f64, nw: f64, temperatures: &[f64], row: &mut [f64]) {
         for (o, &t) in row.iter_mut().zip(temperatures) {
             *o = c2 / (nw * t);
@@ -139,12 +138,18 @@ crate::fastmath::avx2_twin! {
 /// A table of `rows.len() × columns` values, `fill(row value, its output row)` for each row,
 /// rows in parallel for large tables; a table past the memory the system gives is an error.
 fn by_rows(rows: &[f64], columns: usize, fill: impl Fn(f64, &mut [f64]) + Sync) -> Result<Vec<f64>> {
-    let what = || format!("a table of {} × {columns} radiances", rows.len());
-    crate::parallel::try_map_chunks(rows, 1, columns, what, |rs, out| {
+    by_row_runs(rows, columns, |rs, out| {
         for (&r, row) in rs.iter().zip(out.chunks_exact_mut(columns.max(1))) {
             fill(r, row);
         }
     })
+}
+
+/// `by_rows` with `fill(run of row values, their output rows)` called once per thread's run,
+/// for kernels that work on many rows at a time.
+fn by_row_runs(rows: &[f64], columns: usize, fill: impl Fn(&[f64], &mut [f64]) + Sync) -> Result<Vec<f64>> {
+    let what = || format!("a table of {} × {columns} radiances", rows.len());
+    crate::parallel::try_map_chunks(rows, 1, columns, what, fill)
 }
 
 /// Boltzmann's constant, J/K (exact in the SI since 2019; CODATA 2018).
