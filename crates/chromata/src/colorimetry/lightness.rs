@@ -153,25 +153,33 @@ fn per_value(x: &[f64], out: &mut [f64], f: impl Fn(f64) -> f64) {
 /// |arg| through the kernel and the sign put back: the scalar `spow`'s operations).
 #[inline(always)]
 fn spow_staged(x: &[f64], out: &mut [f64], p: f64, arg: impl Fn(f64) -> f64, finish: impl Fn(f64) -> f64) {
-    signed_power_staged(x, out, |b| fastmath::powf_in_place(b, p), arg, finish)
+    signed_power_staged(x, out, p, false, arg, finish)
 }
 
 /// `spow_staged` through p's table (`fastmath::spow_fixed`'s bits), for a model's constant
 /// exponents.
 #[inline(always)]
 fn spow_fixed_staged(x: &[f64], out: &mut [f64], p: f64, arg: impl Fn(f64) -> f64, finish: impl Fn(f64) -> f64) {
-    signed_power_staged(x, out, fastmath::powf_fixed_kernel(p), arg, finish)
+    signed_power_staged(x, out, p, true, arg, finish)
 }
 
+/// |arg| to the power p (through p's table if `fixed`), the sign put back, then `finish`.
 #[inline(always)]
 fn signed_power_staged(
     x: &[f64],
     out: &mut [f64],
-    power: impl Fn(&mut [f64]),
+    p: f64,
+    fixed: bool,
     arg: impl Fn(f64) -> f64,
     finish: impl Fn(f64) -> f64,
 ) {
-    fastmath::map_staged(x, out, |v| arg(v).abs(), power, |v, r| finish(if arg(v) < 0.0 { -r } else { r }))
+    let magnitude = |v: f64| arg(v).abs();
+    let signed = |v: f64, r: f64| finish(if arg(v) < 0.0 { -r } else { r });
+    if fixed {
+        fastmath::map_power_staged(x, out, magnitude, p, signed)
+    } else {
+        fastmath::map_staged(x, out, magnitude, |b: &mut [f64]| fastmath::powf_in_place(b, p), signed)
+    }
 }
 
 /// One of this module's functions with its parameters, for evaluating many values at once

@@ -54,6 +54,9 @@ const CACHED: usize = 256;
 /// Values a block of the AVX-512 kernel (in the first-level cache).
 #[cfg(target_arch = "x86_64")]
 const BLOCK: usize = 512;
+/// Values of a group of the fused curve loop (four vectors; a divisor of `BLOCK`).
+#[cfg(target_arch = "x86_64")]
+const GROUP: usize = 32;
 
 const MANTISSA: u64 = 0x000F_FFFF_FFFF_FFFF;
 const SEGMENT: u64 = 0x000F_0000_0000_0000;
@@ -150,6 +153,58 @@ fn chebyshev_to_monomial(c: &[f64; TERMS]) -> [f64; TERMS] {
         *bi = compensated_sum((0..TERMS).rev().map(|k| c[k] * rows[k][i]));
     }
     b
+}
+
+/// The AVX-512 kernel's registers (coefficients, octave factors, range) loaded from `$table`,
+/// and `$kernel`, x^p of eight values inside the range [`$low`, `$high`): shared by the in-place
+/// power and the fused curve loop, each a function compiled for AVX-512F.
+#[cfg(target_arch = "x86_64")]
+macro_rules! avx512_kernel {
+    ($table:expr, $kernel:ident, $low:ident, $high:ident) => {
+        let c = &$table.coefficients;
+        // SAFETY (every load): each array holds at least the sixteen or eight f64 loaded.
+        let (lo, hi): ([__m512d; TERMS], [__m512d; TERMS]) = unsafe {
+            (
+                std::array::from_fn(|k| _mm512_loadu_pd(c[k].as_ptr())),
+                std::array::from_fn(|k| _mm512_loadu_pd(c[k].as_ptr().add(8))),
+            )
+        };
+        let (oct_lo, oct_hi, within) = unsafe {
+            (
+                _mm512_loadu_pd($table.octaves.as_ptr()),
+                _mm512_loadu_pd($table.octaves.as_ptr().add(8)),
+                _mm512_loadu_pd($table.within_octave.as_ptr()),
+            )
+        };
+        let ($low, $high) = (_mm512_set1_pd($table.low), _mm512_set1_pd($table.high));
+        let (mantissa, segment, one) =
+            (_mm512_set1_epi64(MANTISSA as i64), _mm512_set1_epi64(SEGMENT as i64), _mm512_set1_epi64(ONE as i64));
+        let bias = _mm512_set1_epi64(1023 - OCTAVE_BIAS);
+        let scale = _mm512_set1_pd(32.0);
+        let $kernel = |x: __m512d| -> __m512d {
+            let bits = _mm512_castpd_si512(x);
+            let j = _mm512_srli_epi64::<48>(bits);
+            let octave = _mm512_sub_epi64(_mm512_srli_epi64::<52>(bits), bias);
+            // (bits & mask) | one: ternary-logic table 0xEA.
+            let m = _mm512_castsi512_pd(_mm512_ternarylogic_epi64::<0xEA>(bits, mantissa, one));
+            let start = _mm512_castsi512_pd(_mm512_ternarylogic_epi64::<0xEA>(bits, segment, one));
+            let s = _mm512_mul_pd(_mm512_sub_pd(m, start), scale);
+            let k = |i: usize| _mm512_permutex2var_pd(lo[i], j, hi[i]);
+            let s2 = _mm512_mul_pd(s, s);
+            let s4 = _mm512_mul_pd(s2, s2);
+            let s8 = _mm512_mul_pd(s4, s4);
+            let a0 = _mm512_fmadd_pd(k(1), s, k(0));
+            let a1 = _mm512_fmadd_pd(k(3), s, k(2));
+            let a2 = _mm512_fmadd_pd(k(5), s, k(4));
+            let a3 = _mm512_fmadd_pd(k(7), s, k(6));
+            let b0 = _mm512_fmadd_pd(a1, s2, a0);
+            let b1 = _mm512_fmadd_pd(a3, s2, a2);
+            let polynomial = _mm512_fmadd_pd(k(8), s8, _mm512_fmadd_pd(b1, s4, b0));
+            let within_factor = _mm512_permutexvar_pd(octave, within);
+            let octave_factor = _mm512_permutex2var_pd(oct_lo, _mm512_srli_epi64::<3>(octave), oct_hi);
+            _mm512_mul_pd(_mm512_mul_pd(polynomial, within_factor), octave_factor)
+        };
+    };
 }
 
 impl FixedPower {
@@ -339,49 +394,7 @@ impl FixedPower {
     #[target_feature(enable = "avx512f,fma")]
     fn pow_in_place_avx512(&self, values: &mut [f64]) {
         use std::arch::x86_64::*;
-        let c = &self.coefficients;
-        // SAFETY (every load): each array holds at least the sixteen or eight f64 loaded.
-        let (lo, hi): ([__m512d; TERMS], [__m512d; TERMS]) = unsafe {
-            (
-                std::array::from_fn(|k| _mm512_loadu_pd(c[k].as_ptr())),
-                std::array::from_fn(|k| _mm512_loadu_pd(c[k].as_ptr().add(8))),
-            )
-        };
-        let (oct_lo, oct_hi, within) = unsafe {
-            (
-                _mm512_loadu_pd(self.octaves.as_ptr()),
-                _mm512_loadu_pd(self.octaves.as_ptr().add(8)),
-                _mm512_loadu_pd(self.within_octave.as_ptr()),
-            )
-        };
-        let (low, high) = (_mm512_set1_pd(self.low), _mm512_set1_pd(self.high));
-        let (mantissa, segment, one) =
-            (_mm512_set1_epi64(MANTISSA as i64), _mm512_set1_epi64(SEGMENT as i64), _mm512_set1_epi64(ONE as i64));
-        let bias = _mm512_set1_epi64(1023 - OCTAVE_BIAS);
-        let scale = _mm512_set1_pd(32.0);
-        let kernel = |x: __m512d| -> __m512d {
-            let bits = _mm512_castpd_si512(x);
-            let j = _mm512_srli_epi64::<48>(bits);
-            let octave = _mm512_sub_epi64(_mm512_srli_epi64::<52>(bits), bias);
-            // (bits & mask) | one: ternary-logic table 0xEA.
-            let m = _mm512_castsi512_pd(_mm512_ternarylogic_epi64::<0xEA>(bits, mantissa, one));
-            let start = _mm512_castsi512_pd(_mm512_ternarylogic_epi64::<0xEA>(bits, segment, one));
-            let s = _mm512_mul_pd(_mm512_sub_pd(m, start), scale);
-            let k = |i: usize| _mm512_permutex2var_pd(lo[i], j, hi[i]);
-            let s2 = _mm512_mul_pd(s, s);
-            let s4 = _mm512_mul_pd(s2, s2);
-            let s8 = _mm512_mul_pd(s4, s4);
-            let a0 = _mm512_fmadd_pd(k(1), s, k(0));
-            let a1 = _mm512_fmadd_pd(k(3), s, k(2));
-            let a2 = _mm512_fmadd_pd(k(5), s, k(4));
-            let a3 = _mm512_fmadd_pd(k(7), s, k(6));
-            let b0 = _mm512_fmadd_pd(a1, s2, a0);
-            let b1 = _mm512_fmadd_pd(a3, s2, a2);
-            let polynomial = _mm512_fmadd_pd(k(8), s8, _mm512_fmadd_pd(b1, s4, b0));
-            let within_factor = _mm512_permutexvar_pd(octave, within);
-            let octave_factor = _mm512_permutex2var_pd(oct_lo, _mm512_srli_epi64::<3>(octave), oct_hi);
-            _mm512_mul_pd(_mm512_mul_pd(polynomial, within_factor), octave_factor)
-        };
+        avx512_kernel!(self, kernel, low, high);
         // Lanes outside the tables keep their value in a block's first pass, which makes no
         // calls (so the tables stay in registers), and take `outside` in its second.
         let whole = values.len() - values.len() % 8;
@@ -407,6 +420,87 @@ impl FixedPower {
         for v in &mut values[whole..] {
             *v = self.pow_portable(*v);
         }
+    }
+}
+
+impl FixedPower {
+    /// `out[i] = finish(x[i], arg(x[i])^p)`, the power by `pow` (the same bits as the three
+    /// steps one after the other, as `fastmath::map_staged` runs them): on AVX-512 the three
+    /// steps of eight values run together, with no passes over a block in between.
+    pub fn map_fused(&self, x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
+        #[cfg(target_arch = "x86_64")]
+        if super::wide::available() {
+            // SAFETY: the CPU has AVX-512F (checked just above).
+            unsafe { self.map_fused_avx512(x, out, arg, finish) };
+            return;
+        }
+        for (o, &v) in out.iter_mut().zip(x) {
+            *o = finish(v, self.pow(arg(v)));
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,fma")]
+    fn map_fused_avx512(&self, x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
+        use std::arch::x86_64::*;
+        avx512_kernel!(self, kernel, low, high);
+        let n = x.len().min(out.len());
+        let (x, out) = (&x[..n], &mut out[..n]);
+        let whole = n - n % GROUP;
+        for (xs, os) in x[..whole].chunks(BLOCK).zip(out[..whole].chunks_mut(BLOCK)) {
+            // Lanes outside the tables are done again after the block, one by one (as in
+            // `pow_in_place_avx512`, the loop makes no calls and the tables stay in registers).
+            let mut slow = [0u8; BLOCK / 8];
+            // Four vectors at a time: LLVM vectorises the argument and finish loops of 32
+            // values (not those of 8, below its trip-count threshold).
+            for ((xg, og), slow) in
+                xs.chunks_exact(GROUP).zip(os.chunks_exact_mut(GROUP)).zip(slow.chunks_exact_mut(GROUP / 8))
+            {
+                let mut a = [0.0; GROUP];
+                for (a, &v) in a.iter_mut().zip(xg) {
+                    *a = arg(v);
+                }
+                for (a, slow) in a.chunks_exact_mut(8).zip(slow.iter_mut()) {
+                    // SAFETY: `a` holds exactly eight f64 (unaligned load and store).
+                    let v = unsafe { _mm512_loadu_pd(a.as_ptr()) };
+                    let fast = _mm512_cmp_pd_mask::<_CMP_GE_OQ>(v, low) & _mm512_cmp_pd_mask::<_CMP_LT_OQ>(v, high);
+                    unsafe { _mm512_storeu_pd(a.as_mut_ptr(), kernel(v)) };
+                    *slow = !fast;
+                }
+                for ((o, &v), &p) in og.iter_mut().zip(xg).zip(&a) {
+                    *o = finish(v, p);
+                }
+            }
+            if slow.iter().any(|&m| m != 0) {
+                for ((xc, oc), &slow) in xs.chunks_exact(8).zip(os.chunks_exact_mut(8)).zip(&slow) {
+                    for (i, (o, &v)) in oc.iter_mut().zip(xc).enumerate() {
+                        if slow & (1 << i) != 0 {
+                            *o = finish(v, self.outside(arg(v)));
+                        }
+                    }
+                }
+            }
+        }
+        for (o, &v) in out[whole..].iter_mut().zip(&x[whole..]) {
+            *o = finish(v, self.pow_portable(arg(v)));
+        }
+    }
+}
+
+/// `out[i] = finish(x[i], powf_fixed(arg(x[i]), p))` (the same bits): with p's table the three
+/// steps run together (`FixedPower::map_fused`), else as `fastmath::map_staged`'s passes. The
+/// passes over a block between the steps were about a seventh of a curve's time (sRGB's
+/// encoding, one thread, in cache, AMD Zen 5: 0.67 against 0.58 ns a value).
+pub fn map_power_staged(
+    x: &[f64],
+    out: &mut [f64],
+    arg: impl Fn(f64) -> f64,
+    p: f64,
+    finish: impl Fn(f64, f64) -> f64,
+) {
+    match table_for(p) {
+        Some(table) => table.map_fused(x, out, arg, finish),
+        None => super::map_staged(x, out, arg, |b: &mut [f64]| super::powf_in_place(b, p), finish),
     }
 }
 
@@ -566,6 +660,34 @@ mod tests {
         let table = FixedPower::new(2.4).unwrap();
         for x in values(2.4).into_iter().take(10_000) {
             assert_eq!(table.pow_portable(x).to_bits(), table.pow(x).to_bits());
+        }
+    }
+
+    #[test]
+    fn the_fused_curve_loop_gives_the_steps_bits() {
+        // sRGB's encoding shape: a branch on x, the power of |x|, the sign put back. Values of
+        // every kind in every position of a group and a block (slow lanes among fast ones, a
+        // tail shorter than a group), against the steps one value at a time.
+        let finish = |x: f64, p: f64| if x.abs() <= 0.0031308 { 12.92 * x } else { (1.055 * p - 0.055).copysign(x) };
+        let odd = [0.0, -0.0, -2.0, 1e-300, 5e-324, 1e300, f64::NAN, f64::INFINITY, -f64::INFINITY, 1.0, 0.5];
+        for p in EXPONENTS {
+            let table = FixedPower::new(p).unwrap();
+            let mut x: Vec<f64> = values(p).into_iter().take(5_000).collect();
+            for (k, &v) in odd.iter().enumerate() {
+                x[k * 97 % 5_000] = v;
+                x[(k * 389 + 13) % 5_000] = -v;
+            }
+            for n in [0, 1, 7, 31, 32, 33, 511, 512, 545, 5_000] {
+                let mut out = vec![0.0; n];
+                table.map_fused(&x[..n], &mut out, f64::abs, finish);
+                for (k, (&o, &v)) in out.iter().zip(&x).enumerate() {
+                    let want = finish(v, table.pow(v.abs()));
+                    assert!(
+                        o.to_bits() == want.to_bits() || (o.is_nan() && want.is_nan()),
+                        "p = {p}, n = {n}, {k}: {o} {want}"
+                    );
+                }
+            }
         }
     }
 }

@@ -819,24 +819,12 @@ impl Bt1886 {
 
     /// `eotf` of every value (the powers vectorised; the same bits).
     pub fn eotf_slice(self, v: &[f64], out: &mut [f64]) {
-        fastmath::map_staged(
-            v,
-            out,
-            |v| self.eotf_arg(v),
-            fastmath::powf_fixed_kernel(2.4),
-            |v, p| self.eotf_with(v, p),
-        )
+        fastmath::map_power_staged(v, out, |v| self.eotf_arg(v), 2.4, |v, p| self.eotf_with(v, p))
     }
 
     /// `eotf_inverse` of every value (the same bits).
     pub fn eotf_inverse_slice(self, l: &[f64], out: &mut [f64]) {
-        fastmath::map_staged(
-            l,
-            out,
-            |l| (l / self.a).abs(),
-            fastmath::powf_fixed_kernel(1.0 / 2.4),
-            |l, p| self.inverse_with(l, p),
-        )
+        fastmath::map_power_staged(l, out, |l| (l / self.a).abs(), 1.0 / 2.4, |l, p| self.inverse_with(l, p))
     }
 }
 

@@ -656,7 +656,10 @@ struct Slice<'a>(&'a [f64], &'a mut [f64]);
 impl Run for Slice<'_> {
     type Out = ();
     fn run(self, arg: impl Fn(f64) -> f64, stage: Stage, finish: impl Fn(f64, f64) -> f64) {
-        crate::fastmath::map_staged(self.0, self.1, arg, stage.slice(), finish)
+        match stage {
+            Stage::Pow(p) => fastmath::map_power_staged(self.0, self.1, arg, p, finish),
+            _ => fastmath::map_staged(self.0, self.1, arg, stage.slice(), finish),
+        }
     }
 }
 
