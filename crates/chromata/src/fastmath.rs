@@ -295,7 +295,25 @@ pub(crate) use avx2_twin;
 /// loops compiled for AVX2 where the CPU has it (only AVX2, no fused multiply-adds: the same
 /// roundings).
 pub fn map_ln(x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
+    #[cfg(target_arch = "x86_64")]
+    if wide::available() {
+        // SAFETY: the CPU has AVX-512F (checked just above).
+        unsafe { wide::map_ln(x, out, arg, finish) };
+        return;
+    }
     map_staged(x, out, arg, ln_in_place, finish)
+}
+
+/// `out[i] = finish(x[i], exp(arg(x[i])))` with the exponentials vectorised: the same bits as
+/// the scalar composition with `exp` (as `map_ln`).
+pub fn map_exp(x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
+    #[cfg(target_arch = "x86_64")]
+    if wide::available() {
+        // SAFETY: the CPU has AVX-512F (checked just above).
+        unsafe { wide::map_exp(x, out, arg, finish) };
+        return;
+    }
+    map_staged(x, out, arg, exp_in_place, finish)
 }
 
 /// `out[i] = finish(x[i], f(arg(x[i])))` with `f` one of this module's slice kernels, run in
@@ -1163,6 +1181,12 @@ mod tests {
         map_ln(&x, &mut out, arg, finish);
         for (&v, &r) in x.iter().zip(&out) {
             assert!(same(r, finish(v, ln(arg(v)))), "ln at {v}: {r}");
+        }
+        // The exponential's range ends (±708) and beyond, in every lane of a group.
+        let wide_arg = |v: f64| v * 160.0;
+        map_exp(&x, &mut out, wide_arg, finish);
+        for (&v, &r) in x.iter().zip(&out) {
+            assert!(same(r, finish(v, exp(wide_arg(v)))), "exp at {v}: {r}");
         }
         // A kernel in lanes: the scalar formula's operations; steps of eight with a lane the
         // power does not handle (v ≤ 0, NaN, ±∞, the subnormal) are recomputed by the formula.

@@ -54,9 +54,6 @@ const CACHED: usize = 256;
 /// Values a block of the AVX-512 kernel (in the first-level cache).
 #[cfg(target_arch = "x86_64")]
 const BLOCK: usize = 512;
-/// Values of a group of the fused curve loop (four vectors; a divisor of `BLOCK`).
-#[cfg(target_arch = "x86_64")]
-const GROUP: usize = 32;
 
 const MANTISSA: u64 = 0x000F_FFFF_FFFF_FFFF;
 const SEGMENT: u64 = 0x000F_0000_0000_0000;
@@ -444,46 +441,8 @@ impl FixedPower {
     fn map_fused_avx512(&self, x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
         use std::arch::x86_64::*;
         avx512_kernel!(self, kernel, low, high);
-        let n = x.len().min(out.len());
-        let (x, out) = (&x[..n], &mut out[..n]);
-        let whole = n - n % GROUP;
-        for (xs, os) in x[..whole].chunks(BLOCK).zip(out[..whole].chunks_mut(BLOCK)) {
-            // Lanes outside the tables are done again after the block, one by one (as in
-            // `pow_in_place_avx512`, the loop makes no calls and the tables stay in registers).
-            let mut slow = [0u8; BLOCK / 8];
-            // Four vectors at a time: LLVM vectorises the argument and finish loops of 32
-            // values (not those of 8, below its trip-count threshold).
-            for ((xg, og), slow) in
-                xs.chunks_exact(GROUP).zip(os.chunks_exact_mut(GROUP)).zip(slow.chunks_exact_mut(GROUP / 8))
-            {
-                let mut a = [0.0; GROUP];
-                for (a, &v) in a.iter_mut().zip(xg) {
-                    *a = arg(v);
-                }
-                for (a, slow) in a.chunks_exact_mut(8).zip(slow.iter_mut()) {
-                    // SAFETY: `a` holds exactly eight f64 (unaligned load and store).
-                    let v = unsafe { _mm512_loadu_pd(a.as_ptr()) };
-                    let fast = _mm512_cmp_pd_mask::<_CMP_GE_OQ>(v, low) & _mm512_cmp_pd_mask::<_CMP_LT_OQ>(v, high);
-                    unsafe { _mm512_storeu_pd(a.as_mut_ptr(), kernel(v)) };
-                    *slow = !fast;
-                }
-                for ((o, &v), &p) in og.iter_mut().zip(xg).zip(&a) {
-                    *o = finish(v, p);
-                }
-            }
-            if slow.iter().any(|&m| m != 0) {
-                for ((xc, oc), &slow) in xs.chunks_exact(8).zip(os.chunks_exact_mut(8)).zip(&slow) {
-                    for (i, (o, &v)) in oc.iter_mut().zip(xc).enumerate() {
-                        if slow & (1 << i) != 0 {
-                            *o = finish(v, self.outside(arg(v)));
-                        }
-                    }
-                }
-            }
-        }
-        for (o, &v) in out[whole..].iter_mut().zip(&x[whole..]) {
-            *o = finish(v, self.pow_portable(arg(v)));
-        }
+        let fast = |v| _mm512_cmp_pd_mask::<_CMP_GE_OQ>(v, low) & _mm512_cmp_pd_mask::<_CMP_LT_OQ>(v, high);
+        super::wide::fused8(x, out, arg, kernel, fast, |a| self.pow_portable(a), finish);
     }
 }
 

@@ -180,6 +180,78 @@ fn map8(
     }
 }
 
+/// Values of a group of `fused8`: four vectors (LLVM vectorises the argument and finish loops
+/// of 32 values, not those of 8 or 16, below its trip-count threshold).
+const GROUP: usize = 32;
+
+/// `out[i] = finish(x[i], f(arg(x[i])))` with f's eight-lane `kernel` where `fast` holds and
+/// its one-value `scalar` elsewhere and for the last values short of a group: the three steps
+/// of a group run together, with no passes over a block between them. The same bits as
+/// `map_staged` with f's in-place kernel, `kernel` and `scalar` being the same function where
+/// `fast` holds. Lanes outside are done again after their block, one by one, so that the group
+/// loop makes no calls (a kernel's tables stay in registers).
+#[inline]
+#[target_feature(enable = "avx512f,fma")]
+pub(super) fn fused8(
+    x: &[f64],
+    out: &mut [f64],
+    arg: impl Fn(f64) -> f64,
+    kernel: impl Fn(__m512d) -> __m512d,
+    fast: impl Fn(__m512d) -> __mmask8,
+    scalar: impl Fn(f64) -> f64,
+    finish: impl Fn(f64, f64) -> f64,
+) {
+    let n = x.len().min(out.len());
+    let (x, out) = (&x[..n], &mut out[..n]);
+    let whole = n - n % GROUP;
+    for (xs, os) in x[..whole].chunks(super::BLOCK).zip(out[..whole].chunks_mut(super::BLOCK)) {
+        let mut slow = [0u8; super::BLOCK / 8];
+        for ((xg, og), slow) in
+            xs.chunks_exact(GROUP).zip(os.chunks_exact_mut(GROUP)).zip(slow.chunks_exact_mut(GROUP / 8))
+        {
+            let mut a = [0.0; GROUP];
+            for (a, &v) in a.iter_mut().zip(xg) {
+                *a = arg(v);
+            }
+            for (a, slow) in a.chunks_exact_mut(8).zip(slow.iter_mut()) {
+                // SAFETY: `a` holds exactly eight f64 (unaligned load and store).
+                let v = unsafe { _mm512_loadu_pd(a.as_ptr()) };
+                *slow = !fast(v);
+                unsafe { _mm512_storeu_pd(a.as_mut_ptr(), kernel(v)) };
+            }
+            for ((o, &v), &f) in og.iter_mut().zip(xg).zip(&a) {
+                *o = finish(v, f);
+            }
+        }
+        if slow.iter().any(|&m| m != 0) {
+            for ((xc, oc), &slow) in xs.chunks_exact(8).zip(os.chunks_exact_mut(8)).zip(&slow) {
+                for (i, (o, &v)) in oc.iter_mut().zip(xc).enumerate() {
+                    if slow & (1 << i) != 0 {
+                        *o = finish(v, scalar(arg(v)));
+                    }
+                }
+            }
+        }
+    }
+    for (o, &v) in out[whole..].iter_mut().zip(&x[whole..]) {
+        *o = finish(v, scalar(arg(v)));
+    }
+}
+
+/// `fastmath::map_ln` on eight lanes, the steps fused (`fused8`; the same bits).
+#[target_feature(enable = "avx512f,fma")]
+pub(super) fn map_ln(x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
+    let fast = |x| within(x, f64::MIN_POSITIVE, f64::INFINITY);
+    fused8(x, out, arg, |x| ln8(x), fast, super::ln, finish);
+}
+
+/// `fastmath::map_exp` on eight lanes, the steps fused (`fused8`; the same bits).
+#[target_feature(enable = "avx512f,fma")]
+pub(super) fn map_exp(x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
+    let fast = |x| _mm512_cmp_pd_mask::<_CMP_LE_OQ>(abs8(x), splat(super::EXP_LIMIT));
+    fused8(x, out, arg, |x| exp8(x), fast, super::exp, finish);
+}
+
 /// `fastmath::map_staged` with its glue loops compiled for AVX-512F (plain arithmetic, never
 /// fused: the same roundings as the plain build).
 #[target_feature(enable = "avx512f")]

@@ -753,14 +753,14 @@ pub mod dicom_gsdf {
     /// `luminance(j·scale)` of every value into `out` (the same bits), the logarithms and the
     /// exponentials vectorised.
     pub fn luminance_slice(j: &[f64], scale: f64, out: &mut [f64]) {
-        fastmath::map_staged(j, out, |v| v * scale, fastmath::ln_in_place, |_, x| exponent(x));
+        fastmath::map_ln(j, out, |v| v * scale, |_, x| exponent(x));
         fastmath::exp_in_place(out);
     }
 
     /// `jnd_index(l) / scale` of every value into `out` (the same bits), the logarithms
     /// vectorised.
     pub fn jnd_index_slice(l: &[f64], scale: f64, out: &mut [f64]) {
-        fastmath::map_staged(l, out, |v| v, fastmath::ln_in_place, |_, x| index_of(x) / scale);
+        fastmath::map_ln(l, out, |v| v, |_, x| index_of(x) / scale);
     }
 }
 
@@ -904,7 +904,7 @@ impl H273Log {
 
     /// `decode` of every value (the exponentials vectorised; the same bits).
     pub fn decode_slice(self, v: &[f64], out: &mut [f64]) {
-        fastmath::map_staged(v, out, |v| self.decode_arg(v), fastmath::exp_in_place, |v, e| self.decode_with(v, e))
+        fastmath::map_exp(v, out, |v| self.decode_arg(v), |v, e| self.decode_with(v, e))
     }
 }
 

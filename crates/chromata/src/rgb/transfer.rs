@@ -602,35 +602,21 @@ impl Stage {
         }
     }
 
-    /// The stage on a block of values, with its powers' tables looked up once (the same bits
-    /// as `scalar`).
-    fn slice(self) -> impl Fn(&mut [f64]) {
-        use crate::fastmath::{exp_in_place, ln_in_place, powf_fixed_kernel as power};
-        let (first, second) = match self {
-            Stage::Pow(p) => (Some(power(p)), None),
-            Stage::PqEncode => (Some(power(PQ_M1)), Some(power(PQ_M2))),
-            Stage::PqDecode => (Some(power(1.0 / PQ_M2)), Some(power(1.0 / PQ_M1))),
-            Stage::Ln | Stage::Exp => (None, None),
-        };
-        fn apply(f: &Option<impl Fn(&mut [f64])>, b: &mut [f64]) {
-            if let Some(f) = f {
-                f(b)
+    /// PQ's stages on a block of values, their powers' tables looked up once (the same bits as
+    /// `scalar`). The other stages run with their argument and finish (`Slice`).
+    fn pq_slice(self) -> impl Fn(&mut [f64]) {
+        use crate::fastmath::powf_fixed_kernel as power;
+        let encode = matches!(self, Stage::PqEncode);
+        let (first, second) =
+            if encode { (power(PQ_M1), power(PQ_M2)) } else { (power(1.0 / PQ_M2), power(1.0 / PQ_M1)) };
+        move |b: &mut [f64]| {
+            first(b);
+            if encode {
+                pq_encode_ratios(b)
+            } else {
+                pq_decode_ratios(b)
             }
-        }
-        move |b: &mut [f64]| match self {
-            Stage::Ln => ln_in_place(b),
-            Stage::Exp => exp_in_place(b),
-            Stage::Pow(_) => apply(&first, b),
-            Stage::PqEncode => {
-                apply(&first, b);
-                pq_encode_ratios(b);
-                apply(&second, b);
-            }
-            Stage::PqDecode => {
-                apply(&first, b);
-                pq_decode_ratios(b);
-                apply(&second, b);
-            }
+            second(b);
         }
     }
 }
@@ -658,7 +644,9 @@ impl Run for Slice<'_> {
     fn run(self, arg: impl Fn(f64) -> f64, stage: Stage, finish: impl Fn(f64, f64) -> f64) {
         match stage {
             Stage::Pow(p) => fastmath::map_power_staged(self.0, self.1, arg, p, finish),
-            _ => fastmath::map_staged(self.0, self.1, arg, stage.slice(), finish),
+            Stage::Ln => fastmath::map_ln(self.0, self.1, arg, finish),
+            Stage::Exp => fastmath::map_exp(self.0, self.1, arg, finish),
+            Stage::PqEncode | Stage::PqDecode => fastmath::map_staged(self.0, self.1, arg, stage.pq_slice(), finish),
         }
     }
 }
