@@ -1255,6 +1255,9 @@ def _curve(
 def _options(kwargs: dict[str, Any], allowed: dict[str, Any], function: str) -> dict[str, Any]:
     # colour drops keywords a function does not take; a misspelt L_w silently ignored would give
     # a wrong picture, so chromata names it.
+    if not kwargs:
+        # (the common call: 0.05 against 0.4 µs, a tenth of a small curve call)
+        return dict(allowed)
     unknown = sorted(set(kwargs) - set(allowed))
     if unknown:
         from ._util import suggestion

@@ -68,12 +68,30 @@ fn xyz_of([l, us, vs]: [f64; 3], [un, vn]: [f64; 2], white_y: f64) -> [f64; 3] {
     [y * 9.0 * u / (4.0 * v), y, y * (12.0 - 3.0 * u - 20.0 * v) / (4.0 * v)]
 }
 
-/// L*u*v* rows (flat, three a row) → XYZ rows in `out`: `luv_to_xyz` row by row with the white's
-/// chromaticity computed once.
-pub fn luv_to_xyz_rows(luv: &[f64], white: [f64; 3], out: &mut [f64]) {
-    let white_upvp = xyz_to_upvp(white);
-    for (o, c) in out.chunks_exact_mut(3).zip(luv.chunks_exact(3)) {
-        o.copy_from_slice(&xyz_of([c[0], c[1], c[2]], white_upvp, white[1]));
+fastmath::avx2_twin! {
+    /// L*u*v* rows (flat, three a row) → XYZ rows in `out`: `luv_to_xyz` row by row with the
+    /// white's chromaticity computed once, its cases chosen by selects so that the compiler runs
+    /// the rows as vectors (the same bits: the same operations, NaN and ±∞ of the cases not
+    /// taken thrown away).
+    pub fn luv_to_xyz_rows(luv: &[f64], white: [f64; 3], out: &mut [f64]) {
+        let white_upvp = xyz_to_upvp(white);
+        for (o, c) in out.chunks_exact_mut(3).zip(luv.chunks_exact(3)) {
+            o.copy_from_slice(&xyz_of_selected([c[0], c[1], c[2]], white_upvp, white[1]));
+        }
+    }
+}
+
+/// `xyz_of` with every operation done and the case picked at the end.
+#[inline(always)]
+fn xyz_of_selected([l, us, vs]: [f64; 3], [un, vn]: [f64; 2], white_y: f64) -> [f64; 3] {
+    let (u, v) = (us / (13.0 * l) + un, vs / (13.0 * l) + vn);
+    let y = luminance(l) * white_y;
+    let (x, z) = (y * 9.0 * u / (4.0 * v), y * (12.0 - 3.0 * u - 20.0 * v) / (4.0 * v));
+    let xyz = if v == 0.0 { [f64::NAN; 3] } else { [x, y, z] };
+    if l == 0.0 {
+        [0.0; 3]
+    } else {
+        xyz
     }
 }
 
@@ -118,7 +136,11 @@ mod tests {
     #[test]
     fn inverse_rows_are_the_row_function() {
         let white = [0.95047, 1.0, 1.08883];
-        let luv = crate::colorimetry::lab::tests::awkward_rows().iter().map(|v| v * 60.0).collect::<Vec<_>>();
+        let mut luv = crate::colorimetry::lab::tests::awkward_rows().iter().map(|v| v * 60.0).collect::<Vec<_>>();
+        // A row whose v′ is exactly 0 (the NaN case), checked to be one.
+        let vn = xyz_to_upvp(white)[1];
+        luv.extend([0.5, 1.0, -vn * 6.5]);
+        assert!(luv_to_xyz([0.5, 1.0, -vn * 6.5], white)[0].is_nan());
         let mut out = vec![0.0; luv.len()];
         luv_to_xyz_rows(&luv, white, &mut out);
         for (row, got) in luv.chunks(3).zip(out.chunks(3)) {
