@@ -303,6 +303,15 @@ def test_layouts_and_dtypes_give_identical_results(fn, k):
     ro = a.copy()
     ro.flags.writeable = False
     np.testing.assert_array_equal(fn(ro), ref)
+    # Every rank the native copy into C order handles with a fixed dimension (1–4 axes) and
+    # the general path (5), reversed axes and a column slice of a wider array (RGBA → RGB).
+    for shape in [(k,), (7, k), (3, 4, k), (2, 3, 4, k), (2, 2, 3, 2, k)]:
+        x = rng.uniform(0.05, 0.6, shape)
+        want = fn(np.ascontiguousarray(x))
+        np.testing.assert_array_equal(fn(np.asfortranarray(x)), want)
+        np.testing.assert_array_equal(fn(x[::-1].copy()[::-1]), want)
+        wide = np.concatenate([x, x[..., :1]], axis=-1)
+        np.testing.assert_array_equal(fn(wide[..., :k]), want)
     a32 = a.astype(np.float32)
     np.testing.assert_array_equal(fn(a32), fn(a32.astype(np.float64)))
     assert fn(a32).dtype == np.float64

@@ -77,9 +77,27 @@ pub fn input<'a, T: numpy::Element + Copy>(
     let data = if a.is_c_contiguous() {
         Cow::Borrowed(a.as_slice().map_err(|e| PyValueError::new_err(e.to_string()))?)
     } else {
-        Cow::Owned(a.as_array().iter().copied().collect())
+        Cow::Owned(c_order(a.as_array()))
     };
     Ok(Input { data, shape })
+}
+
+/// A view's elements in C order. Iterating a view of dynamic dimension costs about 15 ns an
+/// element (a (10⁵, 2) column slice: 3.0 ms); the view with its dimension fixed, up to four
+/// axes, iterates at memory speed.
+fn c_order<T: Copy>(view: numpy::ndarray::ArrayViewD<'_, T>) -> Vec<T> {
+    use numpy::ndarray::{Ix1, Ix2, Ix3, Ix4};
+    fn fixed<T: Copy, D: numpy::ndarray::Dimension>(view: &numpy::ndarray::ArrayViewD<'_, T>) -> Option<Vec<T>> {
+        Some(view.view().into_dimensionality::<D>().ok()?.iter().copied().collect())
+    }
+    let copied = match view.ndim() {
+        1 => fixed::<T, Ix1>(&view),
+        2 => fixed::<T, Ix2>(&view),
+        3 => fixed::<T, Ix3>(&view),
+        4 => fixed::<T, Ix4>(&view),
+        _ => None,
+    };
+    copied.unwrap_or_else(|| view.iter().copied().collect())
 }
 
 fn shape_str(shape: &[usize]) -> String {
