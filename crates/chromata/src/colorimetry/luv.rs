@@ -52,38 +52,24 @@ pub fn luv_to_xyz(luv: [f64; 3], white: [f64; 3]) -> [f64; 3] {
     xyz_of(luv, xyz_to_upvp(white), white[1])
 }
 
-/// XYZ of L*u*v* from the white's u′v′ and Y.
-#[inline(always)]
-fn xyz_of([l, us, vs]: [f64; 3], [un, vn]: [f64; 2], white_y: f64) -> [f64; 3] {
-    if l == 0.0 {
-        return [0.0; 3];
-    }
-    // Divisions as written (not reciprocals): where v′ is small the formula amplifies every
-    // rounding, and these are colour-science's operations.
-    let (u, v) = (us / (13.0 * l) + un, vs / (13.0 * l) + vn);
-    let y = luminance(l) * white_y;
-    if v == 0.0 {
-        return [f64::NAN; 3];
-    }
-    [y * 9.0 * u / (4.0 * v), y, y * (12.0 - 3.0 * u - 20.0 * v) / (4.0 * v)]
-}
-
 fastmath::avx2_twin! {
     /// L*u*v* rows (flat, three a row) → XYZ rows in `out`: `luv_to_xyz` row by row with the
-    /// white's chromaticity computed once, its cases chosen by selects so that the compiler runs
-    /// the rows as vectors (the same bits: the same operations, NaN and ±∞ of the cases not
-    /// taken thrown away).
+    /// white's chromaticity computed once, compiled for AVX2 or AVX-512 (`xyz_of` picks its
+    /// cases by selects, so the rows run as vectors).
     pub fn luv_to_xyz_rows(luv: &[f64], white: [f64; 3], out: &mut [f64]) {
         let white_upvp = xyz_to_upvp(white);
         for (o, c) in out.chunks_exact_mut(3).zip(luv.chunks_exact(3)) {
-            o.copy_from_slice(&xyz_of_selected([c[0], c[1], c[2]], white_upvp, white[1]));
+            o.copy_from_slice(&xyz_of([c[0], c[1], c[2]], white_upvp, white[1]));
         }
     }
 }
 
-/// `xyz_of` with every operation done and the case picked at the end.
+/// XYZ of L*u*v* from the white's u′v′ and Y: every operation done and the case picked at the
+/// end (black for L* = 0, NaN where v′ = 0), so that a loop of rows runs as vectors.
 #[inline(always)]
-fn xyz_of_selected([l, us, vs]: [f64; 3], [un, vn]: [f64; 2], white_y: f64) -> [f64; 3] {
+fn xyz_of([l, us, vs]: [f64; 3], [un, vn]: [f64; 2], white_y: f64) -> [f64; 3] {
+    // Divisions as written (not reciprocals): where v′ is small the formula amplifies every
+    // rounding, and these are colour-science's operations.
     let (u, v) = (us / (13.0 * l) + un, vs / (13.0 * l) + vn);
     let y = luminance(l) * white_y;
     let (x, z) = (y * 9.0 * u / (4.0 * v), y * (12.0 - 3.0 * u - 20.0 * v) / (4.0 * v));

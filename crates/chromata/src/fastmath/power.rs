@@ -418,12 +418,11 @@ impl FixedPower {
             *v = self.pow_portable(*v);
         }
     }
-}
 
-impl FixedPower {
     /// `out[i] = finish(x[i], arg(x[i])^p)`, the power by `pow` (the same bits as the three
     /// steps one after the other, as `fastmath::map_staged` runs them): on AVX-512 the three
-    /// steps of eight values run together, with no passes over a block in between.
+    /// steps run together on 32 values at a time (`wide::fused8`), with no passes over a block
+    /// in between.
     pub fn map_fused(&self, x: &[f64], out: &mut [f64], arg: impl Fn(f64) -> f64, finish: impl Fn(f64, f64) -> f64) {
         #[cfg(target_arch = "x86_64")]
         if super::wide::available() {
