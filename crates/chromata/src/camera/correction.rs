@@ -143,21 +143,21 @@ impl Expansion {
 }
 
 #[inline(always)]
-fn cheung_2004(r: f64, g: f64, b: f64, terms: usize, t: &mut impl TermSink) {
+fn cheung_2004<T: Channel>(r: T, g: T, b: T, terms: usize, t: &mut impl TermSink<T>) {
     let (rg, rb, gb, rgb) = (r * g, r * b, g * b, r * g * b);
     let (r2, g2, b2) = (r * r, g * g, b * b);
     let (r3, g3, b3) = (r2 * r, g2 * g, b2 * b);
     match terms {
         3 => t.extend([r, g, b]),
-        4 => t.extend([r, g, b, 1.0]),
-        5 => t.extend([r, g, b, rgb, 1.0]),
-        7 => t.extend([r, g, b, rg, rb, gb, 1.0]),
-        8 => t.extend([r, g, b, rg, rb, gb, rgb, 1.0]),
-        10 => t.extend([r, g, b, rg, rb, gb, r2, g2, b2, 1.0]),
-        11 => t.extend([r, g, b, rg, rb, gb, r2, g2, b2, rgb, 1.0]),
-        14 => t.extend([r, g, b, rg, rb, gb, r2, g2, b2, rgb, r3, g3, b3, 1.0]),
+        4 => t.extend([r, g, b, T::ONE]),
+        5 => t.extend([r, g, b, rgb, T::ONE]),
+        7 => t.extend([r, g, b, rg, rb, gb, T::ONE]),
+        8 => t.extend([r, g, b, rg, rb, gb, rgb, T::ONE]),
+        10 => t.extend([r, g, b, rg, rb, gb, r2, g2, b2, T::ONE]),
+        11 => t.extend([r, g, b, rg, rb, gb, r2, g2, b2, rgb, T::ONE]),
+        14 => t.extend([r, g, b, rg, rb, gb, r2, g2, b2, rgb, r3, g3, b3, T::ONE]),
         16 => t.extend([r, g, b, rg, rb, gb, r2, g2, b2, rgb, r2 * g, g2 * b, b2 * r, r3, g3, b3]),
-        17 => t.extend([r, g, b, rg, rb, gb, r2, g2, b2, rgb, r2 * g, g2 * b, b2 * r, r3, g3, b3, 1.0]),
+        17 => t.extend([r, g, b, rg, rb, gb, r2, g2, b2, rgb, r2 * g, g2 * b, b2 * r, r3, g3, b3, T::ONE]),
         19 => {
             t.extend([r, g, b, rg, rb, gb, r2, g2, b2, rgb, r2 * g, g2 * b, b2 * r, r2 * b, g2 * r, b2 * g, r3, g3, b3])
         }
@@ -181,7 +181,7 @@ fn cheung_2004(r: f64, g: f64, b: f64, terms: usize, t: &mut impl TermSink) {
             r3,
             g3,
             b3,
-            1.0,
+            T::ONE,
         ]),
         22 => t.extend([
             r,
@@ -242,7 +242,7 @@ fn cheung_2004(r: f64, g: f64, b: f64, terms: usize, t: &mut impl TermSink) {
             r2 * r2,
             g2 * g2,
             b2 * b2,
-            1.0,
+            T::ONE,
         ]),
     }
 }
@@ -260,14 +260,17 @@ fn root(x: f64, k: i32) -> f64 {
     m.copysign(x)
 }
 
-/// Pixels a block of `ColourCorrection::apply_rows` holds.
-const LANES: usize = 8;
+/// Pixels a block of `ColourCorrection::apply_rows` holds: sixteen, so that a root-polynomial's
+/// seven rows of cube roots are whole steps of the vector kernel (with eight, 56 values left
+/// eight a block to its scalar tail: a third of Finlayson 2015's time at degree 3).
+const LANES: usize = 16;
 
 impl Expansion {
     /// The terms of `LANES` pixels (`rgb`: 3·LANES values) into `block` (one row of lanes per
     /// term): the root-polynomials as their monomials first, then each group of roots over
     /// the whole block (the cube roots by the library's vector kernel: the same bits as its
-    /// scalar `cbrt`); the others pixel by pixel.
+    /// scalar `cbrt`); every term as a product of the block's planes (`Plane`), lane by lane
+    /// the scalar expansion's products.
     #[inline(always)]
     fn expand_block(self, rgb: &[f64], block: &mut [[f64; LANES]]) {
         let monomials = match self {
@@ -289,16 +292,15 @@ impl Expansion {
             }
             return;
         }
-        for lane in 0..LANES {
-            let (r, g, b) = (rgb[3 * lane], rgb[3 * lane + 1], rgb[3 * lane + 2]);
-            let sink = &mut LaneTerms { block: &mut *block, lane, at: 0 };
-            match self {
-                Expansion::Cheung2004 { terms } => cheung_2004(r, g, b, terms, sink),
-                Expansion::Finlayson2015 { degree, root: false } => polynomial(r, g, b, degree, sink),
-                Expansion::Finlayson2015 { degree: 1, root: true } => sink.extend([r, g, b]),
-                Expansion::Finlayson2015 { degree, root: true } => root_polynomial_monomials(r, g, b, degree, sink),
-                Expansion::Vandermonde { .. } => unreachable!("handled above"),
-            }
+        // The block's channels as planes, each term then one vector expression over them.
+        let [r, g, b]: [Plane; 3] = std::array::from_fn(|c| Plane(std::array::from_fn(|l| rgb[3 * l + c])));
+        let sink = &mut PlaneRows { block: &mut *block, at: 0 };
+        match self {
+            Expansion::Cheung2004 { terms } => cheung_2004(r, g, b, terms, sink),
+            Expansion::Finlayson2015 { degree, root: false } => polynomial(r, g, b, degree, sink),
+            Expansion::Finlayson2015 { degree: 1, root: true } => sink.extend([r, g, b]),
+            Expansion::Finlayson2015 { degree, root: true } => root_polynomial_monomials(r, g, b, degree, sink),
+            Expansion::Vandermonde { .. } => unreachable!("handled above"),
         }
         if let Some(degree) = monomials {
             for row in &mut block[3..6] {
@@ -318,7 +320,7 @@ impl Expansion {
 
 /// The root-polynomial terms before their roots (each degree-k monomial of `root_polynomial`).
 #[inline(always)]
-fn root_polynomial_monomials(r: f64, g: f64, b: f64, degree: usize, t: &mut impl TermSink) {
+fn root_polynomial_monomials<T: Channel>(r: T, g: T, b: T, degree: usize, t: &mut impl TermSink<T>) {
     t.extend([r, g, b, r * g, g * b, r * b]);
     if degree >= 3 {
         t.extend([r * g * g, g * b * b, r * b * b, g * r * r, b * g * g, b * r * r, r * g * b]);
@@ -329,9 +331,38 @@ fn root_polynomial_monomials(r: f64, g: f64, b: f64, degree: usize, t: &mut impl
     }
 }
 
+/// What an expansion multiplies: one pixel's channel values, or a block's planes.
+trait Channel: Copy + std::ops::Mul<Output = Self> {
+    /// The constant term.
+    const ONE: Self;
+}
+
+impl Channel for f64 {
+    const ONE: f64 = 1.0;
+}
+
+/// One channel of a block's `LANES` pixels (lane l: pixel l), multiplied lane by lane: an
+/// expansion's terms over a block as vector products, where pixel by pixel into the block's
+/// rows they cost more than the rest of the block (scalar stores that the rows' vector loads
+/// then wait on).
+#[derive(Clone, Copy)]
+struct Plane([f64; LANES]);
+
+impl std::ops::Mul for Plane {
+    type Output = Plane;
+    #[inline(always)]
+    fn mul(self, other: Plane) -> Plane {
+        Plane(std::array::from_fn(|l| self.0[l] * other.0[l]))
+    }
+}
+
+impl Channel for Plane {
+    const ONE: Plane = Plane([1.0; LANES]);
+}
+
 /// Where an expansion writes its terms, one group after another (no allocation per pixel).
-trait TermSink {
-    fn extend<const N: usize>(&mut self, values: [f64; N]);
+trait TermSink<T> {
+    fn extend<const N: usize>(&mut self, values: [T; N]);
 }
 
 /// Terms into a slice (one pixel).
@@ -340,7 +371,7 @@ struct Terms<'a> {
     at: usize,
 }
 
-impl TermSink for Terms<'_> {
+impl TermSink<f64> for Terms<'_> {
     #[inline(always)]
     fn extend<const N: usize>(&mut self, values: [f64; N]) {
         self.out[self.at..self.at + N].copy_from_slice(&values);
@@ -348,26 +379,24 @@ impl TermSink for Terms<'_> {
     }
 }
 
-/// Terms into one lane of a block (term k of the pixel into `block[k][lane]`): straight there,
-/// not through a per-pixel buffer whose stores and reloads cost more than the terms.
-struct LaneTerms<'a> {
+/// A block's terms as its rows (term k into `block[k]`).
+struct PlaneRows<'a> {
     block: &'a mut [[f64; LANES]],
-    lane: usize,
     at: usize,
 }
 
-impl TermSink for LaneTerms<'_> {
+impl TermSink<Plane> for PlaneRows<'_> {
     #[inline(always)]
-    fn extend<const N: usize>(&mut self, values: [f64; N]) {
+    fn extend<const N: usize>(&mut self, values: [Plane; N]) {
         for (row, v) in self.block[self.at..self.at + N].iter_mut().zip(values) {
-            row[self.lane] = v;
+            *row = v.0;
         }
         self.at += N;
     }
 }
 
 #[inline]
-fn root_polynomial(r: f64, g: f64, b: f64, degree: usize, t: &mut impl TermSink) {
+fn root_polynomial(r: f64, g: f64, b: f64, degree: usize, t: &mut impl TermSink<f64>) {
     t.extend([r, g, b]);
     if degree >= 2 {
         t.extend([root(r * g, 2), root(g * b, 2), root(r * b, 2)]);
@@ -400,7 +429,7 @@ fn root_polynomial(r: f64, g: f64, b: f64, degree: usize, t: &mut impl TermSink)
 }
 
 #[inline(always)]
-fn polynomial(r: f64, g: f64, b: f64, degree: usize, t: &mut impl TermSink) {
+fn polynomial<T: Channel>(r: T, g: T, b: T, degree: usize, t: &mut impl TermSink<T>) {
     t.extend([r, g, b]);
     let (r2, g2, b2) = (r * r, g * g, b * b);
     if degree >= 2 {
@@ -495,9 +524,9 @@ impl ColourCorrection {
         out
     }
 
-    /// `apply` on rows of RGB (`rgb` and `out` the same length, a multiple of 3). Eight pixels
-    /// at a time: their terms side by side, so the three sums run across the pixels (vector
-    /// lanes) instead of along one pixel's chain of additions.
+    /// `apply` on rows of RGB (`rgb` and `out` the same length, a multiple of 3). Sixteen
+    /// pixels at a time (`LANES`): their terms side by side, so the three sums run across the
+    /// pixels (vector lanes) instead of along one pixel's chain of additions.
     ///
     /// Compiled for AVX2 or AVX-512 where the CPU has it (plain arithmetic, never fused: the
     /// same bits). With the three sums side by side (`three_sums`): Cheung's 10 terms 5.4–6.2 →
@@ -608,6 +637,42 @@ mod tests {
             let (a, b) = (c.apply([0.2, 0.5, 0.1]), c.apply([0.8, 2.0, 0.4]));
             for k in 0..3 {
                 assert!((b[k] - 4.0 * a[k]).abs() < 1e-14, "degree {d}");
+            }
+        }
+    }
+
+    #[test]
+    fn blocks_give_each_pixels_expansion_and_sums_bit_for_bit() {
+        // The block path (planes of LANES pixels, the roots over whole rows, the three sums
+        // across lanes) against the per-pixel `expand` and a plain sum in term order, for every
+        // expansion, over whole blocks and a padded tail, with negative, zero, large and NaN
+        // channels.
+        let mut seed = 11u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut rgb: Vec<f64> = (0..3 * (2 * LANES + 5)).map(|_| 2.4 * next() - 0.7).collect();
+        rgb[4] = 0.0;
+        rgb[9] = -0.0;
+        rgb[13] = 1e150;
+        rgb[20] = f64::NAN;
+        for e in expansions() {
+            let t = e.terms();
+            let matrix: Vec<f64> = (0..3 * t).map(|_| 2.0 * next() - 1.0).collect();
+            let c = ColourCorrection::new(e, matrix.clone()).unwrap();
+            let mut out = vec![0.0; rgb.len()];
+            c.apply_rows(&rgb, &mut out);
+            let mut terms = vec![0.0; t];
+            for (p, o) in rgb.chunks_exact(3).zip(out.chunks_exact(3)) {
+                e.expand([p[0], p[1], p[2]], &mut terms);
+                for (row, &got) in matrix.chunks_exact(t).zip(o) {
+                    let want = row.iter().zip(&terms).fold(0.0, |s, (m, v)| s + m * v);
+                    assert!(
+                        got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                        "{e:?} {p:?}: {got} {want}"
+                    );
+                }
             }
         }
     }
