@@ -87,9 +87,11 @@ fn root_or_linear(root: f64, linear: f64) -> f64 {
 }
 
 /// Rows of three per block of `xyz_to_lab_rows`: a whole number of rows within a block, and
-/// 504 values, a whole number of the cube root's eight-value steps (510 left six values a
-/// block to its scalar remainder, 2.5 % of a conversion).
-const LAB_ROWS: usize = fastmath::BLOCK / 3 / 8 * 8;
+/// 480 values, a whole number of the cube root's steps on eight lanes (sixteen values) and on
+/// four (eight). 510 values left six a block to its scalar remainder (2.5 % of a conversion);
+/// 504, whole steps on four lanes, left eight on eight lanes (a tenth of the root's time in a
+/// profile on AVX-512).
+const LAB_ROWS: usize = fastmath::BLOCK / 3 / 16 * 16;
 
 fastmath::avx2_twin! {
     /// XYZ rows (flat, three values a row) → L*a*b* rows in `out` relative to `white`: the values
