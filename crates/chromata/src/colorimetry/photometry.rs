@@ -160,19 +160,25 @@ fn mesopic_x(l_p: f64, source: &str, method: &str) -> Result<f64> {
 /// not finite.
 pub fn mesopic_weighting(wavelengths: &[f64], l_p: f64, source: &str, method: &str) -> Result<Vec<f64>> {
     let x = mesopic_x(l_p, source, method)?;
-    let finite: Vec<f64> = wavelengths.iter().map(|&w| if w.is_finite() { w } else { 0.0 }).collect();
-    let at = |lef: &Spectrum| -> Result<Vec<f64>> {
-        resample_points(lef.wavelengths(), lef.values(), &finite, Interpolation::Sprague, Extrapolation::Zero)
+    // The wavelengths themselves when all are finite (the usual case: no copy), else with
+    // each that is not replaced by one that is (its value is NaN below).
+    let replaced: Vec<f64>;
+    let finite = if wavelengths.iter().all(|w| w.is_finite()) {
+        wavelengths
+    } else {
+        replaced = wavelengths.iter().map(|&w| if w.is_finite() { w } else { 0.0 }).collect();
+        &replaced
     };
-    let (v, v_s) = (at(&photopic_lef())?, at(&scotopic_lef())?);
-    let mut out = vec![f64::NAN; wavelengths.len()];
-    for (i, o) in out.iter_mut().enumerate() {
-        if wavelengths[i].is_finite() {
-            // + 0.0: the zero beyond the tables as +0, whatever the interpolation's sign.
-            *o = (1.0 - x) * v_s[i] + x * v[i] + 0.0;
-        }
+    let at = |lef: &Spectrum| -> Result<Vec<f64>> {
+        resample_points(lef.wavelengths(), lef.values(), finite, Interpolation::Sprague, Extrapolation::Zero)
+    };
+    let (mut v, v_s) = (at(&photopic_lef())?, at(&scotopic_lef())?);
+    // Into V's values, which are not needed after.
+    for ((o, &s), &w) in v.iter_mut().zip(&v_s).zip(wavelengths) {
+        // + 0.0: the zero beyond the tables as +0, whatever the interpolation's sign.
+        *o = if w.is_finite() { (1.0 - x) * s + x * *o + 0.0 } else { f64::NAN };
     }
-    Ok(out)
+    Ok(v)
 }
 
 /// The mesopic luminous efficiency function at photopic luminance `l_p` (cd/m²), 380–780 nm,

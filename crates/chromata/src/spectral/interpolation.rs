@@ -299,6 +299,7 @@ fn locate(src: &[f64], x: f64) -> Position {
 /// `locate`, starting from the index a uniform grid's step puts `x` at (`uniform`: the first
 /// wavelength and the step) and stepping to the exact place: the same answer as the binary
 /// search, without its unpredictable branches (a sixth of a 10⁵-target plan).
+#[inline]
 fn locate_from(src: &[f64], x: f64, uniform: Option<(f64, f64)>) -> Position {
     let n = src.len();
     if x < src[0] {
@@ -414,17 +415,115 @@ pub fn resample_points(
     };
     let uniform = (n >= 2 && is_uniform(source)).then(|| (source[0], source[1] - source[0]));
     let mut out = crate::parallel::try_zeros(targets.len(), k, || "the resampled values".to_string())?;
+    let sprague = method == Interpolation::Sprague;
     crate::parallel::for_each_chunk(targets, 1, &mut out, k, |ts, dst| {
+        resample_run(source, rows, uniform, extrapolation, inside, sprague, ts, dst)
+    });
+    Ok(out)
+}
+
+crate::fastmath::avx2_twin! {
+    /// `resample_points` of the targets `ts` into `dst` (a value for each of the source's rows
+    /// a target). A Sprague target whose six points all lie on the grid (the usual case) takes
+    /// its weights straight from the stencil and sums the same terms in the same order as the
+    /// general path (so the same bits) without building the term lists; compiled for AVX2 or
+    /// AVX-512 where the CPU has it, so that the stencil's six divisions are one or two
+    /// vector divisions (the same bits: division is lane by lane).
+    #[allow(clippy::too_many_arguments)]
+    fn resample_run(
+        source: &[f64],
+        rows: &[f64],
+        uniform: Option<(f64, f64)>,
+        extrapolation: Extrapolation,
+        inside: WeightsFn,
+        sprague: bool,
+        ts: &[f64],
+        dst: &mut [f64],
+    ) {
+        let n = source.len();
+        let k = rows.len() / n;
         let (mut terms, mut merged) = (Vec::with_capacity(42), Vec::with_capacity(12));
-        for (&x, d) in ts.iter().zip(dst.chunks_exact_mut(k)) {
+        let mut general = |x: f64, d: &mut [f64]| {
             stencil_terms(source, x, uniform, extrapolation, inside, &mut terms, &mut merged);
             for (r, v) in d.iter_mut().enumerate() {
                 let row = &rows[r * n..(r + 1) * n];
                 *v = merged.iter().map(|&(i, w)| w * row[i]).sum();
             }
+        };
+        let mut targets = ts.chunks_exact(STENCIL_LANES);
+        let mut outputs = dst.chunks_exact_mut(STENCIL_LANES * k);
+        for (xs, ds) in (&mut targets).zip(&mut outputs) {
+            // Eight targets at a time: their intervals, then their stencils side by side (the
+            // same operations lane by lane, so that the divisions are vector divisions); a
+            // target that is not inside the grid's interior takes the general path.
+            let (mut interval, mut position, mut interior) = ([0usize; STENCIL_LANES], [0.0; STENCIL_LANES], 0u32);
+            if sprague {
+                for (l, &x) in xs.iter().enumerate() {
+                    if let Position::Inside(i, t) = locate_from(source, x, uniform) {
+                        if i >= 2 && i + 3 < n {
+                            (interval[l], position[l]) = (i, t);
+                            interior |= 1 << l;
+                        }
+                    }
+                }
+            }
+            if interior == 0 {
+                for (&x, d) in xs.iter().zip(ds.chunks_exact_mut(k)) {
+                    general(x, d);
+                }
+                continue;
+            }
+            let w = sprague_stencils(position);
+            for (l, d) in ds.chunks_exact_mut(k).enumerate() {
+                if interior & (1 << l) == 0 {
+                    general(xs[l], d);
+                    continue;
+                }
+                let i = interval[l];
+                for (r, v) in d.iter_mut().enumerate() {
+                    let row = &rows[r * n + i - 2..r * n + i + 4];
+                    *v = w.iter().zip(row).map(|(w, y)| w[l] * y).sum();
+                }
+            }
         }
-    });
-    Ok(out)
+        for (&x, d) in targets.remainder().iter().zip(outputs.into_remainder().chunks_exact_mut(k)) {
+            general(x, d);
+        }
+    }
+}
+
+/// Targets a step of `resample_run`'s Sprague stencils.
+const STENCIL_LANES: usize = 8;
+
+/// `sprague_stencil` of each of eight positions, weight j of lane l at `[j][l]`: the same
+/// operations in the same order lane by lane (so the same bits), written across the lanes so
+/// that they vectorise.
+#[inline(always)]
+fn sprague_stencils(t: [f64; STENCIL_LANES]) -> [[f64; STENCIL_LANES]; 6] {
+    let mut powers = [[1.0; STENCIL_LANES]; 6];
+    for (l, &t) in t.iter().enumerate() {
+        powers[1][l] = t;
+        powers[2][l] = t * t;
+        powers[3][l] = t * t * t;
+        powers[4][l] = t * t * t * t;
+        powers[5][l] = t * t * t * t * t;
+    }
+    // `Iterator::sum`'s first value (its identity), so that the sums are `sprague_stencil`'s.
+    let start: f64 = std::iter::empty::<f64>().sum();
+    // (Loops, not `array::from_fn`: its closure was compiled apart, without the caller's
+    // AVX-512, and called.)
+    let mut w = [[start; STENCIL_LANES]; 6];
+    for (j, w) in w.iter_mut().enumerate() {
+        for (d, p) in powers.iter().enumerate() {
+            for (s, p) in w.iter_mut().zip(p) {
+                *s += SPRAGUE_POLY[d][j] * p;
+            }
+        }
+        for s in w.iter_mut() {
+            *s /= 24.0;
+        }
+    }
+    w
 }
 
 fn linear_weights(_src: &[f64], i: usize, t: f64, terms: &mut Vec<(usize, f64)>) {
@@ -432,11 +531,16 @@ fn linear_weights(_src: &[f64], i: usize, t: f64, terms: &mut Vec<(usize, f64)>)
     terms.push((i + 1, t));
 }
 
+/// The Sprague weights of the six points i − 2 … i + 3 around position t of interval i.
+#[inline(always)]
+fn sprague_stencil(t: f64) -> [f64; 6] {
+    let powers = [1.0, t, t * t, t * t * t, t * t * t * t, t * t * t * t * t];
+    std::array::from_fn(|j| (0..6).map(|d| SPRAGUE_POLY[d][j] * powers[d]).sum::<f64>() / 24.0)
+}
+
 fn sprague_weights(src: &[f64], i: usize, t: f64, terms: &mut Vec<(usize, f64)>) {
     let n = src.len() as isize;
-    let powers = [1.0, t, t * t, t * t * t, t * t * t * t, t * t * t * t * t];
-    for (j, offset) in (-2isize..=3).enumerate() {
-        let w: f64 = (0..6).map(|d| SPRAGUE_POLY[d][j] * powers[d]).sum::<f64>() / 24.0;
+    for (offset, w) in (-2isize..=3).zip(sprague_stencil(t)) {
         let k = i as isize + offset;
         if k >= 0 && k < n {
             terms.push((k as usize, w));
@@ -583,8 +687,12 @@ mod tests {
     fn points_give_the_resamplers_bits() {
         let src: Vec<f64> = (0..40).map(|i| 380.0 + 10.0 * i as f64).collect();
         let rows: Vec<f64> = (0..80).map(|i| ((i * 37 % 23) as f64).sin() + 2.0).collect();
-        let targets: Vec<f64> =
+        let mut targets: Vec<f64> =
             vec![370.0, 380.0, 381.3, 385.0, 395.5, 400.0, 512.25, 765.0, 771.0, 775.0, 770.0, 800.0, 383.0];
+        // Runs of eight targets inside the grid's interior (resample_run's stencils side by
+        // side), one with a node among them, and a tail.
+        targets.extend((0..37).map(|i| 401.0 + 9.37 * i as f64));
+        targets[20] = 430.0;
         for method in [Interpolation::Sprague, Interpolation::Linear, Interpolation::Cubic] {
             for ext in [Extrapolation::Constant, Extrapolation::Zero] {
                 let p = resample_points(&src, &rows, &targets, method, ext).unwrap();
