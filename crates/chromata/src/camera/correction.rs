@@ -270,7 +270,7 @@ impl Expansion {
     /// term): the root-polynomials as their monomials first, then each group of roots over
     /// the whole block (the cube roots by the library's vector kernel: the same bits as its
     /// scalar `cbrt`); every term as a product of the block's planes (`Plane`), lane by lane
-    /// the scalar expansion's products.
+    /// the scalar expansion's products (Cheung 2004's pixel by pixel).
     #[inline(always)]
     fn expand_block(self, rgb: &[f64], block: &mut [[f64; LANES]]) {
         let monomials = match self {
@@ -293,10 +293,20 @@ impl Expansion {
             return;
         }
         // The block's channels as planes, each term then one vector expression over them.
+        // Cheung 2004's terms pixel by pixel: as planes (its many arms' arrays of planes kept on
+        // the stack) ten terms took 6.3–8.0 ns a pixel, against 4.2–5.5 so (one thread, in
+        // cache, the builds alternated).
+        if let Expansion::Cheung2004 { terms } = self {
+            for lane in 0..LANES {
+                let (r, g, b) = (rgb[3 * lane], rgb[3 * lane + 1], rgb[3 * lane + 2]);
+                cheung_2004(r, g, b, terms, &mut LaneTerms { block: &mut *block, lane, at: 0 });
+            }
+            return;
+        }
         let [r, g, b]: [Plane; 3] = std::array::from_fn(|c| Plane(std::array::from_fn(|l| rgb[3 * l + c])));
         let sink = &mut PlaneRows { block: &mut *block, at: 0 };
         match self {
-            Expansion::Cheung2004 { terms } => cheung_2004(r, g, b, terms, sink),
+            Expansion::Cheung2004 { .. } => unreachable!("handled above"),
             Expansion::Finlayson2015 { degree, root: false } => polynomial(r, g, b, degree, sink),
             Expansion::Finlayson2015 { degree: 1, root: true } => sink.extend([r, g, b]),
             Expansion::Finlayson2015 { degree, root: true } => root_polynomial_monomials(r, g, b, degree, sink),
@@ -344,7 +354,9 @@ impl Channel for f64 {
 /// One channel of a block's `LANES` pixels (lane l: pixel l), multiplied lane by lane: an
 /// expansion's terms over a block as vector products, where pixel by pixel into the block's
 /// rows they cost more than the rest of the block (scalar stores that the rows' vector loads
-/// then wait on).
+/// then wait on). With the blocks of sixteen, one thread, in cache, the builds alternated:
+/// Finlayson 2015 at degree 3 17.5–20.5 → 8.0–9.2 ns a pixel, as polynomials 8.8–9.8 →
+/// 5.2–6.2.
 #[derive(Clone, Copy)]
 struct Plane([f64; LANES]);
 
@@ -375,6 +387,23 @@ impl TermSink<f64> for Terms<'_> {
     #[inline(always)]
     fn extend<const N: usize>(&mut self, values: [f64; N]) {
         self.out[self.at..self.at + N].copy_from_slice(&values);
+        self.at += N;
+    }
+}
+
+/// Terms into one lane of a block (term k of the pixel into `block[k][lane]`).
+struct LaneTerms<'a> {
+    block: &'a mut [[f64; LANES]],
+    lane: usize,
+    at: usize,
+}
+
+impl TermSink<f64> for LaneTerms<'_> {
+    #[inline(always)]
+    fn extend<const N: usize>(&mut self, values: [f64; N]) {
+        for (row, v) in self.block[self.at..self.at + N].iter_mut().zip(values) {
+            row[self.lane] = v;
+        }
         self.at += N;
     }
 }
