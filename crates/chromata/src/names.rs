@@ -7,29 +7,30 @@ use crate::error::{Error, Result};
 
 /// The canonical form of a name: lower-case letters and digits, and any "." between two digits.
 pub fn canonical(name: &str) -> String {
-    let chars: Vec<char> = name.chars().collect();
-    let mut out = String::with_capacity(name.len());
-    for (k, &c) in chars.iter().enumerate() {
-        if c.is_alphanumeric() {
-            out.extend(c.to_lowercase());
-        } else if c == '.'
-            && k > 0
-            && chars[k - 1].is_ascii_digit()
-            && chars.get(k + 1).is_some_and(|n| n.is_ascii_digit())
-        {
-            out.push('.');
-        }
-    }
-    out
+    canonical_chars(name).collect()
+}
+
+/// The characters of `canonical(name)`, without building it (a "." between two digits is kept:
+/// its neighbours are ASCII digits exactly when the bytes beside it are, as a character of more
+/// than one byte has none below 0x80).
+fn canonical_chars(name: &str) -> impl Iterator<Item = char> + '_ {
+    let bytes = name.as_bytes();
+    name.char_indices().flat_map(move |(i, c)| {
+        let dot =
+            c == '.' && i > 0 && bytes[i - 1].is_ascii_digit() && bytes.get(i + 1).is_some_and(u8::is_ascii_digit);
+        c.is_alphanumeric().then(|| c.to_lowercase()).into_iter().flatten().chain(dot.then_some('.'))
+    })
 }
 
 /// Finds `name` among `(canonical_alias, value)` entries, or an `UnknownName` error listing
-/// `display` (the names a user should see) and the closest of them.
+/// `display` (the names a user should see) and the closest of them. The aliases are compared
+/// in canonical form character by character, not built one string each (a curve's lookup among
+/// its forty aliases was a microsecond a call).
 pub fn lookup<T: Copy>(kind: &'static str, name: &str, entries: &[(&str, T)], display: &[&str]) -> Result<T> {
     let key = canonical(name);
     entries
         .iter()
-        .find(|(alias, _)| canonical(alias) == key)
+        .find(|(alias, _)| canonical_chars(alias).eq(key.chars()))
         .map(|(_, v)| *v)
         .ok_or_else(|| unknown(kind, name, display))
 }
@@ -96,6 +97,23 @@ mod tests {
         assert_eq!(canonical("FL3.1"), "fl3.1");
         assert_ne!(canonical("FL3.1"), canonical("FL31"));
         assert_eq!(canonical("Rec.2020"), "rec2020");
+        // Dots at the ends or beside other characters, and letters of more than one byte (or
+        // whose lower case is more than one character) beside them.
+        for (name, want) in [
+            (".5", "5"),
+            ("5.", "5"),
+            ("1.2.3", "1.2.3"),
+            ("1..2", "12"),
+            ("é.5", "é5"),
+            ("5.é", "5é"),
+            ("İ2.5", "i\u{307}2.5"),
+            ("Ⅻ.1", "ⅻ1"),
+        ] {
+            assert_eq!(canonical(name), want, "{name}");
+        }
+        // The lookup compares in canonical form as `canonical` gives it.
+        assert_eq!(lookup("t", "fl 3.1", &[("FL31", 0), ("FL3.1", 1)], &[]).unwrap(), 1);
+        assert_eq!(lookup("t", "İ", &[("i", 0), ("İ", 1)], &[]).unwrap(), 1);
     }
 
     #[test]

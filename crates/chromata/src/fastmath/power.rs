@@ -33,7 +33,8 @@
 //! the correctly rounded software fma: the same bits on every machine), which is slower than
 //! the four-lane e^(p·ln x), so the curves (`powf_fixed`) keep `fastmath::powf` there.
 
-use std::sync::{Arc, RwLock};
+use std::cell::Cell;
+use std::sync::RwLock;
 
 /// The polynomial's degree and its number of coefficients.
 const DEGREE: usize = 8;
@@ -72,6 +73,26 @@ pub struct FixedPower {
     /// The fast range [low, high): 2^e_min and 2^(e_max + 1).
     low: f64,
     high: f64,
+}
+
+/// One exponent's tables as `FixedPower::shared` gives them: the process's (kept for its
+/// life), or built for this caller when the cache is full.
+#[derive(Debug)]
+pub enum PowerTable {
+    /// One of the tables kept for the process.
+    Kept(&'static FixedPower),
+    /// A table built for this caller.
+    Built(Box<FixedPower>),
+}
+
+impl std::ops::Deref for PowerTable {
+    type Target = FixedPower;
+    fn deref(&self) -> &FixedPower {
+        match self {
+            PowerTable::Kept(t) => t,
+            PowerTable::Built(t) => t,
+        }
+    }
 }
 
 /// libm's x^p. The base goes through `black_box`: LLVM rewrites pow(2ⁿ, p) with a constant
@@ -293,24 +314,48 @@ impl FixedPower {
         })
     }
 
-    /// The table for p shared by every caller (built on first use; up to 256 exponents kept),
-    /// or `None` where `FixedPower::new` refuses p.
-    pub fn shared(p: f64) -> Option<Arc<FixedPower>> {
-        type Cache = RwLock<Vec<(u64, Option<Arc<FixedPower>>)>>;
+    /// The table for p shared by every caller (built on first use; up to 256 exponents kept
+    /// for the process, beyond that one built for the call), or `None` where
+    /// `FixedPower::new` refuses p.
+    ///
+    /// Each thread remembers the last exponent it asked for, so that a curve's blocks (one
+    /// lookup each, on every thread) touch no shared lock or reference count: with a lock and
+    /// an `Arc` both threads' lookups bounced the same cache lines (1.6–3.6 % of a DCDM curve's
+    /// samples at 10⁵ values, in `shared`).
+    pub fn shared(p: f64) -> Option<PowerTable> {
+        type Cache = RwLock<Vec<(u64, Option<&'static FixedPower>)>>;
         static CACHE: Cache = RwLock::new(Vec::new());
+        thread_local! {
+            static LAST: Cell<Option<(u64, Option<&'static FixedPower>)>> = const { Cell::new(None) };
+        }
         let key = p.to_bits();
+        if let Some((k, table)) = LAST.get() {
+            if k == key {
+                return table.map(PowerTable::Kept);
+            }
+        }
+        let remember = |table: Option<&'static FixedPower>| {
+            LAST.set(Some((key, table)));
+            table.map(PowerTable::Kept)
+        };
         if let Ok(cache) = CACHE.read() {
-            if let Some((_, table)) = cache.iter().find(|(k, _)| *k == key) {
-                return table.clone();
+            if let Some(&(_, table)) = cache.iter().find(|(k, _)| *k == key) {
+                return remember(table);
             }
         }
-        let table = FixedPower::new(p).map(Arc::new);
+        let built = FixedPower::new(p);
         if let Ok(mut cache) = CACHE.write() {
-            if cache.len() < CACHED && !cache.iter().any(|(k, _)| *k == key) {
-                cache.push((key, table.clone()));
+            if let Some(&(_, table)) = cache.iter().find(|(k, _)| *k == key) {
+                return remember(table);
+            }
+            if cache.len() < CACHED {
+                // Kept for the process: at most CACHED tables of about 1.3 KB.
+                let table = built.map(|t| &*Box::leak(Box::new(t)));
+                cache.push((key, table));
+                return remember(table);
             }
         }
-        table
+        built.map(|t| PowerTable::Built(Box::new(t)))
     }
 
     /// The exponent.
@@ -466,7 +511,7 @@ pub fn map_power_staged(
 /// tables' one-value-at-a-time loop takes 2.2 ns a value against 1.6 for the four-lane
 /// e^(p·ln x) on AMD Zen 5, so `fastmath::powf` stays: the curves' bits then differ between
 /// the two kinds of CPU by the two powers' few ulp).
-fn table_for(p: f64) -> Option<Arc<FixedPower>> {
+fn table_for(p: f64) -> Option<PowerTable> {
     #[cfg(target_arch = "x86_64")]
     if super::wide::available() {
         return FixedPower::shared(p);
@@ -504,6 +549,21 @@ mod tests {
 
     fn ulps(a: f64, b: f64) -> u64 {
         (a.to_bits() as i64).abs_diff(b.to_bits() as i64)
+    }
+
+    #[test]
+    fn shared_tables_are_kept_once_and_remembered_by_each_thread() {
+        let (a, b, c) = (FixedPower::shared(2.4), FixedPower::shared(1.0 / 2.4), FixedPower::shared(2.4));
+        match (a, c) {
+            (Some(PowerTable::Kept(x)), Some(PowerTable::Kept(y))) => assert!(std::ptr::eq(x, y)),
+            other => panic!("2.4's table is kept: {other:?}"),
+        }
+        assert_eq!(b.map(|t| t.exponent()), Some(1.0 / 2.4));
+        // A refused exponent is refused again, from the thread's memory too.
+        assert!(FixedPower::shared(78.84).is_none() && FixedPower::shared(78.84).is_none());
+        let there =
+            std::thread::spawn(|| (FixedPower::shared(2.4).map(|t| t.pow(0.5)), FixedPower::shared(78.84).is_none()));
+        assert_eq!(there.join().unwrap(), (Some(FixedPower::new(2.4).unwrap().pow(0.5)), true));
     }
 
     /// 2·10⁶ values log-uniform over the tables' whole range, both sides of 1.
