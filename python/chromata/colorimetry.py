@@ -2544,8 +2544,12 @@ def _index(method: str, *arrays: tuple[ArrayLike, int, str]) -> NDArray[np.float
     for p, (_, k, name) in zip(parts, arrays):
         if k and p.shape[-1:] != (k,):
             raise ValueError(f"{name} must have shape (..., {k}), got {p.shape}")
-    lead = np.broadcast_shapes(*(p.shape[:-1] if k else p.shape for p, (_, k, _) in zip(parts, arrays)))
-    rows = np.concatenate([np.broadcast_to(p if k else p[..., None], lead + (k or 1,)) for p, (_, k, _) in zip(parts, arrays)], -1)
+    columns = [p if k else p[..., None] for p, (_, k, _) in zip(parts, arrays)]
+    leads = [c.shape[:-1] for c in columns]
+    # (Broadcast only where the leading axes differ: numpy's broadcasting was most of a single
+    # colour's call.)
+    lead = leads[0] if all(s == leads[0] for s in leads) else np.broadcast_shapes(*leads)
+    rows = np.concatenate([c if c.shape[:-1] == lead else np.broadcast_to(c, lead + c.shape[-1:]) for c in columns], -1)
     out = np.asarray(_core.surface_index(method, np.ascontiguousarray(rows.reshape(-1, rows.shape[-1]))))
     return out.reshape(lead + out.shape[1:])
 
