@@ -637,16 +637,20 @@ mod tests {
         all
     }
 
+    /// Uniform numbers in [0, 1) from a linear congruential generator seeded with `seed`.
+    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
     /// An independent construction: reference colours made from a known matrix on random
     /// patches are fitted back to that matrix, for every expansion with fewer terms than
     /// patches; the root-polynomial corrections scale with exposure (Finlayson 2015's point).
     #[test]
     fn known_corrections_are_recovered() {
-        let mut seed = 7u64;
-        let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(7);
         let patches: Vec<[f64; 3]> = (0..60).map(|_| [next(), next(), next()]).collect();
         for e in expansions() {
             let t = e.terms();
@@ -676,11 +680,7 @@ mod tests {
         // across lanes) against the per-pixel `expand` and a plain sum in term order, for every
         // expansion, over whole blocks and a padded tail, with negative, zero, large and NaN
         // channels.
-        let mut seed = 11u64;
-        let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(11);
         let mut rgb: Vec<f64> = (0..3 * (2 * LANES + 5)).map(|_| 2.4 * next() - 0.7).collect();
         rgb[4] = 0.0;
         rgb[9] = -0.0;
