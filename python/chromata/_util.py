@@ -67,6 +67,19 @@ def as_float64(a: Any, what: str = "input") -> NDArray[np.float64]:
     return arr.astype(np.float64, copy=False)
 
 
+def broadcast_pair(a: NDArray[Any], b: NDArray[Any], what: str) -> tuple[NDArray[Any], NDArray[Any]]:
+    """`a` and `b` broadcast against each other (as they are when their shapes already agree:
+    numpy's `broadcast_arrays` was most of a single colour's call), or a ValueError naming
+    `what` ("Lab1 and Lab2") and both shapes."""
+    if a.shape == b.shape:
+        return a, b
+    try:
+        x, y = np.broadcast_arrays(a, b)
+    except ValueError:
+        raise ValueError(f"{what} do not broadcast: {a.shape} and {b.shape}") from None
+    return x, y
+
+
 def as_float(a: Any, what: str = "input") -> NDArray[Any]:
     """`a` as a float32 or float64 array (float32 stays float32, everything else float64)."""
     if type(a) is np.ndarray and (a.dtype is _FLOAT64 or a.dtype is _FLOAT32):

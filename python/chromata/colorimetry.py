@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._util import MAX_WAVELENGTHS, ChromataWarning, as_float64, as_wavelengths, resolve_name, warn_if_percent_scale
+from ._util import MAX_WAVELENGTHS, ChromataWarning, as_float64, as_wavelengths, broadcast_pair, resolve_name, warn_if_percent_scale
 from .spectral import Spectrum, as_spectrum
 
 __all__ = [
@@ -1279,10 +1279,7 @@ def delta_E(
     b = as_float64(Lab2, "Lab2")
     if a.shape[-1:] != (3,) or b.shape[-1:] != (3,):
         raise ValueError(f"Lab1 and Lab2 must have shape (..., 3), got {a.shape} and {b.shape}")
-    try:
-        a, b = np.broadcast_arrays(a, b)
-    except ValueError:
-        raise ValueError(f"Lab1 {a.shape} and Lab2 {b.shape} do not broadcast") from None
+    a, b = broadcast_pair(a, b, "Lab1 and Lab2")
     result = _core.delta_e(np.ascontiguousarray(a), np.ascontiguousarray(b), method, textiles)
     return result
 
@@ -1617,10 +1614,7 @@ def _xy_pair(xy: ArrayLike, xy_n: ArrayLike) -> tuple[NDArray[np.float64], NDArr
     a, b = as_float64(xy, "xy"), as_float64(xy_n, "xy_n")
     if a.shape[-1:] != (2,) or b.shape[-1:] != (2,):
         raise ValueError(f"xy and xy_n must have shape (..., 2), got {a.shape} and {b.shape}")
-    try:
-        a, b = np.broadcast_arrays(a, b)
-    except ValueError:
-        raise ValueError(f"xy {a.shape} and xy_n {b.shape} do not broadcast") from None
+    a, b = broadcast_pair(a, b, "xy and xy_n")
     return np.ascontiguousarray(a), np.ascontiguousarray(b)
 
 
