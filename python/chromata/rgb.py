@@ -1106,8 +1106,9 @@ def gamma_function(a: ArrayLike, exponent: ArrayLike = 1.0, negative_number_hand
     x, p = as_float64(a, "a"), as_float64(exponent, "exponent")
     if p.ndim == 0:
         # One exponent: the core's vectorised kernel, without a broadcast (numpy's
-        # broadcast_arrays was 8 of a single value's 11 µs). (np.ascontiguousarray makes 0-d
-        # arrays 1-d: reshaped back, so that a number gives a number.)
+        # broadcast_arrays was 8 of a single value's 11 µs). The core takes the exponent as one
+        # value for many, or in the values' own shape for a single one. (np.ascontiguousarray
+        # makes 0-d arrays 1-d: reshaped back, so that a number gives a number.)
         return _core.gamma_function(np.ascontiguousarray(x).reshape(x.shape), p.reshape(x.shape if x.size == 1 else 1), negative_number_handling)
     x, p = np.broadcast_arrays(x, p)
     # (np.ascontiguousarray makes 0-d arrays 1-d: reshape back, so a number gives a number.)

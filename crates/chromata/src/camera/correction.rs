@@ -292,7 +292,6 @@ impl Expansion {
             }
             return;
         }
-        // The block's channels as planes, each term then one vector expression over them.
         // Cheung 2004's terms pixel by pixel: as planes (its many arms' arrays of planes kept on
         // the stack) ten terms took 6.3–8.0 ns a pixel, against 4.2–5.5 so (one thread, in
         // cache, the builds alternated).
@@ -303,6 +302,7 @@ impl Expansion {
             }
             return;
         }
+        // The block's channels as planes, each term then one vector expression over them.
         let [r, g, b]: [Plane; 3] = std::array::from_fn(|c| Plane(std::array::from_fn(|l| rgb[3 * l + c])));
         let sink = &mut PlaneRows { block: &mut *block, at: 0 };
         match self {

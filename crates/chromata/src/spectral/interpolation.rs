@@ -468,6 +468,8 @@ crate::fastmath::avx2_twin! {
                 }
             }
             if interior == 0 {
+                // (Without the stencils: the loop below would handle these lanes too, but
+                // computing them anyway cost 5 % of a mesopic-like call.)
                 for (&x, d) in xs.iter().zip(ds.chunks_exact_mut(k)) {
                     general(x, d);
                 }
@@ -495,12 +497,12 @@ crate::fastmath::avx2_twin! {
 /// Targets a step of `resample_run`'s Sprague stencils.
 const STENCIL_LANES: usize = 8;
 
-/// `sprague_stencil` of each of eight positions, weight j of lane l at `[j][l]`: the same
-/// operations in the same order lane by lane (so the same bits), written across the lanes so
-/// that they vectorise.
+/// The Sprague weights of the six points i − 2 … i + 3 around positions t of their intervals,
+/// weight j of lane l at `[j][l]`, written across the lanes so that they vectorise (each lane
+/// the same operations in the same order, so the same bits whatever the lane count).
 #[inline(always)]
-fn sprague_stencils(t: [f64; STENCIL_LANES]) -> [[f64; STENCIL_LANES]; 6] {
-    let mut powers = [[1.0; STENCIL_LANES]; 6];
+fn sprague_stencils<const L: usize>(t: [f64; L]) -> [[f64; L]; 6] {
+    let mut powers = [[1.0; L]; 6];
     for (l, &t) in t.iter().enumerate() {
         powers[1][l] = t;
         powers[2][l] = t * t;
@@ -508,11 +510,11 @@ fn sprague_stencils(t: [f64; STENCIL_LANES]) -> [[f64; STENCIL_LANES]; 6] {
         powers[4][l] = t * t * t * t;
         powers[5][l] = t * t * t * t * t;
     }
-    // `Iterator::sum`'s first value (its identity), so that the sums are `sprague_stencil`'s.
+    // Sums from `Iterator::sum`'s first value (its identity), as the weights were first written.
     let start: f64 = std::iter::empty::<f64>().sum();
     // (Loops, not `array::from_fn`: its closure was compiled apart, without the caller's
     // AVX-512, and called.)
-    let mut w = [[start; STENCIL_LANES]; 6];
+    let mut w = [[start; L]; 6];
     for (j, w) in w.iter_mut().enumerate() {
         for (d, p) in powers.iter().enumerate() {
             for (s, p) in w.iter_mut().zip(p) {
@@ -534,8 +536,7 @@ fn linear_weights(_src: &[f64], i: usize, t: f64, terms: &mut Vec<(usize, f64)>)
 /// The Sprague weights of the six points i − 2 … i + 3 around position t of interval i.
 #[inline(always)]
 fn sprague_stencil(t: f64) -> [f64; 6] {
-    let powers = [1.0, t, t * t, t * t * t, t * t * t * t, t * t * t * t * t];
-    std::array::from_fn(|j| (0..6).map(|d| SPRAGUE_POLY[d][j] * powers[d]).sum::<f64>() / 24.0)
+    sprague_stencils([t]).map(|[w]| w)
 }
 
 fn sprague_weights(src: &[f64], i: usize, t: f64, terms: &mut Vec<(usize, f64)>) {
