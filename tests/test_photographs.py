@@ -106,12 +106,13 @@ def test_white_balance_keeps_profile_exif_xmp_and_dpi(tmp_path, name, fmt):
     for key in ("source_xy", "target_xy", "CCT", "Duv", "target_CCT", "cat", "degree", "matrix", "highlights", "clipped_pixels"):
         assert key in record, key
     # Which integer kernel made the codes (they can differ by one): Adobe RGB's pure power takes
-    # the arithmetic one where the CPU has AVX-512, and CHROMATA_AVX512=0 the tables.
-    assert record["integer_kernel"] in ("AVX-512 arithmetic", "tables")
+    # the AVX-512 arithmetic where the CPU has it, and CHROMATA_AVX512=0 the AVX2 arithmetic
+    # (the tables on a CPU without AVX2).
+    assert record["integer_kernel"] in ("AVX-512 arithmetic", "AVX2 arithmetic", "tables")
     env = dict(os.environ, CHROMATA_AVX512="0")
     r = run("white-balance", name, "-o", "tables" + os.path.splitext(name)[1], "--from", "3200K", "--json", "t.json", cwd=tmp_path, env=env)
     assert r.returncode == 0, r.stderr
-    assert json.load(open(tmp_path / "t.json"))["files"][0]["integer_kernel"] == "tables"
+    assert json.load(open(tmp_path / "t.json"))["files"][0]["integer_kernel"] in ("AVX2 arithmetic", "tables")
     assert json.load(open(tmp_path / "r.json"))["chromata_version"] == c.__version__
 
 

@@ -383,7 +383,7 @@ impl PyPipeline {
     }
 
     /// The kernel that converts 8/16-bit images of `channels` channels here: "AVX-512
-    /// arithmetic" or "tables".
+    /// arithmetic", "AVX2 arithmetic" or "tables".
     #[pyo3(signature = (channels=3))]
     fn integer_kernel(&self, channels: usize) -> &'static str {
         self.inner.integer_kernel(channels)

@@ -66,47 +66,66 @@ impl Power {
     /// minimax polynomial: within ~5e-9 relative for the cubics and ~1e-6 for the quadratics, for
     /// the curves' exponents 0.4–2.4), computed in float64, then rounded to float32.
     pub fn new(g: f64) -> Power {
-        // In s = n/2¹⁹ ∈ [0, 1) (m = 1 + (k + s)/16), then scaled to n by powers of two (exact).
-        let fit = |n: usize, k: usize| -> Vec<f64> {
-            let nodes: Vec<f64> =
-                (0..n).map(|j| 0.5 + 0.5 * (std::f64::consts::PI * (j as f64 + 0.5) / n as f64).cos()).collect();
-            let a: Vec<f64> = nodes.iter().flat_map(|s| (0..n).map(move |q| s.powi(q as i32))).collect();
-            let b: Vec<f64> = nodes.iter().map(|s| (1.0 + (k as f64 + s) / 16.0).powf(g)).collect();
-            let c = crate::linalg::solve(a, b, n).expect("distinct nodes");
-            c.iter().enumerate().map(|(q, c)| c * (-19.0 * q as f64).exp2()).collect()
-        };
         let (mut fine, mut coarse) = ([[0f32; 16]; 5], [[0f32; 16]; 3]);
         for k in 0..16 {
-            let cubic = fit(4, k);
+            let cubic = segment_polynomial(g, 4, k, 16);
             for (q, c) in cubic.iter().enumerate() {
                 fine[q][k] = *c as f32;
             }
             fine[4][k] = (cubic[0] - cubic[0] as f32 as f64) as f32;
-            for (q, c) in fit(3, k).into_iter().enumerate() {
+            for (q, c) in segment_polynomial(g, 3, k, 16).into_iter().enumerate() {
                 coarse[q][k] = c as f32;
             }
         }
-        let error = |rows: &[[f32; 16]], split: bool| {
-            let mut worst = 0f64;
-            for k in 0..16 {
-                for j in 0..=64 {
-                    let n = (j as f64 / 64.0 * ((1u32 << 19) - 1) as f64).round();
-                    let exact = (1.0 + (k as f64 + n / (1u32 << 19) as f64) / 16.0).powf(g);
-                    let mut v = 0.0;
-                    for q in (0..if split { 4 } else { rows.len() }).rev() {
-                        v = v * n + rows[q][k] as f64;
-                    }
-                    if split {
-                        v += rows[4][k] as f64;
-                    }
-                    worst = worst.max((v / exact - 1.0).abs());
-                }
-            }
-            worst
-        };
-        let error = (error(&fine, true), error(&coarse, false));
+        let error = (
+            segment_error(g, &fine.each_ref().map(|r| &r[..]), true),
+            segment_error(g, &coarse.each_ref().map(|r| &r[..]), false),
+        );
         Power { octave: std::array::from_fn(|i| (g * (i as f64 - 63.0)).exp2() as f32), fine, coarse, error }
     }
+}
+
+/// The polynomial with `terms` coefficients (ascending powers) that interpolates m^g at
+/// Chebyshev nodes on segment `k` of `segments` equal segments of [1, 2) (a power of two), in
+/// n = (m − the segment's start)·2²³, the integer in m's fraction bits below the segment's:
+/// computed in float64. (The nodes make it near the minimax polynomial.) Shared with the AVX2
+/// kernel (`int_avx2`), whose segments are half as many.
+pub(super) fn segment_polynomial(g: f64, terms: usize, k: usize, segments: usize) -> Vec<f64> {
+    let bits = 23 - segments.trailing_zeros() as i32;
+    // In s = n/2^bits ∈ [0, 1) (m = 1 + (k + s)/segments), then scaled to n by powers of two
+    // (exact).
+    let nodes: Vec<f64> =
+        (0..terms).map(|j| 0.5 + 0.5 * (std::f64::consts::PI * (j as f64 + 0.5) / terms as f64).cos()).collect();
+    let a: Vec<f64> = nodes.iter().flat_map(|s| (0..terms).map(move |q| s.powi(q as i32))).collect();
+    let b: Vec<f64> = nodes.iter().map(|s| (1.0 + (k as f64 + s) / segments as f64).powf(g)).collect();
+    let c = crate::linalg::solve(a, b, terms).expect("distinct nodes");
+    c.iter().enumerate().map(|(q, c)| c * (-bits as f64 * q as f64).exp2()).collect()
+}
+
+/// The largest relative error against m^g of segment polynomials in float32 (`rows[q][k]`: the
+/// coefficient of n^q on segment k, as `segment_polynomial` gives them; with `split`, the last
+/// row is the rounding error of the constant, added last), evaluated in float64 at 65 points
+/// of each segment. It grows with the exponent (m^g bends more).
+pub(super) fn segment_error(g: f64, rows: &[&[f32]], split: bool) -> f64 {
+    let segments = rows[0].len();
+    let bits = 23 - segments.trailing_zeros() as i32;
+    let terms = if split { rows.len() - 1 } else { rows.len() };
+    let mut worst = 0f64;
+    for k in 0..segments {
+        for j in 0..=64 {
+            let n = (j as f64 / 64.0 * ((1u32 << bits) - 1) as f64).round();
+            let exact = (1.0 + (k as f64 + n / (1u32 << bits) as f64) / segments as f64).powf(g);
+            let mut v = 0.0;
+            for q in (0..terms).rev() {
+                v = v * n + rows[q][k] as f64;
+            }
+            if split {
+                v += rows[terms][k] as f64;
+            }
+            worst = worst.max((v / exact - 1.0).abs());
+        }
+    }
+    worst
 }
 
 /// A `Power`'s tables loaded into registers (octaves, then the coefficients, highest unused for
@@ -800,7 +819,7 @@ mod tests {
     use super::*;
     use crate::rgb::gamut::Gamut;
     use crate::rgb::pipeline::Pipeline;
-    use crate::rgb::{color_space, transfer::Transfer};
+    use crate::rgb::color_space;
 
     #[test]
     fn the_power_is_within_a_hundredth_of_a_code() {
@@ -901,104 +920,6 @@ mod tests {
     }
 
     #[test]
-    fn large_exponents_go_to_the_tables_and_the_rest_stay_within_half_a_code() {
-        // A gamma is any positive number ("gamma 1e-1" parses): the segment polynomials bend less
-        // well as the exponent grows, so the kernel takes a pure power only where they fit
-        // (`Curve::fits`), and is then within ½ code + 0.02 of the float64 pipeline.
-        if !available() {
-            return;
-        }
-        let fits = |g: f64| {
-            let c = Transfer::Gamma(g).toe_power_form().unwrap();
-            (Curve::new(c, true).fits(), Curve::new(c, false).fits())
-        };
-        // Decoding takes x^g, encoding x^(1/g): both fit for gammas in [1/3.3, 2.85].
-        for g in [1.0 / 3.3, 0.5, 1.0, 1.8, 2.2, 2.4, 2.6, 2.85] {
-            assert_eq!(fits(g), (true, true), "gamma {g}");
-        }
-        for g in [3.0, 3.3] {
-            assert_eq!(fits(g), (true, false), "gamma {g}");
-        }
-        for g in [3.5, 4.0, 5.0, 10.0] {
-            assert_eq!(fits(g), (false, false), "gamma {g}");
-            assert_eq!(fits(1.0 / g), (true, false), "gamma 1/{g}");
-        }
-        let m = crate::math::Mat3([[0.9, 0.1, 0.0], [0.05, 0.9, 0.05], [0.0, 0.1, 0.9]]);
-        for (from, to) in [(0.1, 2.8), (3.3, 0.1), (5.0, 2.2), (2.2, 10.0), (2.2, 2.6), (0.4, 0.5)] {
-            let p = Pipeline::new(Transfer::Gamma(from), m, Gamut::Keep, Transfer::Gamma(to));
-            let kernel = p.integer_kernel(3);
-            assert_eq!(kernel == "tables", !(fits(from).0 && fits(to).1), "{from} → {to}: {kernel}");
-            fn worst<T: IntSample + Into<u32> + Default + Copy>(p: &Pipeline, step: usize) -> f64 {
-                let top = T::MAX;
-                let codes: Vec<T> =
-                    (0..=top).step_by(step).flat_map(|k| [k, 0, 0, k, k, k, 0, k, top]).map(T::from_u32).collect();
-                let mut out = vec![T::default(); codes.len()];
-                p.apply_int(&codes, &mut out, 3, None);
-                let mut worst = 0f64;
-                for (c, o) in codes.chunks_exact(3).zip(out.chunks_exact(3)) {
-                    let e = p.apply_pixel(std::array::from_fn(|k| c[k].into() as f64 / top as f64));
-                    for k in 0..3 {
-                        worst = worst.max((o[k].into() as f64 - e[k].clamp(0.0, 1.0) * top as f64).abs());
-                    }
-                }
-                worst
-            }
-            let (w8, w16) = (worst::<u8>(&p, 1), worst::<u16>(&p, 7));
-            // (The tables, for the steep curves they take, are within a code: issue 16's bar.)
-            let bound = if kernel == "tables" { 1.0 } else { 0.52 };
-            assert!(w8 <= bound && w16 <= bound, "{from} → {to} ({kernel}): {w8} {w16} codes");
-        }
-    }
-
-    #[test]
-    fn black_stays_black_and_white_stays_white_whatever_the_dither() {
-        // Black and white pixels through every curve form the kernel takes (toes, pure powers,
-        // linear), 8- and 16-bit, dithered by three seeds: exactly 0 and exactly max.
-        if !available() {
-            return;
-        }
-        let curves = [
-            Transfer::Srgb,
-            Transfer::Bt709,
-            Transfer::Bt2020,
-            Transfer::Bt1886,
-            Transfer::Romm,
-            Transfer::Gamma(2.2),
-            Transfer::Gamma(2.6),
-            Transfer::Gamma(563.0 / 256.0),
-            Transfer::Linear,
-        ];
-        let identity = crate::math::Mat3([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
-        let near = crate::math::Mat3([[1.0, 1e-9, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
-        fn run<T: IntSample + Into<u32> + Copy + Default>(p: &Pipeline) {
-            let n = 3 * 64 * 80;
-            for (code, expected) in [(0u32, 0u32), (T::MAX as u32, T::MAX as u32)] {
-                let src = vec![T::from_u32(code); n];
-                for seed in [Some(1), Some(2), Some(0x5EED)] {
-                    let mut out = vec![T::default(); n];
-                    p.apply_int(&src, &mut out, 3, seed);
-                    assert!(
-                        out.iter().all(|v| (*v).into() == expected),
-                        "{:?} → {:?}, {}: {code}",
-                        p.decode,
-                        p.encode,
-                        T::MAX
-                    );
-                }
-            }
-        }
-        for from in curves {
-            for to in curves {
-                for m in [identity, near] {
-                    let p = Pipeline::new(from, m, Gamut::Keep, to);
-                    run::<u8>(&p);
-                    run::<u16>(&p);
-                }
-            }
-        }
-    }
-
-    #[test]
     fn eight_bit_blocks_give_the_same_codes_planar_and_interleaved() {
         // The interleaved 8-bit path (AVX-512 CPUs without VBMI: the curve computed, float
         // permutes in the matrix) against the planar one, on every code in every channel and
@@ -1060,134 +981,6 @@ mod tests {
                     );
                 }
             }
-        }
-    }
-
-    #[test]
-    fn the_codes_of_every_channel_are_within_half_a_code_of_the_exact_pipeline() {
-        // Issue 16's bar on the arithmetic kernel: sRGB to each space and each space to sRGB,
-        // every code of each channel alone and as a grey (and with the other channels at their
-        // maximum), against the float64 pipeline on code/max: rounded, within ½ code + 0.02
-        // (the power's error and float32's); dithered, within 1 code + 0.02; the same clip count
-        // as the float64 pipeline's.
-        if !available() {
-            return;
-        }
-        fn check<T: IntSample + Into<u32> + Default + Copy>(p: &Pipeline, label: &str, step: usize) {
-            let top = T::MAX;
-            let mut codes = Vec::new();
-            for k in (0..=top).step_by(step) {
-                for pixel in [[k, 0, 0], [0, k, 0], [0, 0, k], [k, k, k]] {
-                    codes.extend(pixel.map(T::from_u32));
-                }
-            }
-            run(p, label, codes, [0.52, 1.02]);
-            // Saturated colours, whose channels cancel in the matrix to near 0, where the
-            // encodings are steepest: float32's rounding of the sum shows (the tables' kernel,
-            // with the same matrix arithmetic, measured 0.535 codes rounded, this one 0.558).
-            let mut codes = Vec::new();
-            for k in (0..=top).step_by(step) {
-                for pixel in [[k, top, top], [top, k, top], [top, top, k], [top, k, 0]] {
-                    codes.extend(pixel.map(T::from_u32));
-                }
-            }
-            run(p, label, codes, [0.6, 1.1]);
-        }
-        fn run<T: IntSample + Into<u32> + Default + Copy>(p: &Pipeline, label: &str, codes: Vec<T>, bounds: [f64; 2]) {
-            let top = T::MAX;
-            let exact: Vec<[f64; 3]> = codes
-                .chunks_exact(3)
-                .map(|c| p.apply_pixel(std::array::from_fn(|k| c[k].into() as f64 / top as f64)))
-                .collect();
-            // The clip count: every pixel clearly outside [0, 1], and perhaps those within
-            // float32's rounding of it.
-            let outside =
-                |margin: f64| exact.iter().filter(|o| !o.iter().all(|v| (-margin..=1.0 + margin).contains(v))).count();
-            let (fewest, most) = (outside(1e-6), outside(-1e-6));
-            for (seed, bound) in [(None, bounds[0]), (Some(0x5EED), bounds[1])] {
-                let mut out = vec![T::default(); codes.len()];
-                let clipped = p.apply_int(&codes, &mut out, 3, seed);
-                let mut worst = 0.0f64;
-                for ((o, e), c) in out.chunks_exact(3).zip(&exact).zip(codes.chunks_exact(3)) {
-                    for k in 0..3 {
-                        let d = (o[k].into() as f64 - e[k].clamp(0.0, 1.0) * top as f64).abs();
-                        assert!(
-                            d <= bound,
-                            "{label}, {top}, seed {seed:?}: {:?} gave {:?}, exact {:?}",
-                            c.iter().map(|&v| v.into()).collect::<Vec<u32>>(),
-                            o.iter().map(|&v| v.into()).collect::<Vec<u32>>(),
-                            e.map(|v| v * top as f64)
-                        );
-                        worst = worst.max(d);
-                    }
-                }
-                assert!(worst <= bound, "{label} {top} seed {seed:?}: {worst} codes");
-                assert!((fewest..=most).contains(&clipped), "{label}: {clipped} clipped, not {fewest}–{most}");
-            }
-        }
-        let srgb = color_space("sRGB").unwrap();
-        for name in ["sRGB", "Rec.709", "Rec.2020", "Display P3", "Adobe RGB (1998)", "ProPhoto RGB"] {
-            let other = color_space(name).unwrap();
-            for (from, to) in [(&srgb, &other), (&other, &srgb)] {
-                let p = Pipeline::new(from.transfer, to.xyz_to_rgb * from.rgb_to_xyz, Gamut::Keep, to.transfer);
-                let label = format!("{} → {}", from.name, to.name);
-                check::<u8>(&p, &label, 1);
-                // Every 16-bit code for sRGB → Rec.2020, every 13th for the others in a debug
-                // build (the Python tests take every code of all of them through RGB_to_RGB).
-                let every = to.name == "Rec.2020" || !cfg!(debug_assertions);
-                check::<u16>(&p, &label, if every { 1 } else { 13 });
-            }
-        }
-        // Linear codes either side.
-        let p = Pipeline::new(Transfer::Linear, srgb.xyz_to_rgb * srgb.rgb_to_xyz, Gamut::Keep, Transfer::Srgb);
-        check::<u16>(&p, "linear → sRGB", 3);
-        let p = Pipeline::new(Transfer::Srgb, srgb.rgb_to_xyz, Gamut::Keep, Transfer::Linear);
-        check::<u16>(&p, "sRGB → linear XYZ", 3);
-    }
-
-    #[test]
-    fn the_arithmetic_kernel_is_within_a_code_of_the_tables_and_the_same_for_any_split() {
-        // The same image by the tables (`with_table_kernels`) and by this kernel, with highlight
-        // preservation, in place and not,
-        // and in two runs of different lengths (the thread split): within 1 code of the tables;
-        // the same codes in place and for any split.
-        if !available() {
-            return;
-        }
-        let m = crate::math::Mat3([[1.6, -0.1, 0.0], [0.0, 0.9, 0.1], [-0.2, 0.0, 1.3]]);
-        for highlights in [false, true] {
-            let mut p = Pipeline::new(Transfer::Srgb, m, Gamut::Keep, Transfer::Bt2020);
-            if highlights {
-                p = p.preserving_highlights();
-            }
-            let tables = p.clone().with_table_kernels();
-            let n = 3 * (40_000 + 17);
-            let src: Vec<u16> = (0..n).map(|i| ((i * 7919 + 13) % 65536) as u16).collect();
-            let (mut a, mut b) = (vec![0u16; n], vec![0u16; n]);
-            let (ca, cb) = (p.apply_int(&src, &mut a, 3, Some(3)), tables.apply_int(&src, &mut b, 3, Some(3)));
-            assert!(a.iter().zip(&b).all(|(x, y)| x.abs_diff(*y) <= 1));
-            assert!(ca.abs_diff(cb) <= 2, "{ca} {cb}");
-            let mut inplace = src.clone();
-            p.apply_int_in_place(&mut inplace, 3, Some(3));
-            assert_eq!(inplace, a);
-            // A run that ends inside a block (as an image cut into tiles does) gives the same
-            // codes as the whole, highlights included.
-            let part = 3 * (1024 * 5 + 37);
-            let mut c = vec![0u16; part];
-            p.apply_int(&src[..part], &mut c, 3, Some(3));
-            assert_eq!(c, a[..part]);
-            // The same for 8-bit codes (planar on CPUs with VBMI).
-            let src8: Vec<u8> = src.iter().map(|&v| (v >> 8) as u8).collect();
-            let (mut a8, mut b8) = (vec![0u8; n], vec![0u8; n]);
-            let (ca, cb) = (p.apply_int(&src8, &mut a8, 3, Some(3)), tables.apply_int(&src8, &mut b8, 3, Some(3)));
-            assert!(a8.iter().zip(&b8).all(|(x, y)| x.abs_diff(*y) <= 1));
-            assert!(ca.abs_diff(cb) <= 2, "{ca} {cb}");
-            let mut inplace8 = src8.clone();
-            p.apply_int_in_place(&mut inplace8, 3, Some(3));
-            assert_eq!(inplace8, a8);
-            let mut c8 = vec![0u8; part];
-            p.apply_int(&src8[..part], &mut c8, 3, Some(3));
-            assert_eq!(c8, a8[..part]);
         }
     }
 }

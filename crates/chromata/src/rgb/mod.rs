@@ -24,7 +24,11 @@
 pub mod curves;
 pub mod gamut;
 #[cfg(target_arch = "x86_64")]
+mod int_avx2;
+#[cfg(target_arch = "x86_64")]
 mod int_avx512;
+#[cfg(all(test, target_arch = "x86_64"))]
+mod int_tests;
 pub mod pipeline;
 pub mod transfer;
 pub mod volume;

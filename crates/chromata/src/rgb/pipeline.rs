@@ -405,9 +405,8 @@ pub struct Pipeline {
     identity: bool,
     /// Highlight preservation, when asked for (`preserving_highlights`).
     highlights: Option<HighlightBlend>,
-    /// 8/16-bit images by the tables on every CPU (`with_table_kernels`), not the AVX-512
-    /// arithmetic kernel.
-    tables_only: bool,
+    /// Which kernels may convert 8/16-bit images (`with_table_kernels`, `without_avx512`).
+    kernels: IntKernels,
     fast: OnceLock<(Option<FloatLut>, [[f32; 3]; 3], Option<FloatLut>)>,
     /// The encoding for integer outputs (None for linear), built on first use.
     code_encode: OnceLock<Option<CodeLut>>,
@@ -417,12 +416,26 @@ pub struct Pipeline {
     /// The curves of the AVX-512 integer kernel, built on first use (None: it does not apply).
     #[cfg(target_arch = "x86_64")]
     wide: OnceLock<Option<(Option<super::int_avx512::Curve>, Option<super::int_avx512::Curve>)>>,
+    /// The curves of the AVX2 integer kernel, likewise.
+    #[cfg(target_arch = "x86_64")]
+    avx2: OnceLock<Option<(Option<super::int_avx2::Curve>, Option<super::int_avx2::Curve>)>>,
+}
+
+/// Which kernels may convert a pipeline's 8/16-bit images: the fastest the CPU and the curves
+/// allow (AVX-512 arithmetic, then AVX2 arithmetic, then the tables), the AVX2 arithmetic or
+/// the tables, or the tables alone.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum IntKernels {
+    Fastest,
+    #[cfg_attr(not(test), allow(dead_code))]
+    NoAvx512,
+    Tables,
 }
 
 impl Clone for Pipeline {
     fn clone(&self) -> Self {
         let p = Pipeline::new(self.decode, self.matrix, self.gamut, self.encode);
-        Pipeline { highlights: self.highlights, tables_only: self.tables_only, ..p }
+        Pipeline { highlights: self.highlights, kernels: self.kernels, ..p }
     }
 }
 
@@ -511,13 +524,15 @@ impl Pipeline {
             encode,
             identity: matrix.0 == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
             highlights: None,
-            tables_only: false,
+            kernels: IntKernels::Fastest,
             fast: OnceLock::new(),
             code_encode: OnceLock::new(),
             decode_u8: OnceLock::new(),
             decode_u16: OnceLock::new(),
             #[cfg(target_arch = "x86_64")]
             wide: OnceLock::new(),
+            #[cfg(target_arch = "x86_64")]
+            avx2: OnceLock::new(),
         }
     }
 
@@ -528,11 +543,19 @@ impl Pipeline {
     }
 
     /// The same transform with 8- and 16-bit images converted by the lookup tables on every
-    /// CPU: the same codes on every machine. (Where the CPU has AVX-512 they otherwise run the
-    /// arithmetic kernel of `int_avx512`, 1.3–1.8× faster, whose codes differ from the tables'
-    /// by at most one where either rounds the other way.)
+    /// CPU: the same codes on every machine. (Where the CPU has AVX-512 or AVX2 they otherwise
+    /// run the arithmetic kernel of `int_avx512` or `int_avx2`, 1.3–3× faster, whose codes
+    /// differ from the tables' by at most one where either rounds the other way.)
     pub fn with_table_kernels(mut self) -> Self {
-        self.tables_only = true;
+        self.kernels = IntKernels::Tables;
+        self
+    }
+
+    /// The same transform with 8- and 16-bit images converted by the AVX2 kernel (`int_avx2`)
+    /// even where the CPU has AVX-512, as on a CPU without it: for the tests of that kernel.
+    #[cfg(test)]
+    pub(crate) fn without_avx512(mut self) -> Self {
+        self.kernels = IntKernels::NoAvx512;
         self
     }
 
@@ -889,11 +912,12 @@ fn noise_window(first: u64, seed: u64) -> usize {
     lowbias32((block as u32) ^ key) as usize % (NOISE_POOL - 3 * BLOCK)
 }
 
-/// AVX2 kernels for RGB (3-channel) blocks of the integer path: the decode-table lookup, and
+/// AVX2 kernels for RGB (3-channel) blocks of the integer path by tables (also where the
+/// arithmetic kernel `rgb::int_avx2` runs, for 8-bit decoding): the decode-table lookup, and
 /// the quantisation with the clip count and the dither eight values at a time. They compute
 /// exactly what the scalar loops in `int_run` do (the same float operations).
 #[cfg(target_arch = "x86_64")]
-mod int_avx2 {
+mod table_avx2 {
     use super::IntSample;
     use std::arch::x86_64::*;
 
@@ -1061,16 +1085,14 @@ impl Pipeline {
         #[cfg(not(target_arch = "x86_64"))]
         let simd = false;
         #[cfg(target_arch = "x86_64")]
-        let wide = self.wide_curves(channels);
+        let arithmetic = self.arithmetic::<T>(channels);
         let mut clipped = 0;
-        // (The AVX-512 kernel needs no second buffer: none is zeroed for it.)
+        // (The arithmetic kernels need no second buffer: none is zeroed for them.)
         #[cfg(target_arch = "x86_64")]
-        let mut enc = if wide.is_some() { Vec::new() } else { vec![0.0f32; 3 * BLOCK] };
+        let mut enc = if arithmetic.is_some() { Vec::new() } else { vec![0.0f32; 3 * BLOCK] };
         #[cfg(not(target_arch = "x86_64"))]
         let mut enc = vec![0.0f32; 3 * BLOCK];
         let mut lin = [0.0f32; 3 * BLOCK];
-        #[cfg(target_arch = "x86_64")]
-        let planar = wide.is_some_and(|(dec, _)| super::int_avx512::planar::<T>(dec.as_ref()));
         for (block, db) in d.chunks_mut(channels * BLOCK).enumerate() {
             let source = match s {
                 Some(s) => match s.chunks(channels * BLOCK).nth(block) {
@@ -1087,28 +1109,26 @@ impl Pipeline {
             };
             let n = sb.len() / channels;
             #[cfg(target_arch = "x86_64")]
-            if let Some((dec, en)) = wide {
-                use super::int_avx512::{decode, encode, mix, PIXELS};
+            if let Some(kernel) = arithmetic {
                 let noise = dither_seed.map(|seed| block_offsets((offset + block * BLOCK) as u64, seed));
-                let m = &self.fast().1;
-                // SAFETY: `wide_curves` checked the CPU (`int_avx512::available`); the buffers
-                // hold the block's 3n values (3·BLOCK, BLOCK a multiple of PIXELS) and the
-                // noise 3·BLOCK.
+                let (m, pixels) = (&self.fast().1, kernel.pixels());
+                // SAFETY: `arithmetic` checked the CPU; the buffers hold the block's 3n values
+                // (3·BLOCK, BLOCK a multiple of each kernel's pixels) and the noise 3·BLOCK.
                 unsafe {
-                    if n.is_multiple_of(PIXELS) {
-                        decode(sb, &mut lin[..3 * n], dec.as_ref(), planar);
-                        clipped += mix(&mut lin[..3 * n], m, self.highlights, planar);
-                        encode(&lin[..3 * n], db, en.as_ref(), noise, planar);
+                    if n.is_multiple_of(pixels) {
+                        kernel.decode(sb, &mut lin[..3 * n]);
+                        clipped += kernel.mix(&mut lin[..3 * n], m, self.highlights);
+                        kernel.encode(&lin[..3 * n], db, noise);
                     } else {
                         // The run's last block, padded with black (never clipped) to whole
                         // vectors, so that every pixel takes this kernel whatever the split of
                         // the image into runs or tiles (the same codes for any split).
-                        let padded = 3 * n.next_multiple_of(PIXELS);
+                        let padded = 3 * n.next_multiple_of(pixels);
                         let mut codes = [T::from_u32(0); 3 * BLOCK];
                         codes[..3 * n].copy_from_slice(sb);
-                        decode(&codes[..padded], &mut lin[..padded], dec.as_ref(), planar);
-                        clipped += mix(&mut lin[..padded], m, self.highlights, planar);
-                        encode(&lin[..padded], &mut codes[..padded], en.as_ref(), noise, planar);
+                        kernel.decode(&codes[..padded], &mut lin[..padded]);
+                        clipped += kernel.mix(&mut lin[..padded], m, self.highlights);
+                        kernel.encode(&lin[..padded], &mut codes[..padded], noise);
                         db.copy_from_slice(&codes[..3 * n]);
                     }
                 }
@@ -1128,7 +1148,7 @@ impl Pipeline {
                     // SAFETY: the CPU has AVX2 and FMA (checked once below).
                     #[cfg(target_arch = "x86_64")]
                     unsafe {
-                        int_avx2::decode(sb, decode, lin)
+                        table_avx2::decode(sb, decode, lin)
                     };
                 } else {
                     for (q, a) in lin.chunks_exact_mut(3).zip(sb.chunks_exact(channels)) {
@@ -1145,7 +1165,7 @@ impl Pipeline {
                 #[cfg(target_arch = "x86_64")]
                 {
                     let noise = dither_seed.map(|seed| block_noise((offset + block * BLOCK) as u64, seed));
-                    clipped += unsafe { int_avx2::quantise(enc, db, noise) };
+                    clipped += unsafe { table_avx2::quantise(enc, db, noise) };
                 }
                 continue;
             }
@@ -1188,15 +1208,58 @@ impl Pipeline {
     }
 
     /// Which kernel converts 8/16-bit images with `channels` channels on this CPU:
-    /// "AVX-512 arithmetic" (`int_avx512`) or "tables" (the lookup tables, on every CPU the same
-    /// codes). Reports record it: the two can differ by a code.
+    /// "AVX-512 arithmetic" (`int_avx512`), "AVX2 arithmetic" (`int_avx2`) or "tables" (the
+    /// lookup tables, on every CPU the same codes). Reports record it: they can differ by a code.
     pub fn integer_kernel(&self, channels: usize) -> &'static str {
         #[cfg(target_arch = "x86_64")]
-        if self.wide_curves(channels).is_some() {
-            return "AVX-512 arithmetic";
+        if let Some(kernel) = self.arithmetic::<u16>(channels) {
+            return kernel.name();
         }
         let _ = channels;
         "tables"
+    }
+
+    /// The arithmetic kernel for `T` images with `channels` channels: AVX-512 where the CPU
+    /// and the curves allow it (`wide_curves`), else AVX2 (`avx2_curves`), else None (the
+    /// tables).
+    #[cfg(target_arch = "x86_64")]
+    fn arithmetic<T: IntSample>(&self, channels: usize) -> Option<Arithmetic<'_>> {
+        if let Some((decode, encode)) = self.wide_curves(channels) {
+            let planar = super::int_avx512::planar::<T>(decode.as_ref());
+            return Some(Arithmetic::Avx512 { decode: decode.as_ref(), encode: encode.as_ref(), planar });
+        }
+        self.avx2_curves(channels)
+            .map(|(decode, encode)| Arithmetic::Avx2 {
+                decode: decode.as_ref(),
+                encode: encode.as_ref(),
+                // 8-bit codes through a curve by the exact decoding of the 256 codes, from the
+                // L1 cache: 20 % faster than computing it on Zen 3 (16-bit codes: 10 % slower,
+                // their 256 KiB table misses the L1 cache).
+                table: (T::MAX == 255 && decode.is_some()).then(|| self.code_decoding::<T>()),
+            })
+    }
+
+    /// The curves of the AVX2 integer kernel (`int_avx2`: None inside for linear codes), or
+    /// None where it does not apply: a CPU without AVX2 and FMA, not RGB, gamut mapping, or a
+    /// curve that is not a linear toe and a shifted power whose quartics fit (`Curve::fits`).
+    #[cfg(target_arch = "x86_64")]
+    fn avx2_curves(
+        &self,
+        channels: usize,
+    ) -> Option<&(Option<super::int_avx2::Curve>, Option<super::int_avx2::Curve>)> {
+        use super::int_avx2::{available, Curve};
+        if channels != 3 || self.gamut != Gamut::Keep || self.kernels == IntKernels::Tables || !available() {
+            return None;
+        }
+        self.avx2
+            .get_or_init(|| {
+                let curve = |t: Transfer, decoding: bool| match t {
+                    Transfer::Linear => Some(None),
+                    t => t.toe_power_form().map(|c| Curve::new(c, decoding)).filter(Curve::fits).map(Some),
+                };
+                Some((curve(self.decode, true)?, curve(self.encode, false)?))
+            })
+            .as_ref()
     }
 
     /// The curves of the AVX-512 integer kernel (`int_avx512`: None inside for linear codes),
@@ -1209,7 +1272,7 @@ impl Pipeline {
         channels: usize,
     ) -> Option<&(Option<super::int_avx512::Curve>, Option<super::int_avx512::Curve>)> {
         use super::int_avx512::{available, Curve};
-        if channels != 3 || self.gamut != Gamut::Keep || self.tables_only || !available() {
+        if channels != 3 || self.gamut != Gamut::Keep || self.kernels != IntKernels::Fastest || !available() {
             return None;
         }
         // The curves' tables, built once.
@@ -1243,9 +1306,84 @@ impl Pipeline {
 
 /// Pixels per cache block in the float32 path.
 const BLOCK: usize = 1024;
-// The AVX-512 kernel takes whole blocks without padding.
+// The arithmetic kernels take whole blocks without padding.
 #[cfg(target_arch = "x86_64")]
-const _: () = assert!(BLOCK.is_multiple_of(super::int_avx512::PIXELS));
+const _: () = assert!(BLOCK.is_multiple_of(super::int_avx512::PIXELS) && BLOCK.is_multiple_of(super::int_avx2::PIXELS));
+
+/// An arithmetic integer kernel with its curves (`Pipeline::arithmetic`): the three stages of
+/// a block, each on whole multiples of `pixels()` pixels.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+enum Arithmetic<'a> {
+    /// `int_avx512`, interleaved or `planar` (8-bit codes with VBMI).
+    Avx512 { decode: Option<&'a super::int_avx512::Curve>, encode: Option<&'a super::int_avx512::Curve>, planar: bool },
+    /// `int_avx2`, with the codes decoded by the table of every code (`table`, 8-bit codes) or
+    /// by the curve.
+    Avx2 { decode: Option<&'a super::int_avx2::Curve>, encode: Option<&'a super::int_avx2::Curve>, table: Option<&'a [f32]> },
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Arithmetic<'_> {
+    /// The kernel's name, as `Pipeline::integer_kernel` reports it.
+    fn name(self) -> &'static str {
+        match self {
+            Arithmetic::Avx512 { .. } => "AVX-512 arithmetic",
+            Arithmetic::Avx2 { .. } => "AVX2 arithmetic",
+        }
+    }
+
+    /// The multiple of pixels each stage takes.
+    fn pixels(self) -> usize {
+        match self {
+            Arithmetic::Avx512 { .. } => super::int_avx512::PIXELS,
+            Arithmetic::Avx2 { .. } => super::int_avx2::PIXELS,
+        }
+    }
+
+    /// The codes decoded into `lin`.
+    ///
+    /// # Safety
+    /// The CPU has the kernel's features (as `Pipeline::arithmetic` checked); `codes.len()` is
+    /// a multiple of 3·`pixels()`, `lin` as long.
+    unsafe fn decode<T: IntSample>(self, codes: &[T], lin: &mut [f32]) {
+        // SAFETY: the caller's promise.
+        unsafe {
+            match self {
+                Arithmetic::Avx512 { decode, planar, .. } => super::int_avx512::decode(codes, lin, decode, planar),
+                Arithmetic::Avx2 { table: Some(table), .. } => table_avx2::decode(codes, table, lin),
+                Arithmetic::Avx2 { decode, .. } => super::int_avx2::decode(codes, lin, decode),
+            }
+        }
+    }
+
+    /// The matrix and the highlight blend on `lin`, in place; the count of pixels outside.
+    ///
+    /// # Safety
+    /// As `decode`, on what it wrote.
+    unsafe fn mix(self, lin: &mut [f32], m: &[[f32; 3]; 3], highlights: Option<HighlightBlend>) -> usize {
+        // SAFETY: the caller's promise.
+        unsafe {
+            match self {
+                Arithmetic::Avx512 { planar, .. } => super::int_avx512::mix(lin, m, highlights, planar),
+                Arithmetic::Avx2 { .. } => super::int_avx2::mix(lin, m, highlights),
+            }
+        }
+    }
+
+    /// `lin` encoded and quantised into `dst`, with the offsets `noise` (dither + ½) or ½.
+    ///
+    /// # Safety
+    /// As `decode`; `dst` and `noise` at least as long as `lin`.
+    unsafe fn encode<T: IntSample>(self, lin: &[f32], dst: &mut [T], noise: Option<&[f32]>) {
+        // SAFETY: the caller's promise.
+        unsafe {
+            match self {
+                Arithmetic::Avx512 { encode, planar, .. } => super::int_avx512::encode(lin, dst, encode, noise, planar),
+                Arithmetic::Avx2 { encode, .. } => super::int_avx2::encode(lin, dst, encode, noise),
+            }
+        }
+    }
+}
 
 #[cfg(test)]
 mod tests {
