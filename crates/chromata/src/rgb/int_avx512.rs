@@ -817,9 +817,9 @@ impl Step<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::rgb::color_space;
     use crate::rgb::gamut::Gamut;
     use crate::rgb::pipeline::Pipeline;
-    use crate::rgb::color_space;
 
     #[test]
     fn the_power_is_within_a_hundredth_of_a_code() {

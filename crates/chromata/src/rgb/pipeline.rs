@@ -1228,15 +1228,14 @@ impl Pipeline {
             let planar = super::int_avx512::planar::<T>(decode.as_ref());
             return Some(Arithmetic::Avx512 { decode: decode.as_ref(), encode: encode.as_ref(), planar });
         }
-        self.avx2_curves(channels)
-            .map(|(decode, encode)| Arithmetic::Avx2 {
-                decode: decode.as_ref(),
-                encode: encode.as_ref(),
-                // 8-bit codes through a curve by the exact decoding of the 256 codes, from the
-                // L1 cache: 20 % faster than computing it on Zen 3 (16-bit codes: 10 % slower,
-                // their 256 KiB table misses the L1 cache).
-                table: (T::MAX == 255 && decode.is_some()).then(|| self.code_decoding::<T>()),
-            })
+        self.avx2_curves(channels).map(|(decode, encode)| Arithmetic::Avx2 {
+            decode: decode.as_ref(),
+            encode: encode.as_ref(),
+            // 8-bit codes through a curve by the exact decoding of the 256 codes, from the
+            // L1 cache: 20 % faster than computing it on Zen 3 (16-bit codes: 10 % slower,
+            // their 256 KiB table misses the L1 cache).
+            table: (T::MAX == 255 && decode.is_some()).then(|| self.code_decoding::<T>()),
+        })
     }
 
     /// The curves of the AVX2 integer kernel (`int_avx2`: None inside for linear codes), or
@@ -1319,7 +1318,11 @@ enum Arithmetic<'a> {
     Avx512 { decode: Option<&'a super::int_avx512::Curve>, encode: Option<&'a super::int_avx512::Curve>, planar: bool },
     /// `int_avx2`, with the codes decoded by the table of every code (`table`, 8-bit codes) or
     /// by the curve.
-    Avx2 { decode: Option<&'a super::int_avx2::Curve>, encode: Option<&'a super::int_avx2::Curve>, table: Option<&'a [f32]> },
+    Avx2 {
+        decode: Option<&'a super::int_avx2::Curve>,
+        encode: Option<&'a super::int_avx2::Curve>,
+        table: Option<&'a [f32]>,
+    },
 }
 
 #[cfg(target_arch = "x86_64")]
