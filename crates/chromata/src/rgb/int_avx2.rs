@@ -8,7 +8,9 @@
 //! - the octave's factor 2^(g·e), for the 64 octaves of [2^−63, 1], is the product of two
 //!   8-entry tables indexed by e's low and high three bits, 2^(g·8(a − 7))·2^(g·(b − 7)) for
 //!   e = 8a + b (exactly 1·1 in the top octave, where most codes are; elsewhere one rounding
-//!   more, under 1e-7 relative);
+//!   more, under 1e-7 relative); where every argument used is in the top eight octaves
+//!   (`Curve::narrow`: sRGB's and ROMM's decoding, BT.709's both ways), the second factor is 1
+//!   and one permute does (10 % of the 16-bit kernel);
 //! - m^g is a quartic on one of eight segments of [1, 2) (six coefficients, the constant kept to
 //!   twice float32's precision), where `int_avx512` takes a cubic on sixteen: one permute a
 //!   coefficient instead of two and a blend. Within 1.2e-8 relative for the named curves'
@@ -122,13 +124,16 @@ fn registers<const FINE: bool>(power: &Power) -> PowerRegisters {
 /// overlaps the iterations of the callers' loops by itself.
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn power<const FINE: bool>(x: __m256, r: &PowerRegisters) -> __m256 {
+fn power<const FINE: bool, const NARROW: bool>(x: __m256, r: &PowerRegisters) -> __m256 {
     let bits = _mm256_castps_si256(x);
     // `vpermps` reads the index's low three bits: of the biased exponent e (64 + 8a + b), b;
-    // of e/8, a.
+    // of e/8, a. In the top eight octaves (`NARROW`: x ≥ 2^−7) a = 7, whose factor is 1.
     let e = _mm256_srli_epi32::<23>(bits);
-    let octave =
-        _mm256_mul_ps(_mm256_permutevar8x32_ps(r.high, _mm256_srli_epi32::<3>(e)), _mm256_permutevar8x32_ps(r.low, e));
+    let octave = if NARROW {
+        _mm256_permutevar8x32_ps(r.low, e)
+    } else {
+        _mm256_mul_ps(_mm256_permutevar8x32_ps(r.high, _mm256_srli_epi32::<3>(e)), _mm256_permutevar8x32_ps(r.low, e))
+    };
     // m's top three fraction bits, the segment; the other twenty, the position in it.
     let segment = _mm256_srli_epi32::<20>(bits);
     let t = _mm256_cvtepi32_ps(_mm256_and_si256(bits, _mm256_set1_epi32(0xF_FFFF)));
@@ -154,6 +159,10 @@ pub struct Curve {
     power: Power,
     /// Whether the power's quartics fit (see `fits`), decided when built.
     fits: bool,
+    /// Whether every argument of the power that is used (those of the values above the toe)
+    /// is in the top eight octaves, [2^−7, 1], whose factors one permute looks up: sRGB's and
+    /// ROMM's decoding, BT.709's both ways.
+    narrow: bool,
 }
 
 impl Curve {
@@ -165,6 +174,10 @@ impl Curve {
         // 2^−62 stand for their power, which is then under 0.02 of a 16-bit code.
         let pure_encoding = !decoding && c.toe == 0.0 && c.toe_decoded == 0.0;
         let fits = power.error.0 <= 3e-8 && power.error.1 <= 2e-5 && !(pure_encoding && g < 0.35);
+        // The least argument used: (y + a − 1)/a at the decoding's toe, or the encoding's toe
+        // (a pure power: none, its arguments reach 2^−63).
+        let least = if decoding { (c.toe_decoded + c.a - 1.0) / c.a } else { c.toe };
+        let narrow = least >= 2f64.powi(-7);
         Curve {
             a: c.a as f32,
             toe: c.toe as f32,
@@ -172,6 +185,7 @@ impl Curve {
             toe_decoded: c.toe_decoded as f32,
             power,
             fits,
+            narrow,
         }
     }
 
@@ -226,7 +240,8 @@ pub unsafe fn decode<T: IntSample>(codes: &[T], lin: &mut [f32], curve: Option<&
                 // code above the toe; the toe's codes (code 0 among them, so that a pure power
                 // decodes it to 0 exactly) take the toe.
                 let (scale, offset) = (_mm256_set1_ps(1.0 / (max * c.a)), _mm256_set1_ps((c.a - 1.0) / c.a));
-                let x = power::<true>(_mm256_fmadd_ps(code, scale, offset), r);
+                let u = _mm256_fmadd_ps(code, scale, offset);
+                let x = if c.narrow { power::<true, true>(u, r) } else { power::<true, false>(u, r) };
                 let (toe, slope) =
                     (_mm256_set1_ps((c.toe_decoded * max).max(0.5)), _mm256_set1_ps(1.0 / (max * c.slope)));
                 let below = _mm256_cmp_ps::<_CMP_LT_OQ>(code, toe);
@@ -382,7 +397,12 @@ unsafe fn encode_with<T: IntSample, const DITHER: bool>(
             let e = match (curve, &registers) {
                 (Some(c), Some(r)) => {
                     let u = _mm256_max_ps(x, least);
-                    let e = if fine { power::<true>(u, r) } else { power::<false>(u, r) };
+                    let e = match (fine, c.narrow) {
+                        (true, true) => power::<true, true>(u, r),
+                        (true, false) => power::<true, false>(u, r),
+                        (false, true) => power::<false, true>(u, r),
+                        (false, false) => power::<false, false>(u, r),
+                    };
                     let (a, a1, slope) = (_mm256_set1_ps(c.a), _mm256_set1_ps(c.a - 1.0), _mm256_set1_ps(c.slope));
                     let below = _mm256_cmp_ps::<_CMP_LT_OQ>(x, toe);
                     _mm256_blendv_ps(_mm256_fmsub_ps(a, e, a1), _mm256_mul_ps(x, slope), below)
@@ -440,13 +460,13 @@ mod tests {
         let uniform = (0..1u32 << 22).map(|k| (k as f32 + 0.5) / (1u32 << 22) as f32);
         let logs = (0..1u32 << 18).map(|k| (-63.0 * (1.0 - k as f64 / (1u32 << 18) as f64)).exp2() as f32);
         let xs: Vec<f32> = uniform.chain(logs).collect();
-        fn run<const FINE: bool>(tables: &Power, xs: &[f32]) -> Vec<f32> {
+        fn run<const FINE: bool, const NARROW: bool>(tables: &Power, xs: &[f32]) -> Vec<f32> {
             // SAFETY: the CPU has the features (checked by the caller); 8 floats a step.
             unsafe {
                 let r = registers::<FINE>(tables);
                 let mut out = vec![0f32; xs.len()];
                 for (x, o) in xs.chunks_exact(8).zip(out.chunks_exact_mut(8)) {
-                    _mm256_storeu_ps(o.as_mut_ptr(), power::<FINE>(_mm256_loadu_ps(x.as_ptr()), &r));
+                    _mm256_storeu_ps(o.as_mut_ptr(), power::<FINE, NARROW>(_mm256_loadu_ps(x.as_ptr()), &r));
                 }
                 out
             }
@@ -456,11 +476,18 @@ mod tests {
                 let power = Power::new(p);
                 assert!(power.error.0 < 1.2e-8, "x^{p}: the quartics' error {}", power.error.0);
                 assert!(power.error.1 < 2e-7, "x^{p}: the cubics' error {}", power.error.1);
-                for (out, codes) in [(run::<true>(&power, &xs), 65535.0), (run::<false>(&power, &xs), 255.0)] {
+                let (fine, coarse) = (run::<true, false>(&power, &xs), run::<false, false>(&power, &xs));
+                for (out, codes) in [(&fine, 65535.0), (&coarse, 255.0)] {
                     let worst =
-                        xs.iter().zip(&out).map(|(x, o)| (*o as f64 - (*x as f64).powf(p)).abs()).fold(0.0, f64::max);
+                        xs.iter().zip(out).map(|(x, o)| (*o as f64 - (*x as f64).powf(p)).abs()).fold(0.0, f64::max);
                     assert!(worst * codes < 0.01, "x^{p}: {} of a code of {codes}", worst * codes);
                 }
+                // In the top eight octaves the narrow form (one permute for the octave) gives
+                // the same bits: the other factor there is 2⁰ = 1.
+                let top: Vec<usize> = (0..xs.len()).filter(|&i| xs[i] >= 1.0 / 128.0).collect();
+                let (fine_narrow, coarse_narrow) = (run::<true, true>(&power, &xs), run::<false, true>(&power, &xs));
+                assert!(top.iter().all(|&i| fine[i].to_bits() == fine_narrow[i].to_bits()), "x^{p}");
+                assert!(top.iter().all(|&i| coarse[i].to_bits() == coarse_narrow[i].to_bits()), "x^{p}");
             }
         }
     }
