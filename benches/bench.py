@@ -533,7 +533,8 @@ def bench_kernels(width: int = 6000, height: int = 4000) -> None:
             [lambda: img.copy(), lambda: np.copyto(work, img), lambda: t_srgb.apply(img), lambda: t_srgb.apply(work, out=work)]
         )
         record(f"sRGB decode → matrix → Rec.2020 encode, 24 MP {name}, {threads} threads (fresh output)", "a numpy copy of the image (fresh pages)",
-               t_ours, copies[name], f"kernel = {t_ours / copies[name]:.1f}× a fresh copy, {t_ours / t_copy_pre:.1f}× a copy into existing pages")
+               t_ours, copies[name], f"kernel = {t_ours / copies[name]:.1f}× a fresh copy, {t_ours / t_copy_pre:.1f}× a copy into existing pages"
+               + ("" if dtype == np.float32 else f"; {t_srgb.integer_kernel()}"))
         if ocio is not None:
             # sRGB and BT.2020 as OCIO's ExponentWithLinear (forward: encoded → linear).
             srgb_curve = ocio.ExponentWithLinearTransform(gamma=[2.4] * 3 + [1.0], offset=[0.055] * 3 + [0.0])

@@ -11,11 +11,14 @@ use super::{color_space, transfer::Transfer};
 const WIDE: &str = "AVX-512 arithmetic";
 const AVX2: &str = "AVX2 arithmetic";
 
+/// How a test builds the pipeline that takes a kernel.
+type Build = fn(Pipeline) -> Pipeline;
+
 /// The arithmetic kernels this CPU runs, each with how to build a pipeline that takes it: the
 /// AVX-512 kernel where the CPU has it, and the AVX2 kernel where it has AVX2 (on an AVX-512
 /// CPU, by `without_avx512`).
-fn kernels() -> Vec<(&'static str, fn(Pipeline) -> Pipeline)> {
-    let mut kernels: Vec<(&'static str, fn(Pipeline) -> Pipeline)> = Vec::new();
+fn kernels() -> Vec<(&'static str, Build)> {
+    let mut kernels: Vec<(&'static str, Build)> = Vec::new();
     if super::int_avx512::available() {
         kernels.push((WIDE, |p| p));
     }
@@ -112,7 +115,7 @@ fn black_stays_black_and_white_stays_white_whatever_the_dither() {
     let near = crate::math::Mat3([[1.0, 1e-9, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
     fn run<T: IntSample + Into<u32> + Copy + Default>(p: &Pipeline) {
         let n = 3 * 64 * 80;
-        for (code, expected) in [(0u32, 0u32), (T::MAX as u32, T::MAX as u32)] {
+        for (code, expected) in [(0u32, 0u32), (T::MAX, T::MAX)] {
             let src = vec![T::from_u32(code); n];
             for seed in [Some(1), Some(2), Some(0x5EED)] {
                 let mut out = vec![T::default(); n];

@@ -415,11 +415,15 @@ pub struct Pipeline {
     decode_u16: OnceLock<Vec<f32>>,
     /// The curves of the AVX-512 integer kernel, built on first use (None: it does not apply).
     #[cfg(target_arch = "x86_64")]
-    wide: OnceLock<Option<(Option<super::int_avx512::Curve>, Option<super::int_avx512::Curve>)>>,
+    wide: OnceLock<KernelCurves<super::int_avx512::Curve>>,
     /// The curves of the AVX2 integer kernel, likewise.
     #[cfg(target_arch = "x86_64")]
-    avx2: OnceLock<Option<(Option<super::int_avx2::Curve>, Option<super::int_avx2::Curve>)>>,
+    avx2: OnceLock<KernelCurves<super::int_avx2::Curve>>,
 }
+
+/// The decoding and encoding curves of an arithmetic integer kernel (None inside: linear
+/// codes), or None where the kernel does not apply.
+type KernelCurves<C> = Option<(Option<C>, Option<C>)>;
 
 /// Which kernels may convert a pipeline's 8/16-bit images: the fastest the CPU and the curves
 /// allow (AVX-512 arithmetic, then AVX2 arithmetic, then the tables), the AVX2 arithmetic or
