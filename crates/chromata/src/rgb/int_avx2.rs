@@ -314,20 +314,18 @@ fn matrix8(
     if let (Some(h), Some(knee)) = (highlights, knee) {
         let above = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(_mm256_min_ps(_mm256_min_ps(r, g), b), knee));
         if above != 0 {
-            // The few pixels above the knee, one by one.
-            let [pr, pg, pb, mut px, mut py, mut pz] = [r, g, b, x, y, z].map(|v| {
-                let mut a = [0f32; 8];
-                // SAFETY: 8 floats in a.
-                unsafe { _mm256_storeu_ps(a.as_mut_ptr(), v) };
+            let planes = |v: [__m256; 3]| {
+                let mut a = [[0f32; 8]; 3];
+                for (a, v) in a.iter_mut().zip(v) {
+                    // SAFETY: 8 floats in a.
+                    unsafe { _mm256_storeu_ps(a.as_mut_ptr(), v) };
+                }
                 a
-            });
-            for lane in (0..8).filter(|&l| above & (1 << l) != 0) {
-                let o = h.apply([pr[lane], pg[lane], pb[lane]], [px[lane], py[lane], pz[lane]]);
-                (px[lane], py[lane], pz[lane]) = (o[0], o[1], o[2]);
-            }
+            };
+            let mut o = planes([x, y, z]);
+            h.apply_lanes(above as u32, &planes([r, g, b]), &mut o);
             // SAFETY: 8 floats in each.
-            (x, y, z) =
-                unsafe { (_mm256_loadu_ps(px.as_ptr()), _mm256_loadu_ps(py.as_ptr()), _mm256_loadu_ps(pz.as_ptr())) };
+            [x, y, z] = o.map(|p| unsafe { _mm256_loadu_ps(p.as_ptr()) });
         }
     }
     [x, y, z]
@@ -499,24 +497,7 @@ mod tests {
         if !available() {
             return;
         }
-        let edges = [
-            0.0f32,
-            -0.0,
-            1.0,
-            f32::from_bits(1.0f32.to_bits() + 1),
-            f32::from_bits(1.0f32.to_bits() - 1),
-            f32::from_bits(1),
-            -f32::from_bits(1),
-            0.5,
-            -0.5,
-            2.0,
-            f32::INFINITY,
-            f32::NEG_INFINITY,
-            f32::NAN,
-            -f32::NAN,
-            f32::MIN_POSITIVE,
-            -1.0,
-        ];
+        let edges = crate::rgb::int_tests::EDGES;
         for a in edges {
             for b in edges {
                 for lanes in edges.chunks_exact(8) {

@@ -541,20 +541,18 @@ fn matrix16(
     if let (Some(h), Some(knee)) = (highlights, knee) {
         let above = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(_mm512_min_ps(_mm512_min_ps(r, g), b), knee);
         if above != 0 {
-            // The few pixels above the knee, one by one.
-            let [pr, pg, pb, mut px, mut py, mut pz] = [r, g, b, x, y, z].map(|v| {
-                let mut a = [0f32; 16];
-                // SAFETY: 16 floats in a.
-                unsafe { _mm512_storeu_ps(a.as_mut_ptr(), v) };
+            let planes = |v: [__m512; 3]| {
+                let mut a = [[0f32; 16]; 3];
+                for (a, v) in a.iter_mut().zip(v) {
+                    // SAFETY: 16 floats in a.
+                    unsafe { _mm512_storeu_ps(a.as_mut_ptr(), v) };
+                }
                 a
-            });
-            for lane in (0..16).filter(|&l| above & (1 << l) != 0) {
-                let o = h.apply([pr[lane], pg[lane], pb[lane]], [px[lane], py[lane], pz[lane]]);
-                (px[lane], py[lane], pz[lane]) = (o[0], o[1], o[2]);
-            }
+            };
+            let mut o = planes([x, y, z]);
+            h.apply_lanes(above as u32, &planes([r, g, b]), &mut o);
             // SAFETY: 16 floats in each.
-            (x, y, z) =
-                unsafe { (_mm512_loadu_ps(px.as_ptr()), _mm512_loadu_ps(py.as_ptr()), _mm512_loadu_ps(pz.as_ptr())) };
+            [x, y, z] = o.map(|p| unsafe { _mm512_loadu_ps(p.as_ptr()) });
         }
     }
     [x, y, z]
@@ -880,24 +878,7 @@ mod tests {
         if !available() {
             return;
         }
-        let edges = [
-            0.0f32,
-            -0.0,
-            1.0,
-            f32::from_bits(1.0f32.to_bits() + 1),
-            f32::from_bits(1.0f32.to_bits() - 1),
-            f32::from_bits(1),
-            -f32::from_bits(1),
-            0.5,
-            -0.5,
-            2.0,
-            f32::INFINITY,
-            f32::NEG_INFINITY,
-            f32::NAN,
-            -f32::NAN,
-            f32::MIN_POSITIVE,
-            -1.0,
-        ];
+        let edges = crate::rgb::int_tests::EDGES;
         for a in edges {
             for b in edges {
                 // Lane k: (a, b, edges[k]) and the channels turned about.

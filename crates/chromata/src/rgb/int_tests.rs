@@ -11,6 +11,27 @@ use super::{color_space, transfer::Transfer};
 const WIDE: &str = "AVX-512 arithmetic";
 const AVX2: &str = "AVX2 arithmetic";
 
+/// The edges of the clip count's bit test (each kernel's `outside_unit`): ±0, 1 and its
+/// neighbours, the smallest subnormals, ±∞, NaN of both signs, values inside and outside.
+pub(super) const EDGES: [f32; 16] = [
+    0.0,
+    -0.0,
+    1.0,
+    f32::from_bits(1.0f32.to_bits() + 1),
+    f32::from_bits(1.0f32.to_bits() - 1),
+    f32::from_bits(1),
+    -f32::from_bits(1),
+    0.5,
+    -0.5,
+    2.0,
+    f32::INFINITY,
+    f32::NEG_INFINITY,
+    f32::NAN,
+    -f32::NAN,
+    f32::MIN_POSITIVE,
+    -1.0,
+];
+
 /// How a test builds the pipeline that takes a kernel.
 type Build = fn(Pipeline) -> Pipeline;
 

@@ -505,6 +505,16 @@ impl HighlightBlend {
         }
     }
 
+    /// `apply` on the lanes set in `lanes` (bit l: lane l) of N pixels held as planes: `rgb`
+    /// the inputs, `o` the adapted colours, blended in place. The arithmetic kernels' few
+    /// pixels above the knee, one by one, as the table path computes them.
+    pub fn apply_lanes<const N: usize>(&self, lanes: u32, rgb: &[[f32; N]; 3], o: &mut [[f32; N]; 3]) {
+        for l in (0..N).filter(|&l| lanes & (1 << l) != 0) {
+            let out = self.apply([rgb[0][l], rgb[1][l], rgb[2][l]], [o[0][l], o[1][l], o[2][l]]);
+            (o[0][l], o[1][l], o[2][l]) = (out[0], out[1], out[2]);
+        }
+    }
+
     /// Blends the adapted colour `o` towards the input `rgb` (linear light).
     #[inline]
     pub fn apply(&self, rgb: [f32; 3], o: [f32; 3]) -> [f32; 3] {
