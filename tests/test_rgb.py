@@ -1,5 +1,6 @@
 """RGB colour spaces, transfer functions, conversions and gamut mapping."""
 
+import os
 import pickle
 
 import numpy as np
@@ -289,6 +290,28 @@ def test_integer_arrays_are_codes_within_one_code_of_the_exact_pipeline(space, d
     exact = np.clip(c.RGB_to_RGB(codes.astype(np.float64) / top, space, "ACEScg") * top, 0, top)
     assert np.abs(got - exact).max() <= 1.0
     assert c.RGB_to_RGB(np.array([top, top, top], dtype), space, space, decode=True, encode=True).tolist() == [top, top, top]
+
+
+def test_integer_kernel_names_the_kernel_this_cpu_runs():
+    """Issue 16: which kernel converts 8/16-bit images: the AVX-512 arithmetic where the CPU
+    has AVX-512 (and CHROMATA_AVX512 is not 0), else the AVX2 arithmetic where it has AVX2
+    and FMA, for RGB codes with toe-and-power curves; the tables for gamut mapping, for
+    other channel counts, and on other CPUs."""
+    flags = set()
+    if os.path.exists("/proc/cpuinfo"):
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("flags"):
+                flags = set(line.split(":", 1)[1].split())
+                break
+    wide = {"avx512f", "avx512bw", "avx512dq", "avx512vl", "popcnt"} <= flags and os.environ.get("CHROMATA_AVX512") != "0"
+    expected = "AVX-512 arithmetic" if wide else "AVX2 arithmetic" if {"avx2", "fma"} <= flags else "tables"
+    if not flags:
+        pytest.skip("no /proc/cpuinfo to read the CPU's features from")
+    t = c.Transform("sRGB", "Rec.2020", decode=True, encode=True)
+    assert t.integer_kernel() == expected
+    assert c.Transform("Adobe RGB (1998)", "ProPhoto RGB", decode=True, encode=True).integer_kernel() == expected
+    assert t.integer_kernel(4) == "tables"
+    assert c.Transform("sRGB", "Rec.2020", decode=True, encode=True, gamut="clip").integer_kernel() == "tables"
 
 
 @pytest.mark.parametrize("dtype", [np.float32, np.float64, np.uint8, np.uint16])

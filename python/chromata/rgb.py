@@ -543,6 +543,21 @@ class Transform:
     def __call__(self, RGB: ArrayLike, out: NDArray[Any] | None = None) -> NDArray[Any]:
         return self.apply(RGB, out=out)
 
+    def integer_kernel(self, channels: int = 3) -> str:
+        """The kernel that converts this transform's uint8 / uint16 images of `channels`
+        channels on this CPU: "AVX-512 arithmetic", "AVX2 arithmetic" (RGB codes whose curves
+        are a linear toe and a power, computed) or "tables" (the others, and CPUs without
+        AVX2). Their codes can differ by one where either rounds the other way.
+
+        Examples
+        --------
+        >>> import chromata
+        >>> chromata.Transform("sRGB", "Rec.2020", decode=True, encode=True).integer_kernel() in (
+        ...     "AVX-512 arithmetic", "AVX2 arithmetic", "tables")
+        True
+        """
+        return str(self._pipe.integer_kernel(int(channels)))
+
     def apply(self, RGB: ArrayLike, out: NDArray[Any] | None = None) -> NDArray[Any]:
         """Converts `(..., 3)` values; float32 in → float32 out, float64 in → float64 out.
         uint8 / uint16 arrays are image codes (value = code / 255 or / 65535): they go through
