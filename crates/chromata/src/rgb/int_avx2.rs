@@ -1,5 +1,5 @@
 //! The 8/16-bit RGB kernel of `Pipeline::apply_int` on CPUs with AVX2 and FMA but not AVX-512
-//! (or with `CHROMATA_AVX512=0`): decode → 3×3 matrix → encode → dither → quantise, eight values
+//! (or with `CHROMATA_AVX512=0`, or for curves whose exponents the AVX-512 cubics miss): decode → 3×3 matrix → encode → dither → quantise, eight values
 //! an instruction, the arithmetic of `int_avx512` on half as many lanes, in place of the lookup
 //! tables (whose loads and segment lookups were half of the table kernel's time on AVX2).
 //!
