@@ -292,6 +292,26 @@ def test_integer_arrays_are_codes_within_one_code_of_the_exact_pipeline(space, d
     assert c.RGB_to_RGB(np.array([top, top, top], dtype), space, space, decode=True, encode=True).tolist() == [top, top, top]
 
 
+@pytest.mark.parametrize("dtype", ["u1", "u2", "f4", "f8"])
+def test_big_endian_arrays_convert_as_their_native_twins(dtype):
+    """Issue 16 (integer arrays must be codes, never raw numbers through the float path): a
+    big-endian uint16 array is codes too, and a big-endian float32 array stays float32. Found
+    by trying byte orders this session: '>u2' came back as float64 numbers from 0 to 65535
+    (the float path on the raw codes), because `dtype == np.uint16` is False for '>u2'. A
+    non-native `out` is refused with the reason (one-byte codes have no byte order)."""
+    top = {"u1": 255, "u2": 65535}.get(dtype, 1)
+    x = (np.random.default_rng(4).uniform(0, 1, (7, 5, 3)) * top).astype("<" + dtype)
+    big = x.astype(">" + dtype)
+    t = c.Transform("sRGB", "Display P3", decode=True, encode=True)
+    want = t.apply(x)
+    for got in (t.apply(big), c.RGB_to_RGB(big, "sRGB", "Display P3", decode=True, encode=True), t.apply(big, out=np.empty_like(x))):
+        assert got.dtype == want.dtype and got.dtype.isnative
+        np.testing.assert_array_equal(got, want)
+    if dtype != "u1":
+        with pytest.raises(ValueError, match="native byte order"):
+            t.apply(x, out=np.empty(x.shape, ">" + dtype))
+
+
 def test_integer_kernel_names_the_kernel_this_cpu_runs():
     """Issue 16: which kernel converts 8/16-bit images: the AVX-512 arithmetic where the CPU
     has AVX-512 (and CHROMATA_AVX512 is not 0), else the AVX2 arithmetic where it has AVX2

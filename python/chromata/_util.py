@@ -80,6 +80,14 @@ def broadcast_pair(a: NDArray[Any], b: NDArray[Any], what: str) -> tuple[NDArray
     return x, y
 
 
+def native(a: NDArray[Any]) -> NDArray[Any]:
+    """`a` in native byte order: itself when it is, else a converted copy (the core reads
+    native numbers only, and dtype comparisons such as `== np.uint16` fail on '>u2')."""
+    if a.dtype.kind in "uif" and not a.dtype.isnative:
+        return a.astype(a.dtype.newbyteorder("="))
+    return a
+
+
 def as_float(a: Any, what: str = "input") -> NDArray[Any]:
     """`a` as a float32 or float64 array (float32 stays float32, everything else float64)."""
     if type(a) is np.ndarray and (a.dtype is _FLOAT64 or a.dtype is _FLOAT32):
@@ -93,9 +101,7 @@ def as_float(a: Any, what: str = "input") -> NDArray[Any]:
 def image_array(image: Any, what: str = "image") -> NDArray[Any]:
     """An image's samples as an array of a supported type (uint8, uint16, float16, float32,
     float64) in native byte order; other types are refused with what to do instead."""
-    a = np.asarray(image)
-    if a.dtype.kind in "uif" and a.dtype.byteorder not in ("=", "|"):
-        a = a.astype(a.dtype.newbyteorder("="))
+    a = native(np.asarray(image))
     if a.dtype in (np.uint8, np.uint16, np.float16, np.float32, np.float64):
         return a
     if a.dtype.kind in "iu":

@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _core
 from .adaptation import _is_linear, chromatic_adaptation, matrix_chromatic_adaptation
 from .colorimetry import XYZ_to_xy, xy_to_XYZ
-from ._util import _pipeline, as_float64, same_buffer, warn_if_percent_scale
+from ._util import _pipeline, as_float64, native, same_buffer, warn_if_percent_scale
 
 __all__ = [
     "sample_RGB_colourspace_volume_MonteCarlo",
@@ -463,7 +463,7 @@ def color_space(name: str | ColorSpace) -> ColorSpace:
 
 
 def _as_float(a: ArrayLike) -> NDArray[Any]:
-    arr = np.asarray(a)
+    arr = native(np.asarray(a))
     if arr.dtype == np.float32 or arr.dtype == np.float64:
         return arr
     if arr.dtype == np.float16:
@@ -582,7 +582,7 @@ class Transform:
         """
         if out is not None:
             return self._apply_out(RGB, out)
-        codes = np.asarray(RGB)
+        codes = native(np.asarray(RGB))
         if codes.dtype == np.uint8 or codes.dtype == np.uint16:
             return self._apply_codes(codes)
         a = _as_float(RGB)
@@ -601,7 +601,9 @@ class Transform:
     def _apply_out(self, RGB: ArrayLike, out: NDArray[Any]) -> NDArray[Any]:
         if not isinstance(out, np.ndarray):
             raise TypeError(f"out must be a numpy array, got {type(out).__name__}")
-        src = np.asarray(RGB)
+        if not out.dtype.isnative:
+            raise ValueError(f"out must be in native byte order, got {out.dtype.str}")
+        src = native(np.asarray(RGB))
         if src.dtype in (np.uint8, np.uint16, np.float32, np.float64):
             dtype = src.dtype
         else:
