@@ -2,6 +2,7 @@
 
 import os
 import pickle
+import warnings
 
 import numpy as np
 import pytest
@@ -214,7 +215,8 @@ def test_layouts_dtypes_and_bad_input():
     out = c.RGB_to_RGB(codes, "sRGB", "ACEScg")
     assert out.dtype == np.uint8
     assert np.abs(out - np.clip(c.RGB_to_RGB(codes / 255.0, "sRGB", "ACEScg") * 255, 0, 255)).max() <= 1
-    assert c.RGB_to_RGB(codes.astype(np.int64), "sRGB", "ACEScg").dtype == np.float64  # other integers: numbers
+    with pytest.warns(c.ChromataWarning, match="taken as numbers"):  # other integers: numbers
+        assert c.RGB_to_RGB(codes.astype(np.int64), "sRGB", "ACEScg").dtype == np.float64
     with pytest.raises(ValueError, match=r"shape \(\.\.\., 3\)"):
         c.RGB_to_RGB(np.ones((4, 4)), "sRGB", "ACEScg")
     with pytest.raises(ValueError, match="ACEScg"):
@@ -310,6 +312,23 @@ def test_big_endian_arrays_convert_as_their_native_twins(dtype):
     if dtype != "u1":
         with pytest.raises(ValueError, match="native byte order"):
             t.apply(x, out=np.empty(x.shape, ">" + dtype))
+
+
+def test_other_integer_arrays_are_numbers_with_a_warning_when_they_look_like_codes():
+    """Only uint8/uint16 arrays are image codes; other integer arrays are numbers, as in
+    colour-science. Values above 1 there are most likely codes of another type, so they warn
+    (the result is still the numbers'); a list of small integers does not."""
+    t = c.Transform("sRGB", "Display P3", decode=True, encode=True)
+    for a in (np.array([[-5, 100, 30000]], np.int16), np.array([[1, 2, 3]], np.uint32), [[255, 128, 0]]):
+        with pytest.warns(c.ChromataWarning, match="taken as numbers"):
+            got = t.apply(a)
+        np.testing.assert_array_equal(got, t.apply(np.asarray(a, dtype=np.float64)))
+        with pytest.warns(c.ChromataWarning, match="taken as numbers"):
+            c.RGB_to_RGB(a, "sRGB", "Display P3", decode=True, encode=True, out=np.empty(np.shape(a)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        t.apply([1, 0, 0])
+        t.apply(np.zeros((0, 3), np.int32))
 
 
 def test_integer_kernel_names_the_kernel_this_cpu_runs():

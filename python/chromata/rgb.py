@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _core
 from .adaptation import _is_linear, chromatic_adaptation, matrix_chromatic_adaptation
 from .colorimetry import XYZ_to_xy, xy_to_XYZ
-from ._util import _pipeline, as_float64, native, same_buffer, warn_if_percent_scale
+from ._util import ChromataWarning, _pipeline, as_float64, native, same_buffer, warn_if_percent_scale
 
 __all__ = [
     "sample_RGB_colourspace_volume_MonteCarlo",
@@ -462,6 +462,22 @@ def color_space(name: str | ColorSpace) -> ColorSpace:
     return _builtin_space(name)
 
 
+def _warn_if_integer_numbers(a: NDArray[Any]) -> None:
+    """Warns when an integer array other than uint8/uint16 holds values above 1: it is taken
+    as numbers (as colour-science takes it), but such values are far more often image codes
+    (int16, int32, uint32 from another library) than linear light. Lists of small integers
+    (`[1, 0, 0]`) stay silent."""
+    if a.dtype.kind in "iu" and a.dtype not in (np.uint8, np.uint16) and a.size and a.max() > 1:
+        import warnings
+
+        warnings.warn(
+            f"RGB of type {a.dtype} is taken as numbers, not image codes (only uint8 and uint16 arrays are "
+            f"codes; its largest value is {a.max()}): pass uint16 codes, or divide by the largest code",
+            ChromataWarning,
+            stacklevel=3,
+        )
+
+
 def _as_float(a: ArrayLike) -> NDArray[Any]:
     arr = native(np.asarray(a))
     if arr.dtype == np.float32 or arr.dtype == np.float64:
@@ -563,7 +579,8 @@ class Transform:
         uint8 / uint16 arrays are image codes (value = code / 255 or / 65535): they go through
         the integer kernel and come back as codes of the same type, rounded to nearest
         (clipped to the code range, not dithered; `white_balance` and the image functions
-        dither). Other integer arrays, and lists, are plain numbers.
+        dither). Other integer arrays, and lists, are plain numbers (a `ChromataWarning` when
+        an integer array holds values above 1: most likely codes of another type).
 
         `out`, as in numpy: an array of the result's shape and dtype, C-contiguous and
         writable, that receives the result (and is returned); `out=RGB` converts in place
@@ -585,6 +602,7 @@ class Transform:
         codes = native(np.asarray(RGB))
         if codes.dtype == np.uint8 or codes.dtype == np.uint16:
             return self._apply_codes(codes)
+        _warn_if_integer_numbers(codes)
         a = _as_float(RGB)
         if not self._nonlinear:
             return np.asarray(self._pipe.apply(a))
@@ -604,6 +622,7 @@ class Transform:
         if not out.dtype.isnative:
             raise ValueError(f"out must be in native byte order, got {out.dtype.str}")
         src = native(np.asarray(RGB))
+        _warn_if_integer_numbers(src)
         if src.dtype in (np.uint8, np.uint16, np.float32, np.float64):
             dtype = src.dtype
         else:
