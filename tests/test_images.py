@@ -297,6 +297,25 @@ def test_white_balance_command(tmp_path):
         ro.chmod(0o700)
 
 
+def test_white_balance_refuses_outputs_it_cannot_make_up_front(tmp_path):
+    img = (np.random.default_rng(4).uniform(0.2, 0.8, (12, 16, 3)) * 65535).astype(np.uint16)
+    for name in ["a.png", "b.tif"]:
+        c.write_image(tmp_path / name, img)
+    inputs = [str(tmp_path / "a.png"), str(tmp_path / "b.tif")]
+    # Several inputs and an output that names an image file: a typo, not a folder to make.
+    r = run("white-balance", *inputs, "-o", str(tmp_path / "result.tif"), "--from", "A")
+    assert r.returncode == 2 and "names an image file" in r.stderr and "Traceback" not in r.stderr
+    assert not (tmp_path / "result.tif").exists()
+    # One output file in a folder that does not exist: refused before any work, with the fix.
+    r = run("white-balance", inputs[0], "-o", str(tmp_path / "missing" / "x.png"), "--from", "A")
+    assert r.returncode == 2 and "does not exist" in r.stderr and "mkdir -p" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and not (tmp_path / "missing").exists()
+    # A folder without an image extension is still made for several inputs.
+    r = run("white-balance", *inputs, "-o", str(tmp_path / "made"), "--from", "A")
+    assert r.returncode == 0, r.stderr
+    assert sorted(p.name for p in (tmp_path / "made").iterdir()) == ["a.png", "b.tif"]
+
+
 def test_half_float_tiff_round_trips_and_tifffile_reads_it(tmp_path):
     """float16 data is written to TIFF as half floats (SampleFormat 3, BitsPerSample 16: Adobe's
     TIFF Technical Note 3), bit for bit, and tifffile (an independent reader) reads the same."""

@@ -524,6 +524,9 @@ def _output_target(output: str, inputs: list[pathlib.Path]) -> tuple[pathlib.Pat
     if to_dir:
         if out.exists() and not out.is_dir():
             raise CliError(f"{out}: several inputs need an output folder, and this is a file")
+        if not out.exists() and out.suffix.lower() in _DEVELOP_FORMATS:
+            # A folder called "result.tif" is a typo for one output file, not a wish.
+            raise CliError(f"{out}: several inputs need an output folder, and this names an image file; give a folder (e.g. -o {out.with_suffix('')}{os.sep}) or one input")
         if not out.exists():
             try:
                 out.mkdir(parents=True)
@@ -531,6 +534,12 @@ def _output_target(output: str, inputs: list[pathlib.Path]) -> tuple[pathlib.Pat
                 raise CliError(f"{out}: cannot create the output folder ({e.strerror})") from None
         if not os.access(out, os.W_OK):
             raise CliError(f"{out}: the output folder is not writable")
+    else:
+        folder = out.parent
+        if not folder.is_dir():
+            raise CliError(f"{out}: the output's folder {str(folder)!r} does not exist; make it first (mkdir -p {str(folder)!r})")
+        if not os.access(folder, os.W_OK):
+            raise CliError(f"{out}: the output's folder {str(folder)!r} is not writable")
     return out, to_dir
 
 
