@@ -664,3 +664,32 @@ def test_more_than_ten_million_wavelengths_are_refused_before_any_work():
     ):
         with pytest.raises(ValueError, match="at most 10\\^7"):
             make()
+
+
+def test_every_public_function_refuses_hostile_arguments_with_an_ordinary_error():
+    # A sweep over the whole public namespace (a bigger one, 35 000 calls with two arguments,
+    # was run by hand on 2026-12-25): hostile values give a result or a ValueError/TypeError-like
+    # error, never a Rust panic (PanicException), a SystemError, or numpy's IndexError/
+    # AttributeError leaking out of a shape the function did not check.
+    import inspect
+    import warnings
+
+    files = {"read_image", "write_image", "set_num_threads", "set_max_decoded_bytes", "develop_raw", "read_raw", "read_dng_info",
+             "read_training_data_rawtoaces_v1"}
+    nan = float("nan")
+    hostile = [nan, -1, 1e308, None, "nope", np.array([]), np.zeros((0, 3)), np.array(5.0), np.full(3, np.inf), np.ones((2, 2)),
+               np.array([1, 2, 3], dtype=object), np.ones(3, complex), {}]
+    leaked = (IndexError, AttributeError, KeyError, ZeroDivisionError, SystemError)
+    bad = []
+    names = sorted(n for n in dir(c) if not n.startswith("_") and n not in files and callable(getattr(c, n)) and not inspect.isclass(getattr(c, n)))
+    assert len(names) > 300
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for name in names:
+            for args in [(v,) for v in hostile] + [(np.array([0.3127, 0.329]), v) for v in hostile]:
+                try:
+                    getattr(c, name)(*args)
+                except BaseException as e:
+                    if isinstance(e, leaked) or type(e).__name__ == "PanicException" or not isinstance(e, Exception):
+                        bad.append(f"{name}{tuple(type(a).__name__ for a in args)}: {type(e).__name__}: {e}")
+    assert not bad, "\n".join(bad[:20])

@@ -497,6 +497,9 @@ def matrix_chromatic_adaptation_VonKries(XYZ_w: ArrayLike, XYZ_wr: ArrayLike, tr
     w, wr = as_float64(XYZ_w, "XYZ_w"), as_float64(XYZ_wr, "XYZ_wr")
     if w.shape == (3,) and wr.shape == (3,):
         return matrix_chromatic_adaptation(w, wr, transform)
+    for a, name in ((w, "XYZ_w"), (wr, "XYZ_wr")):
+        if a.shape[-1:] != (3,):
+            raise ValueError(f"{name} must have shape (..., 3), got {a.shape}")
     rows = _stack((np.eye(3), 3, "basis"), (w[..., None, :], 3, "XYZ_w"), (wr[..., None, :], 3, "XYZ_wr"))
     columns = _core.adaptation_model("Von Kries", rows, transform=_transform(transform), flag=False)
     return np.swapaxes(columns, -1, -2)

@@ -950,6 +950,8 @@ def whitepoint_preserving_matrix(M: ArrayLike, RGB_w: ArrayLike = (1, 1, 1)) -> 
     [[0.9, 0.2, -0.10000000000000009], [0.1, 0.8, 0.09999999999999998], [0.0, 0.1, 0.9]]
     """
     m = np.array(as_float64(M, "M"), dtype=np.float64)
+    if m.ndim < 2 or m.shape[-1] == 0:
+        raise ValueError(f"M must be a matrix (..., rows, columns), got shape {m.shape}")
     w = as_float64(RGB_w, "RGB_w")
     m[..., -1] = w - np.sum(m[..., :-1], axis=-1)
     return m
