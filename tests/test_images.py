@@ -274,6 +274,8 @@ def test_white_balance_command(tmp_path):
     ok = {os.path.basename(f["input"]): f for f in r["files"]}
     assert ok["a.png"]["ok"] and not ok["bad.png"]["ok"] and r["failed"] == 1
     np.testing.assert_allclose(ok["a.png"]["source_xy"], c.white_point("A"))
+    # The report says what went in and came out: sample types and channels.
+    assert (ok["a.png"]["input_samples"], ok["a.png"]["output_samples"], ok["a.png"]["channels"]) == ("uint16", "uint16", 3)
     balanced, _ = c.read_image(out / "a.png")
     np.testing.assert_array_equal(balanced, c.white_balance(img, "A", cat="CAT16"))
     assert (tmp_path / "a.png").read_bytes() == before  # input intact
@@ -295,6 +297,18 @@ def test_white_balance_command(tmp_path):
             assert r.returncode != 0 and "not writable" in r.stderr
     finally:
         ro.chmod(0o700)
+
+
+def test_white_balance_report_names_the_written_sample_type(tmp_path):
+    img = np.random.default_rng(5).uniform(0.1, 0.9, (6, 8, 4)).astype(np.float32)
+    c.write_image(tmp_path / "f.exr", img)
+    for out, depth, want in [("h.exr", "16", "float16"), ("i.tif", "16", "uint16"), ("b.png", "8", "uint8"), ("g.exr", None, "float32")]:
+        report = tmp_path / (out + ".json")
+        args = ["white-balance", str(tmp_path / "f.exr"), "-o", str(tmp_path / out), "--from", "A", "--json", str(report), "-q"]
+        assert main(args + (["--bit-depth", depth] if depth else [])) == 0
+        f = json.loads(report.read_text())["files"][0]
+        assert (f["input_samples"], f["output_samples"], f["channels"]) == ("float32", want, 4), out
+        assert c.read_image(tmp_path / out)[0].dtype == np.dtype(want), out
 
 
 def test_white_balance_refuses_outputs_it_cannot_make_up_front(tmp_path):

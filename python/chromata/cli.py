@@ -622,10 +622,25 @@ def _white_balance_work(settings: dict[str, Any]) -> Any:
             target_Duv=float(cct[1, 1]),
             temperature_tint=[float(v) for v in tm.xy_to_temperature_tint(details["source_xy"])],
             input_metadata=[k for k in images.METADATA_KEYS if info.get(k) is not None],
+            # The sample types in and out (a float image written as 16-bit integers, say) and
+            # the channels (alpha is carried through unchanged).
+            input_samples=str(image.dtype),
+            output_samples=_written_samples(balanced.dtype, settings.get("bit_depth"), dest),
+            channels=int(image.shape[-1]) if image.ndim == 3 else 1,
         )
 
 
     return work
+
+
+def _written_samples(dtype: np.dtype[Any], bit_depth: int | None, dest: pathlib.Path) -> str:
+    """The sample type `write_image` writes for `dtype` and `--bit-depth` into `dest`'s format
+    (OpenEXR's 16 is half float)."""
+    if bit_depth is None:
+        return str(dtype)
+    if bit_depth == 16 and dest.suffix.lower() == ".exr":
+        return "float16"
+    return {8: "uint8", 16: "uint16", 32: "float32"}[bit_depth]
 
 
 def _batch_record(path: pathlib.Path, dest: pathlib.Path, work: Any, options: dict[str, Any], force: bool) -> dict[str, Any]:
