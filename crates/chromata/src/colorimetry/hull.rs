@@ -20,6 +20,36 @@ use std::collections::HashMap;
 
 type P3 = [f64; 3];
 
+/// The multiply-rotate hash of rustc's `FxHasher`, for the facet map's keys: vertex indices
+/// the algorithm itself assigns, not data an attacker picks, so SipHash's resistance to
+/// collision flooding buys nothing here, and its cost was about 40 % of a 576-point hull's
+/// time (`perf`, 2026-12-25).
+#[derive(Default, Clone, Copy)]
+struct IndexHasher(u64);
+
+impl IndexHasher {
+    fn add(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x517c_c1b7_2722_0a95);
+    }
+}
+
+impl std::hash::Hasher for IndexHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.add(b as u64);
+        }
+    }
+    fn write_usize(&mut self, i: usize) {
+        self.add(i as u64);
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+/// Directed edge (u → v) → the facet it bounds.
+type EdgeMap = HashMap<(usize, usize), usize, std::hash::BuildHasherDefault<IndexHasher>>;
+
 fn sub(a: P3, b: P3) -> P3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
@@ -135,8 +165,8 @@ fn unit_hull_planes(points: &[P3]) -> Result<Vec<[f64; 4]>> {
 
     let mut faces: Vec<Face> = Vec::new();
     // Directed edge (u → v) of a live facet, counter-clockwise from outside → that facet.
-    let mut edges: HashMap<(usize, usize), usize> = HashMap::new();
-    let make = |faces: &mut Vec<Face>, edges: &mut HashMap<(usize, usize), usize>, mut v: [usize; 3]| -> usize {
+    let mut edges = EdgeMap::default();
+    let make = |faces: &mut Vec<Face>, edges: &mut EdgeMap, mut v: [usize; 3]| -> usize {
         let mut n = cross(sub(points[v[1]], points[v[0]]), sub(points[v[2]], points[v[0]]));
         let len = dot(n, n).sqrt();
         // A sliver — the apex within rounding of the line of a horizon edge it sees by a margin
@@ -173,6 +203,10 @@ fn unit_hull_planes(points: &[P3]) -> Result<Vec<[f64; 4]>> {
         }
     }
     let mut pending: Vec<usize> = (0..4).filter(|&f| !faces[f].outside.is_empty()).collect();
+    // Per facet, the last step that reached it in the search (`reached`) and that found it
+    // visible (`shown`): membership in a step's sets without building them.
+    let (mut reached, mut shown): (Vec<usize>, Vec<usize>) = (Vec::new(), Vec::new());
+    let mut step = 0;
     while let Some(f) = pending.pop() {
         if !faces[f].alive || faces[f].outside.is_empty() {
             continue;
@@ -188,8 +222,11 @@ fn unit_hull_planes(points: &[P3]) -> Result<Vec<[f64; 4]>> {
             let c = |i: usize| robust::Coord3D { x: points[i][0], y: points[i][1], z: points[i][2] };
             robust::orient3d(c(g.v[0]), c(g.v[1]), c(g.v[2]), c(apex)) < 0.0
         };
+        step += 1;
+        reached.resize(faces.len(), 0);
+        shown.resize(faces.len(), 0);
         let mut visible = vec![f];
-        let mut seen: std::collections::HashSet<usize> = [f].into_iter().collect();
+        (reached[f], shown[f]) = (step, step);
         let mut k = 0;
         while k < visible.len() {
             let g = visible[k];
@@ -197,13 +234,16 @@ fn unit_hull_planes(points: &[P3]) -> Result<Vec<[f64; 4]>> {
             let v = faces[g].v;
             for e in 0..3 {
                 if let Some(&h) = edges.get(&(v[(e + 1) % 3], v[e])) {
-                    if seen.insert(h) && sees(&faces[h]) {
-                        visible.push(h);
+                    if reached[h] != step {
+                        reached[h] = step;
+                        if sees(&faces[h]) {
+                            shown[h] = step;
+                            visible.push(h);
+                        }
                     }
                 }
             }
         }
-        let is_visible: std::collections::HashSet<usize> = visible.iter().copied().collect();
         // The horizon: edges of visible facets whose other facet is not visible.
         let mut horizon = Vec::new();
         for &g in &visible {
@@ -211,7 +251,7 @@ fn unit_hull_planes(points: &[P3]) -> Result<Vec<[f64; 4]>> {
             for e in 0..3 {
                 let (a, b) = (v[e], v[(e + 1) % 3]);
                 match edges.get(&(b, a)) {
-                    Some(h) if !is_visible.contains(h) => horizon.push((a, b)),
+                    Some(&h) if shown[h] != step => horizon.push((a, b)),
                     Some(_) => {}
                     None => {
                         return Err(invalid!(
