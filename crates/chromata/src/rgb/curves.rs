@@ -560,41 +560,47 @@ fn bt709_of(x: f64, power_045: f64) -> f64 {
     }
 }
 
-/// BT.2100 PQ reference OOTF: scene linear E (0–1) → display light F_D in cd/m².
+/// BT.2100 PQ reference OOTF: scene linear E (0–1) → display light F_D in cd/m². Its two
+/// powers, 0.45 and 2.4, are constants of the model, so they go through their tables
+/// (`fastmath::powf_fixed`) as the transfer curves' do: 6–25 % faster than e^(p·ln x) at 10⁵
+/// values and as accurate here (2.3·10⁻¹⁵ against 2.1·10⁻¹⁵ at worst, relative to a long
+/// double evaluation of 10⁵ values in [0, 1.2]; 2026-12-25).
 #[inline]
 pub fn ootf_pq(e: f64) -> f64 {
-    100.0 * fastmath::powf(pq_display_code(e), 2.4)
+    100.0 * fastmath::powf_fixed(pq_display_code(e), 2.4)
 }
 
 /// BT.709's OETF with negatives clipped, the first half of `ootf_pq`, of x = 59.5208·E.
 #[inline(always)]
 fn pq_display_code(e: f64) -> f64 {
     let x = 59.5208 * e;
-    non_negative(bt709_of(x, fastmath::powf(x, 0.45)))
+    non_negative(bt709_of(x, fastmath::powf_fixed(x, 0.45)))
 }
 
-fastmath::lanes_fn! {
-    /// `ootf_pq` of every value into `out` (the same bits): the first power with the BT.709
-    /// arithmetic, then the second in place, each in registers four lanes at a time.
-    pub fn ootf_pq_slice(e: &[f64], out: &mut [f64]) {
-        fastmath::map_lanes_staged(e, out, |e| (e.splat(59.5208) * e).ln_times(0.45), |e, t| {
-            let x = e.splat(59.5208) * e;
-            let (power, ok) = t.exp();
-            let bt709 = x.lt(x.splat(0.018)).select(x.splat(4.5) * x, x.splat(1.099) * power - x.splat(0.099));
-            (bt709.lt(x.splat(0.0)).select(x.splat(0.0), bt709), ok)
-        }, pq_display_code);
-        fastmath::map_lanes_staged_in_place(out, |v| v.ln_times(2.4), |v, t| {
-            let (power, ok) = t.exp();
-            (v.splat(100.0) * power, ok)
-        }, |v| 100.0 * fastmath::powf(v, 2.4));
+/// `ootf_pq` of every value into `out` (the same bits): the first power with the BT.709
+/// arithmetic, then the second in place (`power_staged_in_place`).
+pub fn ootf_pq_slice(e: &[f64], out: &mut [f64]) {
+    fastmath::map_power_staged(e, out, |e| 59.5208 * e, 0.45, |e, p| non_negative(bt709_of(59.5208 * e, p)));
+    power_staged_in_place(out, |v| v, 2.4, |_, p| 100.0 * p);
+}
+
+/// `out[i] = finish(out[i], arg(out[i])^p)` (`fastmath::map_power_staged`, which reads and
+/// writes different slices), a block at a time through a copy that stays in the first-level
+/// cache.
+fn power_staged_in_place(out: &mut [f64], arg: impl Fn(f64) -> f64, p: f64, finish: impl Fn(f64, f64) -> f64) {
+    let mut copy = [0.0; fastmath::BLOCK];
+    for block in out.chunks_mut(fastmath::BLOCK) {
+        let c = &mut copy[..block.len()];
+        c.copy_from_slice(block);
+        fastmath::map_power_staged(c, block, &arg, p, &finish);
     }
 }
 
-/// The inverse of `ootf_pq`.
+/// The inverse of `ootf_pq` (its powers 1/2.4 and 1/0.45 through their tables likewise).
 #[inline]
 pub fn ootf_pq_inverse(f_d: f64) -> f64 {
-    let v = fastmath::powf(non_negative(f_d / 100.0), 1.0 / 2.4);
-    pq_inverse_of(v, fastmath::powf((v + 0.099) / 1.099, 1.0 / 0.45))
+    let v = fastmath::powf_fixed(non_negative(f_d / 100.0), 1.0 / 2.4);
+    pq_inverse_of(v, fastmath::powf_fixed((v + 0.099) / 1.099, 1.0 / 0.45))
 }
 
 /// The scene value of BT.1886-decoded v, from ((v + 0.099)/1.099)^(1/0.45).
@@ -610,20 +616,11 @@ fn pq_inverse_join() -> f64 {
     1.099 * 0.018f64.powf(0.45) - 0.099
 }
 
-fastmath::lanes_fn! {
-    /// `ootf_pq_inverse` of every value into `out` (the same bits), its two powers one after
-    /// the other as `ootf_pq_slice`.
-    pub fn ootf_pq_inverse_slice(f_d: &[f64], out: &mut [f64]) {
-        let join = pq_inverse_join();
-        fastmath::map_lanes_staged(f_d, out, |f| {
-            let r = f / f.splat(100.0);
-            r.lt(f.splat(0.0)).select(f.splat(0.0), r).ln_times(1.0 / 2.4)
-        }, |_, t| t.exp(), |f| fastmath::powf(non_negative(f / 100.0), 1.0 / 2.4));
-        fastmath::map_lanes_staged_in_place(out, |v| ((v + v.splat(0.099)) / v.splat(1.099)).ln_times(1.0 / 0.45), |v, t| {
-            let (power, ok) = t.exp();
-            (v.lt(v.splat(join)).select(v / v.splat(4.5), power) / v.splat(59.5208), ok)
-        }, |v| pq_inverse_of(v, fastmath::powf((v + 0.099) / 1.099, 1.0 / 0.45)));
-    }
+/// `ootf_pq_inverse` of every value into `out` (the same bits), its two powers one after the
+/// other as `ootf_pq_slice`.
+pub fn ootf_pq_inverse_slice(f_d: &[f64], out: &mut [f64]) {
+    fastmath::map_power_staged(f_d, out, |f| non_negative(f / 100.0), 1.0 / 2.4, |_, p| p);
+    power_staged_in_place(out, |v| (v + 0.099) / 1.099, 1.0 / 0.45, pq_inverse_of);
 }
 
 /// BT.2100 HLG system gamma at nominal peak luminance L_W (cd/m²).
