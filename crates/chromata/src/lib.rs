@@ -14,7 +14,7 @@
 //! and small shared parts beside them: `math` (3×3 matrices), `fastmath` (vectorised elementary
 //! functions), `linalg`, `parallel` (the
 //! fork-safe thread pool, feature `parallel`), `names` (name matching), `files` (regular-file
-//! checks, atomic writes with feature `fs`), `error`. Plain functions over plain data; no Python
+//! checks, atomic writes with feature `fs`), `cache` (bounded process-wide caches), `error`. Plain functions over plain data; no Python
 //! in here. Features: `parallel`, `fs`, `image`, `lp` (the Mallett 2019 basis), all on by
 //! default; with none the crate depends on two small crates only (strsim, for name suggestions,
 //! and robust, exact geometric predicates for convex hulls).
@@ -22,6 +22,7 @@
 #![warn(missing_docs)]
 
 pub mod adaptation;
+mod cache;
 pub mod camera;
 pub mod colorimetry;
 pub mod error;

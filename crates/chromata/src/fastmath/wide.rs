@@ -21,7 +21,7 @@ use std::arch::x86_64::*;
 use std::sync::OnceLock;
 
 // The names a `lanes_fn!` body reaches through `fastmath::` besides the staged maps.
-pub(crate) use super::{powf, powf_slice};
+pub(crate) use super::powf_slice;
 
 /// Whether the eight-lane kernels run: the CPU has AVX-512F (and AVX2 and FMA, for the
 /// scalar functions they must agree with), and `CHROMATA_AVX512` is not "0". Read once.

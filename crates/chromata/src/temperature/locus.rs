@@ -265,7 +265,8 @@ impl LocusTable {
             return Ok(t.clone());
         }
         let table = Arc::new(LocusTable::new(&PlanckianLocus::new(observer, shape)?));
-        cache.lock().unwrap_or_else(|e| e.into_inner()).insert(key, table.clone());
+        // At most 64 observer/grid pairs kept (a table is about 0.3 MB once filled).
+        crate::cache::insert_bounded(&mut cache.lock().unwrap_or_else(|e| e.into_inner()), 64, key, table.clone());
         Ok(table)
     }
 

@@ -453,7 +453,9 @@ fn ohno_table(observer: Observer, shape: SpectralShape, o: &OhnoOptions) -> Resu
         })
         .collect();
     let table = Arc::new(table);
-    cache.lock().unwrap_or_else(|e| e.into_inner()).insert(key, table.clone());
+    // At most 16 option sets kept (the default table has about 600 entries; the largest
+    // allowed, 10⁶, is 24 MB).
+    crate::cache::insert_bounded(&mut cache.lock().unwrap_or_else(|e| e.into_inner()), 16, key, table.clone());
     Ok(table)
 }
 

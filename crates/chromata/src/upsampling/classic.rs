@@ -218,7 +218,8 @@ pub fn mallett_basis_cached(model: &ForwardModel) -> Result<[Vec<f64>; 3]> {
         return Ok(b.clone());
     }
     let basis = mallett_basis(model)?;
-    cache.lock().unwrap_or_else(|e| e.into_inner()).insert(key, basis.clone());
+    // At most 64 forward models kept.
+    crate::cache::insert_bounded(&mut cache.lock().unwrap_or_else(|e| e.into_inner()), 64, key, basis.clone());
     Ok(basis)
 }
 
