@@ -603,7 +603,7 @@ class Transform:
         if codes.dtype == np.uint8 or codes.dtype == np.uint16:
             return self._apply_codes(codes)
         _warn_if_integer_numbers(codes)
-        a = _as_float(RGB)
+        a = _as_float(codes)
         if not self._nonlinear:
             return np.asarray(self._pipe.apply(a))
 
@@ -634,7 +634,8 @@ class Transform:
         if not (out.flags.c_contiguous and out.flags.writeable):
             raise ValueError("out must be a writable C-contiguous array")
         if self._nonlinear:
-            out[...] = self.apply(src)
+            # (Other integers as the float type they convert to: `apply` would warn again.)
+            out[...] = self.apply(np.asarray(src, dtype=dtype))
             return out
         if same_buffer(out, src):
             self._pipe.apply_in_place(out)

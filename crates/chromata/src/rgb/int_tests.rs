@@ -261,32 +261,28 @@ fn the_arithmetic_kernel_is_within_a_code_of_the_tables_and_the_same_for_any_spl
             p = p.preserving_highlights();
         }
         let tables = p.clone().with_table_kernels();
-        let n = 3 * (40_000 + 17);
-        let src: Vec<u16> = (0..n).map(|i| ((i * 7919 + 13) % 65536) as u16).collect();
-        let (mut a, mut b) = (vec![0u16; n], vec![0u16; n]);
-        let (ca, cb) = (p.apply_int(&src, &mut a, 3, Some(3)), tables.apply_int(&src, &mut b, 3, Some(3)));
-        assert!(a.iter().zip(&b).all(|(x, y)| x.abs_diff(*y) <= 1));
-        assert!(ca.abs_diff(cb) <= 2, "{ca} {cb}");
-        let mut inplace = src.clone();
-        p.apply_int_in_place(&mut inplace, 3, Some(3));
-        assert_eq!(inplace, a);
-        // A run that ends inside a block (as an image cut into tiles does) gives the same
-        // codes as the whole, highlights included.
-        let part = 3 * (1024 * 5 + 37);
-        let mut c = vec![0u16; part];
-        p.apply_int(&src[..part], &mut c, 3, Some(3));
-        assert_eq!(c, a[..part]);
+        let src: Vec<u16> = (0..3 * (40_000 + 17)).map(|i| ((i * 7919 + 13) % 65536) as u16).collect();
+        same_codes_for_any_split(&p, &tables, &src);
         // The same for 8-bit codes (planar on CPUs with VBMI).
         let src8: Vec<u8> = src.iter().map(|&v| (v >> 8) as u8).collect();
-        let (mut a8, mut b8) = (vec![0u8; n], vec![0u8; n]);
-        let (ca, cb) = (p.apply_int(&src8, &mut a8, 3, Some(3)), tables.apply_int(&src8, &mut b8, 3, Some(3)));
-        assert!(a8.iter().zip(&b8).all(|(x, y)| x.abs_diff(*y) <= 1));
-        assert!(ca.abs_diff(cb) <= 2, "{ca} {cb}");
-        let mut inplace8 = src8.clone();
-        p.apply_int_in_place(&mut inplace8, 3, Some(3));
-        assert_eq!(inplace8, a8);
-        let mut c8 = vec![0u8; part];
-        p.apply_int(&src8[..part], &mut c8, 3, Some(3));
-        assert_eq!(c8, a8[..part]);
+        same_codes_for_any_split(&p, &tables, &src8);
     }
+}
+
+/// `p` on `src` against `tables` on it: within 1 code (and 2 clip counts) of the tables, the
+/// same codes in place, and the same for a run that ends inside a block (as an image cut into
+/// tiles), highlights included.
+fn same_codes_for_any_split<T: IntSample + PartialEq + std::fmt::Debug>(p: &Pipeline, tables: &Pipeline, src: &[T]) {
+    let n = src.len();
+    let (mut a, mut b) = (vec![T::from_u32(0); n], vec![T::from_u32(0); n]);
+    let (ca, cb) = (p.apply_int(src, &mut a, 3, Some(3)), tables.apply_int(src, &mut b, 3, Some(3)));
+    assert!(a.iter().zip(&b).all(|(x, y)| x.to_u32().abs_diff(y.to_u32()) <= 1));
+    assert!(ca.abs_diff(cb) <= 2, "{ca} {cb}");
+    let mut inplace = src.to_vec();
+    p.apply_int_in_place(&mut inplace, 3, Some(3));
+    assert_eq!(inplace, a);
+    let part = 3 * (1024 * 5 + 37);
+    let mut c = vec![T::from_u32(0); part];
+    p.apply_int(&src[..part], &mut c, 3, Some(3));
+    assert_eq!(c, a[..part]);
 }

@@ -1265,14 +1265,20 @@ impl Pipeline {
             return None;
         }
         self.avx2
-            .get_or_init(|| {
-                let curve = |t: Transfer, decoding: bool| match t {
-                    Transfer::Linear => Some(None),
-                    t => t.toe_power_form().map(|c| Curve::new(c, decoding)).filter(Curve::fits).map(Some),
-                };
-                Some((curve(self.decode, true)?, curve(self.encode, false)?))
-            })
+            .get_or_init(|| self.kernel_curves(|c, decoding| Some(Curve::new(c, decoding)).filter(Curve::fits)))
             .as_ref()
+    }
+
+    /// An arithmetic kernel's decoding and encoding curves, each None for linear codes, made
+    /// by `make` from the curve's toe-power form (`make` None: the kernel cannot take it);
+    /// None when either curve has no such form or `make` refuses it.
+    #[cfg(target_arch = "x86_64")]
+    fn kernel_curves<C>(&self, make: impl Fn(super::transfer::ToePower, bool) -> Option<C>) -> KernelCurves<C> {
+        let curve = |t: Transfer, decoding: bool| match t {
+            Transfer::Linear => Some(None),
+            t => t.toe_power_form().and_then(|c| make(c, decoding)).map(Some),
+        };
+        Some((curve(self.decode, true)?, curve(self.encode, false)?))
     }
 
     /// The curves of the AVX-512 integer kernel (`int_avx512`: None inside for linear codes),
@@ -1288,16 +1294,13 @@ impl Pipeline {
         if channels != 3 || self.gamut != Gamut::Keep || self.kernels != IntKernels::Fastest || !available() {
             return None;
         }
-        // The curves' tables, built once.
+        // The curves' tables, built once; the decoding curve carries the 8-bit codes' exact
+        // decoding as byte planes.
         self.wide
             .get_or_init(|| {
-                let curve = |t: Transfer, decoding: bool| match t {
-                    Transfer::Linear => Some(None),
-                    t => t.toe_power_form().map(|c| Curve::new(c, decoding)).filter(Curve::fits).map(Some),
-                };
-                // The decoding curve carries the 8-bit codes' exact decoding as byte planes.
-                let decoding = curve(self.decode, true)?.map(|c| c.with_bytes(self.code_decoding::<u8>()));
-                Some((decoding, curve(self.encode, false)?))
+                let (decoding, encoding) =
+                    self.kernel_curves(|c, decoding| Some(Curve::new(c, decoding)).filter(Curve::fits))?;
+                Some((decoding.map(|c| c.with_bytes(self.code_decoding::<u8>())), encoding))
             })
             .as_ref()
     }
