@@ -1107,6 +1107,12 @@ impl Pipeline {
         #[cfg(not(target_arch = "x86_64"))]
         let mut enc = vec![0.0f32; 3 * BLOCK];
         let mut lin = [0.0f32; 3 * BLOCK];
+        // The run's codes as an address range, for prefetching blocks ahead (never dereferenced).
+        #[cfg(target_arch = "x86_64")]
+        let source_run = match s {
+            Some(s) => (s.as_ptr() as usize, std::mem::size_of_val(s)),
+            None => (d.as_ptr() as usize, std::mem::size_of_val(d)),
+        };
         for (block, db) in d.chunks_mut(channels * BLOCK).enumerate() {
             let source = match s {
                 Some(s) => match s.chunks(channels * BLOCK).nth(block) {
@@ -1124,6 +1130,7 @@ impl Pipeline {
             let n = sb.len() / channels;
             #[cfg(target_arch = "x86_64")]
             if let Some(kernel) = arithmetic {
+                prefetch_codes::<T>(source_run, (block + PREFETCH_BLOCKS) * channels * BLOCK, channels * BLOCK);
                 let noise = dither_seed.map(|seed| block_offsets((offset + block * BLOCK) as u64, seed));
                 let (m, pixels) = (&self.fast().1, kernel.pixels());
                 // SAFETY: `arithmetic` checked the CPU; the buffers hold the block's 3n values
@@ -1322,6 +1329,30 @@ impl Pipeline {
 
 /// Pixels per cache block in the float32 path.
 const BLOCK: usize = 1024;
+
+/// How many blocks ahead the arithmetic integer kernels prefetch their codes. A block's
+/// arithmetic takes long enough that the stream prefetcher falls behind: the next block's loads
+/// stalled on memory (`perf annotate`: a third of `decode`'s samples). One block ahead into L1
+/// (3–6 KiB for 8- and 16-bit RGB) took 24 MP in place 6–9 % (16-bit) and 10–20 % (8-bit)
+/// faster in an alternated A/B on Zen 5; two blocks, or into L2, no better.
+#[cfg(target_arch = "x86_64")]
+const PREFETCH_BLOCKS: usize = 1;
+
+/// Asks the caches for the samples `start .. start + len` of a run of `T` codes (`run`: its
+/// address and length in bytes), the part of them inside it: the kernels compute long enough
+/// on a block that the hardware's stream prefetcher stops running ahead of the reads.
+#[cfg(target_arch = "x86_64")]
+fn prefetch_codes<T>(run: (usize, usize), start: usize, len: usize) {
+    use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+    let size = std::mem::size_of::<T>();
+    let end = ((start + len) * size).min(run.1);
+    for byte in (start * size..end).step_by(64) {
+        // SAFETY: a prefetch is a hint, never a load: it does not fault, whatever the address
+        // (this one lies inside the run anyway).
+        unsafe { _mm_prefetch::<_MM_HINT_T0>((run.0 + byte) as *const i8) };
+    }
+}
+
 // The arithmetic kernels take whole blocks without padding.
 #[cfg(target_arch = "x86_64")]
 const _: () = assert!(BLOCK.is_multiple_of(super::int_avx512::PIXELS) && BLOCK.is_multiple_of(super::int_avx2::PIXELS));
