@@ -1333,8 +1333,9 @@ const BLOCK: usize = 1024;
 /// How many blocks ahead the arithmetic integer kernels prefetch their codes. A block's
 /// arithmetic takes long enough that the stream prefetcher falls behind: the next block's loads
 /// stalled on memory (`perf annotate`: a third of `decode`'s samples). One block ahead into L1
-/// (3–6 KiB for 8- and 16-bit RGB) took 24 MP in place 6–9 % (16-bit) and 10–20 % (8-bit)
-/// faster in an alternated A/B on Zen 5; two blocks, or into L2, no better.
+/// (3–6 KiB for 8- and 16-bit RGB) took 24 MP in place 3–9 % (16-bit) and up to 13 % (8-bit)
+/// faster in an alternated A/B on Zen 5, fresh outputs about the same (docs/benchmarks.md,
+/// sixteenth session); two blocks, or into L2, no better.
 #[cfg(target_arch = "x86_64")]
 const PREFETCH_BLOCKS: usize = 1;
 
