@@ -843,7 +843,11 @@ impl CurveIo {
     /// scaled after the curve.
     pub fn apply(self, x: &[f64], out: &mut [f64], curve: impl Fn(&[f64], &mut [f64])) {
         const BLOCK: usize = 2048;
-        let mut buffer = [0.0; BLOCK];
+        // The buffer only where inputs may change: zeroing its 16 KiB on every call (once a
+        // thread's task) was about 2 % of a 10⁵-value curve on two threads (`perf`: memset,
+        // 8.0 → 5.6 % of the samples; the rest is `parallel::map_chunks` zeroing the output).
+        let mut buffer =
+            if self.clamp_negative || self.divisor != 1.0 { vec![0.0; BLOCK.min(x.len())] } else { Vec::new() };
         for (xs, os) in x.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
             // (a fold, not `any`: the early exit kept the loop from being vectorised)
             let clamp = self.clamp_negative && xs.iter().fold(false, |seen, &v| seen | (v < 0.0));
