@@ -69,7 +69,10 @@ use std::mem::MaybeUninit;
 
 mod lanes;
 mod power;
-pub use power::{map_power_staged, powf_fixed, powf_fixed_in_place, powf_fixed_kernel, FixedPower, PowerTable};
+pub use power::{
+    map_power_staged, map_power_staged_in_place, powf_fixed, powf_fixed_in_place, powf_fixed_kernel, FixedPower,
+    PowerTable,
+};
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod wide;
 pub(crate) use lanes::lanes_fn;

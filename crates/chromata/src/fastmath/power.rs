@@ -507,6 +507,23 @@ pub fn map_power_staged(
     }
 }
 
+/// `map_power_staged` with `values` as both input and output: a block at a time through a
+/// copy that stays in the first-level cache (the fused kernels read and write different
+/// slices).
+pub fn map_power_staged_in_place(
+    values: &mut [f64],
+    arg: impl Fn(f64) -> f64,
+    p: f64,
+    finish: impl Fn(f64, f64) -> f64,
+) {
+    let mut copy = [0.0; super::BLOCK];
+    for block in values.chunks_mut(super::BLOCK) {
+        let c = &mut copy[..block.len()];
+        c.copy_from_slice(block);
+        map_power_staged(c, block, &arg, p, &finish);
+    }
+}
+
 /// The table `powf_fixed` uses for p: p's shared one where the CPU has AVX-512 (elsewhere the
 /// tables' one-value-at-a-time loop takes 2.2 ns a value against 1.6 for the four-lane
 /// e^(p·ln x) on AMD Zen 5, so `fastmath::powf` stays: the curves' bits then differ between

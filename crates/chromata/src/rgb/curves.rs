@@ -578,22 +578,10 @@ fn pq_display_code(e: f64) -> f64 {
 }
 
 /// `ootf_pq` of every value into `out` (the same bits): the first power with the BT.709
-/// arithmetic, then the second in place (`power_staged_in_place`).
+/// arithmetic, then the second in place (`fastmath::map_power_staged_in_place`).
 pub fn ootf_pq_slice(e: &[f64], out: &mut [f64]) {
     fastmath::map_power_staged(e, out, |e| 59.5208 * e, 0.45, |e, p| non_negative(bt709_of(59.5208 * e, p)));
-    power_staged_in_place(out, |v| v, 2.4, |_, p| 100.0 * p);
-}
-
-/// `out[i] = finish(out[i], arg(out[i])^p)` (`fastmath::map_power_staged`, which reads and
-/// writes different slices), a block at a time through a copy that stays in the first-level
-/// cache.
-fn power_staged_in_place(out: &mut [f64], arg: impl Fn(f64) -> f64, p: f64, finish: impl Fn(f64, f64) -> f64) {
-    let mut copy = [0.0; fastmath::BLOCK];
-    for block in out.chunks_mut(fastmath::BLOCK) {
-        let c = &mut copy[..block.len()];
-        c.copy_from_slice(block);
-        fastmath::map_power_staged(c, block, &arg, p, &finish);
-    }
+    fastmath::map_power_staged_in_place(out, |v| v, 2.4, |_, p| 100.0 * p);
 }
 
 /// The inverse of `ootf_pq` (its powers 1/2.4 and 1/0.45 through their tables likewise).
@@ -620,7 +608,7 @@ fn pq_inverse_join() -> f64 {
 /// other as `ootf_pq_slice`.
 pub fn ootf_pq_inverse_slice(f_d: &[f64], out: &mut [f64]) {
     fastmath::map_power_staged(f_d, out, |f| non_negative(f / 100.0), 1.0 / 2.4, |_, p| p);
-    power_staged_in_place(out, |v| (v + 0.099) / 1.099, 1.0 / 0.45, pq_inverse_of);
+    fastmath::map_power_staged_in_place(out, |v| (v + 0.099) / 1.099, 1.0 / 0.45, pq_inverse_of);
 }
 
 /// BT.2100 HLG system gamma at nominal peak luminance L_W (cd/m²).
